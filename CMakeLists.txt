@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.25)
+project(platoon VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Self-triggered NN-adaptive observer-based platoon control: simulation and verification")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Tests and benchmarks default on only when this is the top-level project (fmt/CLI11 habit).
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" PLATOON_TOP_LEVEL)
+option(PLATOON_BUILD_TESTS "Build the tests" ${PLATOON_TOP_LEVEL})
+option(PLATOON_BUILD_BENCH "Build the benchmarks" ${PLATOON_TOP_LEVEL})
+option(PLATOON_WERROR "Treat warnings as errors (CI)" OFF)
+
+include(GNUInstallDirs)
+include(cmake/PlatoonHelpers.cmake)
+
+# Every dependency comes from the system (scripts/install-deps.sh); nothing is fetched.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(rt_executor)
+add_subdirectory(proofs_numeric)
+add_subdirectory(io)
+add_subdirectory(cli)
+
+if(PLATOON_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(PLATOON_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# Installable package: find_package(platoon) gives platoon::core, ::rt_executor, ::proofs_numeric.
+include(CMakePackageConfigHelpers)
+install(TARGETS platoon_core platoon_rt_executor platoon_proofs_numeric
+        EXPORT platoonTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY core/include/ rt_executor/include/ proofs_numeric/include/
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS platoon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT platoonTargets NAMESPACE platoon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/platoon)
+configure_package_config_file(cmake/platoonConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/platoonConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/platoon)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/platoonConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/platoonConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/platoonConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/platoon)

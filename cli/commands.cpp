@@ -1,0 +1,188 @@
+#include "commands.hpp"
+
+#include <fmt/format.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+
+#include "platoon/core/error.hpp"
+#include "platoon/io/output.hpp"
+#include "platoon/io/plot.hpp"
+#include "platoon/io/report.hpp"
+#include "platoon/io/scenario_io.hpp"
+#include "platoon/rt_executor/csv_sink.hpp"
+#include "platoon/rt_executor/executor.hpp"
+#include "platoon/rt_executor/metrics.hpp"
+#include "run_support.hpp"
+
+namespace platoon::cli {
+
+namespace fs = std::filesystem;
+
+ProgressLine::ProgressLine(std::string label)
+    : label_(std::move(label)), start_(std::chrono::steady_clock::now()) {}
+
+ProgressLine::~ProgressLine() {
+  if (shown_) std::cerr << "\n";
+}
+
+void ProgressLine::operator()(double t, double duration) {
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (wall < 2.0) return;  // short runs stay silent
+  // On a terminal one line rewritten in place; in a log one line every 10 % of the run.
+  const bool tty = ::isatty(2) != 0;
+  const int decile = static_cast<int>(10.0 * t / duration);
+  if (!tty && decile == last_decile_) return;
+  last_decile_ = decile;
+  shown_ = tty;
+  std::cerr << fmt::format("{}[platoon] {}: t = {:.0f} / {:.0f} s ({:.0f}%), {:.1f} s wall{}",
+                           tty ? "\r" : "", label_, t, duration, 100.0 * t / duration, wall,
+                           tty ? "" : "\n")
+            << std::flush;
+}
+
+core::TriggerPolicy parse_policy(const std::string& name) {
+  for (auto p : {core::TriggerPolicy::self, core::TriggerPolicy::periodic,
+                 core::TriggerPolicy::event, core::TriggerPolicy::self_guard})
+    if (core::to_string(p) == name) return p;
+  throw core::InputError("--policy",
+                         "must be one of self, periodic, event, self+guard, got '" + name + "'");
+}
+
+MetricsRun run_metrics(const core::Scenario& s, const std::string& label) {
+  ProgressLine progress(label);
+  rt::ExecutorOptions opts;
+  opts.progress = std::ref(progress);
+  rt::Executor ex(s, opts);
+  MetricsRun r;
+  rt::MetricsSink metrics;
+  r.result = ex.run(metrics);
+  r.metrics = metrics.metrics();
+  return r;
+}
+
+namespace {
+
+int run_compare(const RunOptions& o, const core::Scenario& base) {
+  std::vector<io::CompareRow> rows;
+  for (const std::string& name : o.compare) {
+    core::Scenario s = base;
+    s.trigger.policy = parse_policy(name);
+    MetricsRun r = run_metrics(s, base.name + " / " + name);
+    rows.push_back({name, r.result, r.metrics});
+  }
+  const fs::path dir = o.out.empty() ? fs::path("out") / (base.name + "-compare") : fs::path(o.out);
+  io::OutputDir out(dir);
+  out.write_file("compare.json", io::compare_json(base, rows).dump(2) + "\n");
+  out.commit();
+  if (!o.quiet) std::cout << io::format_compare(base, rows);
+  std::cout << "wrote " << (dir / "compare.json").string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int cmd_run(const RunOptions& o) {
+  const core::Scenario s = io::load_scenario(o.scenario, o.overrides);
+  if (!o.compare.empty()) return run_compare(o, s);
+  const std::string yaml = io::to_yaml_string(s);
+  const fs::path dir = o.out.empty() ? fs::path("out") / s.name : fs::path(o.out);
+
+  io::OutputDir out(dir);
+  std::ofstream traj(out.path("trajectories.csv"), std::ios::binary),
+      events(out.path("events.csv"), std::ios::binary),
+      formation(out.path("formation.csv"), std::ios::binary);
+  rt::MetricsSink metrics;
+  rt::CsvSink csv(&traj, &events);
+  io::FormationCsvSink form(formation);
+  rt::SinkList sinks;
+  sinks.add(metrics);
+  sinks.add(csv);
+  sinks.add(form);
+
+  ProgressLine progress(s.name);
+  rt::ExecutorOptions opts;
+  opts.realtime_speed = o.realtime_speed;
+  opts.progress = std::ref(progress);
+  rt::Executor ex(s, opts);
+  const rt::RunResult r = ex.run(sinks);
+  for (std::ofstream* f : {&traj, &events, &formation}) {
+    f->close();
+    if (!*f) throw std::runtime_error("cannot write the CSV outputs in " + out.path("").string());
+  }
+  out.write_file("summary.json", io::summary_json(s, yaml, r, metrics.metrics()).dump(2) + "\n");
+  out.write_file("scenario.yaml", yaml);
+
+  std::string plot_note;
+  if (o.plot) {
+    if (!io::gnuplot_available()) {
+      plot_note =
+          "gnuplot not found: no plots drawn (the CSVs are written; install gnuplot-nox and run "
+          "`platoon plot " +
+          dir.string() + "`)";
+    } else {
+      const auto images = io::write_plots(
+          out.path(""), fmt::format("{} ({})", s.name, core::to_string(s.trigger.policy)),
+          static_cast<int>(s.vehicles.size()), s.metrics.min_distance);
+      plot_note = fmt::format("plots: {} images in {}", images.size(), dir.string());
+    }
+  }
+  out.commit();
+
+  if (!o.quiet) {
+    std::cout << io::format_table1(s, r) << "\n"
+              << io::format_tracking(s, metrics.metrics()) << "\n"
+              << io::format_intervals(metrics.metrics()) << "\n";
+    std::cout << fmt::format(
+        "fingerprint {}  events {}  wall {:.3f} s  ({:.0f} simulated s per wall s)\n",
+        io::hex64(r.fingerprint), r.events, r.wall_seconds, s.duration / r.wall_seconds);
+    if (r.realtime.enabled)
+      std::cout << fmt::format(
+          "real time x{}: lateness p50 {:.0f} ns p99 {:.0f} ns max {:.0f} ns; trigger compute p50 "
+          "{:.0f} ns p99 {:.0f} ns max {:.0f} ns; deadline misses {}\n",
+          r.realtime.speed, r.realtime.lateness_ns.p50, r.realtime.lateness_ns.p99,
+          r.realtime.lateness_ns.max, r.realtime.compute_ns.p50, r.realtime.compute_ns.p99,
+          r.realtime.compute_ns.max, r.realtime.deadline_misses);
+  }
+  if (!plot_note.empty()) std::cerr << plot_note << "\n";
+  std::cout << "wrote " << dir.string()
+            << "/{trajectories.csv, events.csv, formation.csv, summary.json, scenario.yaml}\n";
+  return 0;
+}
+
+int cmd_show_config(const ShowOptions& o) {
+  std::cout << io::to_yaml_string(io::load_scenario(o.scenario, o.overrides));
+  return 0;
+}
+
+int cmd_scenarios() {
+  for (const auto& n : core::builtin_scenario_names()) {
+    const core::Scenario s = core::builtin_scenario(n);
+    std::cout << fmt::format("{:<14} {} vehicles, {} s, topology {}, policy {}\n", n,
+                             s.vehicles.size(), s.duration, core::to_string(s.topology.kind),
+                             core::to_string(s.trigger.policy));
+  }
+  return 0;
+}
+
+int cmd_plot(const std::string& dir) {
+  const fs::path d(dir);
+  for (const char* f : {"formation.csv", "events.csv", "scenario.yaml"})
+    if (!fs::exists(d / f))
+      throw core::InputError(
+          "dir", "'" + (d / f).string() + "' not found: is this a `platoon run` output directory?");
+  if (!io::gnuplot_available())
+    throw core::InputError("plot", "gnuplot not found (install gnuplot-nox)");
+  const core::Scenario s = io::load_scenario((d / "scenario.yaml").string());
+  const auto images =
+      io::write_plots(d, fmt::format("{} ({})", s.name, core::to_string(s.trigger.policy)),
+                      static_cast<int>(s.vehicles.size()), s.metrics.min_distance);
+  for (const auto& i : images) std::cout << (d / i).string() << "\n";
+  return 0;
+}
+
+}  // namespace platoon::cli

@@ -1,0 +1,38 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace platoon::cli {
+
+struct RunOptions {
+  std::string scenario = "linear";
+  std::string out;
+  std::vector<std::string> overrides;
+  std::vector<std::string> compare;
+  bool plot = false;
+  bool quiet = false;
+  double realtime_speed = 0.0;
+};
+struct ShowOptions {
+  std::string scenario = "linear";
+  std::vector<std::string> overrides;
+};
+struct VerifyOptions {
+  std::string scenario = "linear";
+  std::vector<std::string> overrides;
+  std::string policy;
+  std::string json;
+  int random = 0;
+  std::string vehicles = "2..12";
+  unsigned long long seed = 1;
+  double duration = 10.0;
+  std::string out;
+};
+
+int cmd_run(const RunOptions& o);
+int cmd_show_config(const ShowOptions& o);
+int cmd_scenarios();
+int cmd_plot(const std::string& dir);
+int cmd_verify(const VerifyOptions& o);
+
+}  // namespace platoon::cli

@@ -1,0 +1,90 @@
+// `platoon`: thin command-line front end. Parses, calls io / rt_executor / proofs_numeric,
+// prints. Exit codes: 0 success, 2 bad input, 1 internal failure, 3 a verified claim failed.
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "commands.hpp"
+#include "platoon/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "platoon: self-triggered NN-adaptive observer-based platoon control - simulate and verify"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Show help for every subcommand");
+
+  platoon::cli::RunOptions run;
+  auto* run_cmd = app.add_subcommand(
+      "run", "Run a scenario: Table 1, tracking and interval statistics, CSV/JSON outputs");
+  run_cmd->add_option("scenario", run.scenario, "Built-in scenario name or YAML file")
+      ->capture_default_str();
+  run_cmd->add_option("--out,-o", run.out, "Output directory (default out/<scenario name>)");
+  run_cmd->add_option("--set", run.overrides, "Override a field: key.path=value (repeatable)")
+      ->allow_extra_args(false);
+  run_cmd->add_flag("--plot", run.plot, "Also draw Figures 2 and 3 with gnuplot (PNG and SVG)");
+  run_cmd
+      ->add_option("--compare", run.compare,
+                   "Compare trigger policies, e.g. periodic,event,self,self+guard")
+      ->delimiter(',');
+  run_cmd
+      ->add_option("--realtime", run.realtime_speed,
+                   "Pace dispatch to the wall clock at this speed factor (1 = real time)")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--quiet,-q", run.quiet, "Print only the output directory");
+
+  platoon::cli::ShowOptions show;
+  auto* show_cmd = app.add_subcommand("show-config", "Print the effective scenario as YAML");
+  show_cmd->add_option("scenario", show.scenario, "Built-in scenario name or YAML file")
+      ->capture_default_str();
+  show_cmd->add_option("--set", show.overrides, "Override a field: key.path=value (repeatable)")
+      ->allow_extra_args(false);
+
+  auto* list_cmd = app.add_subcommand("scenarios", "List the built-in scenarios");
+
+  std::string plot_dir;
+  auto* plot_cmd = app.add_subcommand("plot", "Draw Figures 2 and 3 from a run's output directory");
+  plot_cmd->add_option("dir", plot_dir, "Output directory of `platoon run`")->required();
+
+  platoon::cli::VerifyOptions verify;
+  auto* verify_cmd = app.add_subcommand(
+      "verify", "Check the paper's claims C1-C6 on a run (exit 3 when a claim fails)");
+  verify_cmd->add_option("scenario", verify.scenario, "Built-in scenario name or YAML file")
+      ->capture_default_str();
+  verify_cmd->add_option("--set", verify.overrides, "Override a field: key.path=value (repeatable)")
+      ->allow_extra_args(false);
+  verify_cmd->add_option("--policy", verify.policy,
+                         "Trigger policy: self, periodic, event, self+guard");
+  verify_cmd->add_option("--json", verify.json,
+                         "Where to write verify.json (default out/<scenario>/verify.json)");
+  verify_cmd->add_option("--random", verify.random,
+                         "Instead: N random admissible topologies (CLAIMS.md generators)");
+  verify_cmd->add_option("--vehicles", verify.vehicles,
+                         "Vehicle-count range for --random, A..B (default 2..12)");
+  verify_cmd->add_option("--seed", verify.seed, "Seed of the random cases");
+  verify_cmd->add_option("--duration", verify.duration,
+                         "Simulated seconds per random case (default 10)");
+  verify_cmd->add_option("--out,-o", verify.out,
+                         "Output directory for --random (default out/verify-random)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (*run_cmd) return platoon::cli::cmd_run(run);
+    if (*show_cmd) return platoon::cli::cmd_show_config(show);
+    if (*list_cmd) return platoon::cli::cmd_scenarios();
+    if (*plot_cmd) return platoon::cli::cmd_plot(plot_dir);
+    if (*verify_cmd) return platoon::cli::cmd_verify(verify);
+  } catch (const platoon::core::InputError& e) {
+    std::cerr << "platoon: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "platoon: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

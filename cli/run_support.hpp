@@ -1,0 +1,34 @@
+#pragma once
+// Shared by the run and verify commands.
+#include <chrono>
+#include <string>
+
+#include "platoon/core/scenario.hpp"
+#include "platoon/rt_executor/executor.hpp"
+#include "platoon/rt_executor/metrics.hpp"
+
+namespace platoon::cli {
+
+// "[platoon] label: t = 12 / 50 s (24%)" on stderr, only once a run has taken 2 s of wall time.
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::string label);
+  ~ProgressLine();
+  void operator()(double t, double duration);
+
+ private:
+  std::string label_;
+  std::chrono::steady_clock::time_point start_;
+  bool shown_ = false;
+  int last_decile_ = -1;
+};
+
+core::TriggerPolicy parse_policy(const std::string& name);
+
+struct MetricsRun {
+  rt::RunResult result;
+  rt::PlatoonMetrics metrics;
+};
+MetricsRun run_metrics(const core::Scenario& s, const std::string& label);
+
+}  // namespace platoon::cli

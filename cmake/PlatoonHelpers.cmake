@@ -1,0 +1,31 @@
+# Warnings are PRIVATE: consumers of the installed package never inherit them.
+function(platoon_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(PLATOON_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# platoon_add_library(name [sources...] DEPS ...): a module library with include/ as its
+# public include path and an alias platoon::<name>.
+function(platoon_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(platoon_${name} ${ARG_SOURCES})
+  add_library(platoon::${name} ALIAS platoon_${name})
+  set_target_properties(platoon_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(platoon_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(platoon_${name} PUBLIC ${ARG_DEPS})
+  target_compile_features(platoon_${name} PUBLIC cxx_std_20)
+  platoon_warnings(platoon_${name})
+endfunction()
+
+# platoon_add_test(name source... LIBS ...): one GoogleTest executable registered with ctest.
+function(platoon_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  platoon_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()

@@ -1,0 +1,119 @@
+#pragma once
+// Per-vehicle observer (MODEL.md §6), backstepping controller with command filters and
+// adaptive laws (MODEL.md §8), as pure functions of a const VehicleModel, the vehicle's held
+// values (HeldInputs) and its continuous state x. Nothing here allocates.
+//
+// State layout per axis a (offset a·axis_size): the truth (p, v), the observer (p̂, v̂), the
+// command filters (φ, ϕ), Θ̂ and the weights Ŵ[0..ℓ). Truth and controller share one vector
+// because the executor advances them together between events; the controller functions never
+// read the truth entries.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "platoon/core/plant.hpp"
+#include "platoon/core/rbf.hpp"
+#include "platoon/core/reference.hpp"
+
+namespace platoon::core {
+
+inline constexpr int kAxes = 2;
+
+namespace slot {
+inline constexpr int p = 0, v = 1, p_hat = 2, v_hat = 3, phi = 4, varphi = 5, theta = 6, w = 7;
+}
+constexpr int axis_size(int basis) {
+  return slot::w + basis;
+}
+inline constexpr int kMaxStateSize = kAxes * axis_size(kMaxBasis);
+using StateVector = std::array<double, kMaxStateSize>;
+
+struct ControllerGains {
+  double K1[2] = {1.5, 1.0};
+  double K2[2] = {35.0, 5.0};
+  double C1 = 8.0, C2 = 8.0;                    // command-filter bandwidths
+  double L1 = 20.0, L2 = 100.0;                 // observer gains (double pole at −10)
+  double Gamma = 5.0, sigma_W = 0.05;           // Ŵ̇ = Γ(Ψ z2 − σ_W Ŵ)
+  double gamma_Theta = 1.0, sigma_Theta = 0.1;  // Θ̂̇ = γ_Θ(z2 tanh(z2/ε) − σ_Θ Θ̂)
+  double epsilon = 0.1;
+};
+
+// a_ij = 1: this vehicle receives vehicle j's packets.
+struct NeighbourLink {
+  int j = 0;                 // sender's node id (1..N)
+  double delta[2] = {0, 0};  // δ_j
+};
+
+struct VehicleModel {
+  int id = 1;  // node id (AV<id>)
+  PlantParams plant;
+  ControllerGains gains;
+  RbfNetwork rbf;
+  double delta[2] = {0, 0};       // δ_i
+  double b = 0.0;                 // pinning b_i ∈ {0, 1}
+  std::vector<NeighbourLink> in;  // in-neighbours (a_ij = 1)
+  double c = 1.0;                 // c_i = Σ_j a_ij + b_i > 0
+  int axis_stride() const noexcept { return axis_size(rbf.count); }
+  int state_size() const noexcept { return kAxes * axis_stride(); }
+};
+
+// A broadcast (t_s, p̂_j, v̂_j, u_j) (MODEL.md §5).
+struct Packet {
+  double t_s = 0.0;
+  double p_hat[2] = {0, 0};
+  double v_hat[2] = {0, 0};
+  double u[2] = {0, 0};
+  std::uint64_t seq = 0;
+};
+
+// The values a vehicle holds between its events: the ZOH measurement, the applied input and
+// the newest packet of each in-neighbour (parallel to VehicleModel::in).
+struct HeldInputs {
+  double p_meas[2] = {0, 0};
+  double u[2] = {0, 0};
+  std::vector<Packet> neighbours;
+};
+
+// Receiver-side prediction of neighbour j with its input held (MODEL.md §5).
+inline void predict_neighbour(const Packet& pk, int axis, double t, double& p, double& v) noexcept {
+  const double s = t - pk.t_s;
+  p = pk.p_hat[axis] + pk.v_hat[axis] * s + 0.5 * pk.u[axis] * s * s;
+  v = pk.v_hat[axis] + pk.u[axis] * s;
+}
+
+struct Desired {
+  double q = 0.0, qdot = 0.0;
+};
+
+// q_i, q̇_i (MODEL.md §8): the consensus of the neighbours' predictions and the reference.
+Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref,
+                           const HeldInputs& in, double t, int axis) noexcept;
+
+// Everything the control law and the adaptive laws share on one axis.
+struct AxisTerms {
+  Desired d;
+  double z1 = 0, z2 = 0, alpha = 0;  // z1 = p̂ − q, α = −K1 z1, z2 = v̂ − φ − ϕ
+  double nn = 0;                     // Ŵᵀ Ψ(v̂)
+  double tanh_z2 = 0;                // tanh(z2/ε)
+  double u_bar = 0;                  // ideal continuous control ū
+  std::array<double, kMaxBasis> psi{};
+};
+
+AxisTerms axis_terms(const VehicleModel& m, int axis, const double* x, Desired d) noexcept;
+
+// dx/dt of the whole vehicle state (truth, observer, filters, weights) with the held values.
+void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                 double t, const double* x, double* dx) noexcept;
+
+// ū(t) on both axes (MODEL.md §8).
+void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                   double t, const double* x, double u_bar[2]) noexcept;
+
+// u̇̂(t_k): the derivative of ū along the closed-loop flow with the held values in `in` (whose
+// u must already be the new one), by one explicit Euler step of the controller state of size
+// h and a difference of ū (MODEL.md §9 conventions). u_bar is ū(t) from the caller.
+void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                        double t, const double* x, const double u_bar[2], double h,
+                        double u_dot[2]) noexcept;
+
+}  // namespace platoon::core

@@ -1,0 +1,42 @@
+#pragma once
+// Counter-based random numbers (MODEL.md §4, §5): every draw is a pure function of what it
+// describes (seed, vehicle, axis, sample index; or seed, link, packet sequence), so the noise
+// never depends on event order, thread count or which other draws happened.
+#include <cstdint>
+
+namespace platoon::core {
+
+// SplitMix64 finaliser (Steele, Lea, Flood 2014): a bijective 64-bit mixer.
+constexpr std::uint64_t splitmix64(std::uint64_t x) noexcept {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// Stream tags keep the measurement, channel and topology generators independent.
+enum class Stream : std::uint64_t { measurement = 1, channel = 2, topology = 3, initial = 4 };
+
+constexpr std::uint64_t counter_hash(std::uint64_t seed, Stream stream, std::uint64_t a,
+                                     std::uint64_t b, std::uint64_t c) noexcept {
+  std::uint64_t h = splitmix64(seed ^ (static_cast<std::uint64_t>(stream) << 56));
+  h = splitmix64(h ^ a);
+  h = splitmix64(h ^ (b + 0x632be59bd9b4e019ULL));
+  return splitmix64(h ^ (c + 0x8cb92ba72f3d8dd7ULL));
+}
+
+// Uniform in [0, 1) with 53 random bits.
+constexpr double unit_uniform(std::uint64_t h) noexcept {
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+// ζ uniform in [−ζ̄, ζ̄] for (vehicle, axis, sample k): MODEL.md §4.
+constexpr double measurement_noise(std::uint64_t seed, int vehicle, int axis, std::int64_t k,
+                                   double zeta_bar) noexcept {
+  const double u =
+      unit_uniform(counter_hash(seed, Stream::measurement, static_cast<std::uint64_t>(vehicle),
+                                static_cast<std::uint64_t>(axis), static_cast<std::uint64_t>(k)));
+  return zeta_bar * (2.0 * u - 1.0);
+}
+
+}  // namespace platoon::core

@@ -1,0 +1,58 @@
+#pragma once
+// Vehicle plant, the truth the controller never reads (MODEL.md §3):
+//   ṗ_a = v_a,  v̇_a = (m̂ u_a + f_a(v_a) + d_a(t)) / m.
+#include <cmath>
+#include <numbers>
+
+namespace platoon::core {
+
+struct DisturbanceSpec {
+  double ax1 = 150.0, wx1 = 0.4;  // d_x = ax1 sin(wx1 t + φ_i) + ax2 sin(wx2 t)   [N, rad/s]
+  double ax2 = 50.0, wx2 = 2.1;
+  double ay = 80.0, wy = 0.3;                  // d_y = ay sin(wy t + φ_i)
+  double phase_step = std::numbers::pi / 4.0;  // φ_i = i · phase_step
+  bool operator==(const DisturbanceSpec&) const = default;
+};
+
+struct PlantParams {
+  double mass = 1800.0;           // m_i [kg]
+  double mass_actuator = 1800.0;  // m̂_i [kg]: F = m̂ u
+  double c_r = 0.01;              // rolling resistance coefficient
+  double cda = 0.68;              // drag area [m²]
+  double g = 9.81, rho = 1.225;   // [m/s²], [kg/m³]
+  double k_y = 900.0;             // lateral damping [N·s/m]
+  double phase = 0.0;             // φ_i [rad]
+  DisturbanceSpec d;
+  bool saturate = false;
+  double u_max[2] = {1e9, 1e9};  // |u_a| ≤ u_max,a when saturate [m/s²]
+};
+
+// f_a(v): resistance force [N] (MODEL.md §3). tanh(v/0.1) smooths the sign of rolling resistance.
+inline double resistance(const PlantParams& p, int axis, double v) noexcept {
+  if (axis == 0)
+    return -(p.mass * p.g * p.c_r * std::tanh(v / 0.1) + 0.5 * p.rho * p.cda * v * std::fabs(v));
+  return -p.k_y * v;
+}
+
+inline double disturbance(const PlantParams& p, int axis, double t) noexcept {
+  if (axis == 0) return p.d.ax1 * std::sin(p.d.wx1 * t + p.phase) + p.d.ax2 * std::sin(p.d.wx2 * t);
+  return p.d.ay * std::sin(p.d.wy * t + p.phase);
+}
+
+inline double plant_acceleration(const PlantParams& p, int axis, double v, double u,
+                                 double t) noexcept {
+  return (p.mass_actuator * u + resistance(p, axis, v) + disturbance(p, axis, t)) / p.mass;
+}
+
+// The lumped uncertainty of the compact model v̇ = u + Δ (paper eq. (5)) with m̂ = m, without
+// the disturbance: Δ(v) = f(v)/m. C4 fits W* to this.
+inline double lumped_uncertainty(const PlantParams& p, int axis, double v) noexcept {
+  return resistance(p, axis, v) / p.mass;
+}
+
+inline double saturate_input(const PlantParams& p, int axis, double u) noexcept {
+  if (!p.saturate) return u;
+  return std::fmax(-p.u_max[axis], std::fmin(p.u_max[axis], u));
+}
+
+}  // namespace platoon::core

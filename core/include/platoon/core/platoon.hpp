@@ -1,0 +1,32 @@
+#pragma once
+// The const model of a whole platoon built from a validated scenario (ARCHITECTURE.md, point 2):
+// per vehicle a VehicleModel, plus the reference, topology and trigger policy. The mutable
+// state lives in the executor.
+#include <vector>
+
+#include "platoon/core/controller.hpp"
+#include "platoon/core/scenario.hpp"
+
+namespace platoon::core {
+
+struct PlatoonModel {
+  ReferenceTrajectory reference;
+  std::vector<VehicleModel> vehicles;  // index i-1 is AV<i>
+  std::vector<std::vector<int>> out;   // out[i-1]: receivers of AV<i>'s packets (node ids)
+  TriggerParams trigger;
+  double T = 0.001;
+  double zeta_bar = 0.0;
+  double udot_step = 1e-4;
+};
+
+// Validates first (throws InputError); then builds.
+PlatoonModel build_platoon(const Scenario& s);
+
+// x(0) of vehicle i (index into s.vehicles): truth, estimates, φ(0) = q̇_i(0), ϕ(0) = α(0),
+// Ŵ(0) = 0, Θ̂(0) = 0 (MODEL.md §8), with neighbours' initial estimates and u_j = 0 (§5).
+StateVector initial_state(const PlatoonModel& pm, const Scenario& s, int index,
+                          const HeldInputs& held);
+// The initial held values: measurement p(0) + ζ(0), u = 0 and neighbour packets at t = 0.
+HeldInputs initial_held(const PlatoonModel& pm, const Scenario& s, int index);
+
+}  // namespace platoon::core

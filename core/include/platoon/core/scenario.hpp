@@ -1,0 +1,120 @@
+#pragma once
+// A scenario: plain structs with every constant of MODEL.md, the built-in `linear` and
+// `linear-queue` defaults of MODEL.md §10, and validation that names the bad field.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "platoon/core/plant.hpp"
+#include "platoon/core/reference.hpp"
+#include "platoon/core/topology.hpp"
+#include "platoon/core/trigger.hpp"
+
+namespace platoon::core {
+
+using Vec2 = std::array<double, 2>;
+
+struct VehicleSpec {
+  double mass = 1800.0;
+  double mass_actuator = 1800.0;  // m̂_i
+  double c_r = 0.01;
+  double cda = 0.68;
+  Vec2 p0{}, v0{}, p_hat0{}, v_hat0{}, delta{};
+  bool operator==(const VehicleSpec&) const = default;
+};
+
+struct PlantSpec {
+  double g = 9.81, rho = 1.225, k_y = 900.0;
+  DisturbanceSpec disturbance;
+  bool saturate = false;
+  Vec2 u_max{10.0, 10.0};
+  bool operator==(const PlantSpec&) const = default;
+};
+
+struct MeasurementSpec {
+  double T = 0.001;        // sample period [s]
+  double zeta_bar = 0.02;  // noise half-width [m]
+  bool operator==(const MeasurementSpec&) const = default;
+};
+
+struct ObserverSpec {
+  double L1 = 20.0, L2 = 100.0;
+  bool operator==(const ObserverSpec&) const = default;
+};
+
+struct RbfSpec {
+  int count = 5;
+  double lo = -12.0, hi = 12.0, width = 2.5;
+  bool operator==(const RbfSpec&) const = default;
+};
+
+struct ControllerSpec {
+  Vec2 K1{1.5, 1.0}, K2{35.0, 5.0};
+  double C1 = 8.0, C2 = 8.0;
+  double Gamma = 5.0, sigma_W = 0.05, gamma_Theta = 1.0, sigma_Theta = 0.1, epsilon = 0.1;
+  double udot_step = 1e-4;  // h of the Euler copy for u̇̂ [s]
+  RbfSpec rbf;
+  bool operator==(const ControllerSpec&) const = default;
+};
+
+enum class LossModel : std::uint8_t { none, bernoulli, gilbert_elliott };
+struct ChannelSpec {
+  double delay = 0.0;   // constant delay [s]
+  double jitter = 0.0;  // + uniform [0, jitter] [s]
+  LossModel loss = LossModel::none;
+  double loss_probability = 0.0;                     // Bernoulli
+  double p_good_to_bad = 0.01, p_bad_to_good = 0.3;  // Gilbert–Elliott transitions per packet
+  double loss_good = 0.0, loss_bad = 1.0;            // loss probability in each state
+  bool operator==(const ChannelSpec&) const = default;
+};
+
+enum class IntegratorKind : std::uint8_t { rk4, cvode };
+enum class CvodeMethod : std::uint8_t { adams, bdf };
+struct IntegratorSpec {
+  IntegratorKind kind = IntegratorKind::rk4;
+  double h_max = 0.001;                     // rk4 step cap [s] (≤ T)
+  CvodeMethod method = CvodeMethod::adams;  // non-stiff here: no Jacobian needed
+  double rtol = 1e-8, atol = 1e-10;
+  bool operator==(const IntegratorSpec&) const = default;
+};
+
+struct MetricsSpec {
+  double t_settle = 15.0;         // s
+  double record_interval = 0.01;  // s, trajectories.csv rows
+  double spacing_uub = 0.5;       // m (CLAIMS C3)
+  double lateral_uub = 0.1;       // m
+  double min_distance = 5.0;      // m (CLAIMS C6)
+  bool operator==(const MetricsSpec&) const = default;
+};
+
+struct Scenario {
+  std::string name = "linear";
+  double duration = 50.0;  // s
+  std::uint64_t seed = 1;
+  ReferenceAxisSpec reference_x, reference_y;
+  std::vector<VehicleSpec> vehicles;
+  TopologySpec topology;
+  PlantSpec plant;
+  MeasurementSpec measurement;
+  ObserverSpec observer;
+  ControllerSpec controller;
+  TriggerParams trigger;
+  ChannelSpec channel;
+  IntegratorSpec integrator;
+  MetricsSpec metrics;
+  bool operator==(const Scenario&) const = default;
+};
+
+// MODEL.md §10.
+Scenario linear_scenario();
+Scenario linear_queue_scenario();
+std::vector<std::string> builtin_scenario_names();
+// Throws InputError naming the known names when `name` is not one.
+Scenario builtin_scenario(const std::string& name);
+
+// Every out-of-range value, each with its field path and allowed range; empty when valid.
+std::vector<std::string> validation_errors(const Scenario& s);
+// Throws InputError listing every problem (including a non-admissible topology).
+void validate(const Scenario& s);
+
+}  // namespace platoon::core

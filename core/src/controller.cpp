@@ -1,0 +1,101 @@
+#include "platoon/core/controller.hpp"
+
+#include <cmath>
+
+namespace platoon::core {
+
+Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref,
+                           const HeldInputs& in, double t, int axis) noexcept {
+  double sp = 0.0, sv = 0.0;
+  for (std::size_t k = 0; k < m.in.size(); ++k) {
+    double p, v;
+    predict_neighbour(in.neighbours[k], axis, t, p, v);
+    sp += p - m.in[k].delta[axis];
+    sv += v;
+  }
+  if (m.b != 0.0) {
+    const ReferenceSample r = ref.at(t, axis);
+    sp += m.b * r.p;
+    sv += m.b * r.v;
+  }
+  return {m.delta[axis] + sp / m.c, sv / m.c};
+}
+
+AxisTerms axis_terms(const VehicleModel& m, int axis, const double* x, Desired d) noexcept {
+  const double* xa = x + axis * m.axis_stride();
+  const ControllerGains& g = m.gains;
+  AxisTerms a;
+  a.d = d;
+  a.z1 = xa[slot::p_hat] - d.q;
+  a.alpha = -g.K1[axis] * a.z1;
+  a.z2 = xa[slot::v_hat] - xa[slot::phi] - xa[slot::varphi];
+  a.nn = m.rbf.evaluate(xa[slot::v_hat], xa + slot::w, a.psi.data());
+  a.tanh_z2 = std::tanh(a.z2 / g.epsilon);
+  // ū = −z1 − K2 z2 + C1(q̇ − φ) + C2(α − ϕ) − Ŵᵀ Ψ(v̂) − Θ̂ tanh(z2/ε)  (MODEL.md §8)
+  a.u_bar = -a.z1 - g.K2[axis] * a.z2 + g.C1 * (d.qdot - xa[slot::phi]) +
+            g.C2 * (a.alpha - xa[slot::varphi]) - a.nn - xa[slot::theta] * a.tanh_z2;
+  return a;
+}
+
+namespace {
+
+// Observer (§6), command filters and adaptive laws (§8) on one axis.
+void controller_rhs_axis(const VehicleModel& m, int axis, const HeldInputs& in, const double* xa,
+                         const AxisTerms& a, double* dxa) noexcept {
+  const ControllerGains& g = m.gains;
+  const double innov = in.p_meas[axis] - xa[slot::p_hat];
+  dxa[slot::p_hat] = xa[slot::v_hat] + g.L1 * innov;
+  dxa[slot::v_hat] = in.u[axis] + a.nn + g.L2 * innov;
+  dxa[slot::phi] = g.C1 * (a.d.qdot - xa[slot::phi]);
+  dxa[slot::varphi] = g.C2 * (a.alpha - xa[slot::varphi]);
+  dxa[slot::theta] = g.gamma_Theta * (a.z2 * a.tanh_z2 - g.sigma_Theta * xa[slot::theta]);
+  for (int k = 0; k < m.rbf.count; ++k)
+    dxa[slot::w + k] = g.Gamma * (a.psi[k] * a.z2 - g.sigma_W * xa[slot::w + k]);
+}
+
+}  // namespace
+
+void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                 double t, const double* x, double* dx) noexcept {
+  const int stride = m.axis_stride();
+  for (int axis = 0; axis < kAxes; ++axis) {
+    const double* xa = x + axis * stride;
+    double* dxa = dx + axis * stride;
+    dxa[slot::p] = xa[slot::v];
+    dxa[slot::v] = plant_acceleration(m.plant, axis, xa[slot::v], in.u[axis], t);
+    const AxisTerms a = axis_terms(m, axis, x, desired_trajectory(m, ref, in, t, axis));
+    controller_rhs_axis(m, axis, in, xa, a, dxa);
+  }
+}
+
+void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                   double t, const double* x, double u_bar[2]) noexcept {
+  for (int axis = 0; axis < kAxes; ++axis)
+    u_bar[axis] = axis_terms(m, axis, x, desired_trajectory(m, ref, in, t, axis)).u_bar;
+}
+
+void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                        double t, const double* x, const double u_bar[2], double h,
+                        double u_dot[2]) noexcept {
+  // One explicit Euler step of the controller state only (the controller never reads the
+  // truth); the held measurement stays, the reference and predictions move to t + h.
+  StateVector y;
+  const int stride = m.axis_stride();
+  for (int axis = 0; axis < kAxes; ++axis) {
+    const double* xa = x + axis * stride;
+    double* ya = y.data() + axis * stride;
+    const AxisTerms a = axis_terms(m, axis, x, desired_trajectory(m, ref, in, t, axis));
+    double d[axis_size(kMaxBasis)];
+    controller_rhs_axis(m, axis, in, xa, a, d);
+    ya[slot::p] = xa[slot::p];
+    ya[slot::v] = xa[slot::v];
+    for (int s = slot::p_hat; s < stride; ++s) ya[s] = xa[s] + h * d[s];
+  }
+  for (int axis = 0; axis < kAxes; ++axis) {
+    const double ub =
+        axis_terms(m, axis, y.data(), desired_trajectory(m, ref, in, t + h, axis)).u_bar;
+    u_dot[axis] = (ub - u_bar[axis]) / h;
+  }
+}
+
+}  // namespace platoon::core

@@ -1,0 +1,89 @@
+#include "platoon/core/platoon.hpp"
+
+#include "platoon/core/noise.hpp"
+
+namespace platoon::core {
+
+PlatoonModel build_platoon(const Scenario& s) {
+  validate(s);
+  PlatoonModel pm;
+  pm.reference = ReferenceTrajectory(s.reference_x, s.reference_y);
+  pm.trigger = s.trigger;
+  pm.T = s.measurement.T;
+  pm.zeta_bar = s.measurement.zeta_bar;
+  pm.udot_step = s.controller.udot_step;
+  const int n = static_cast<int>(s.vehicles.size());
+  const Topology topo = Topology::build(s.topology, n);
+  const RbfNetwork rbf = RbfNetwork::evenly_spaced(s.controller.rbf.count, s.controller.rbf.lo,
+                                                   s.controller.rbf.hi, s.controller.rbf.width);
+  pm.vehicles.resize(n);
+  pm.out.resize(n);
+  for (int i = 1; i <= n; ++i) {
+    const VehicleSpec& vs = s.vehicles[i - 1];
+    VehicleModel& m = pm.vehicles[i - 1];
+    m.id = i;
+    m.plant.mass = vs.mass;
+    m.plant.mass_actuator = vs.mass_actuator;
+    m.plant.c_r = vs.c_r;
+    m.plant.cda = vs.cda;
+    m.plant.g = s.plant.g;
+    m.plant.rho = s.plant.rho;
+    m.plant.k_y = s.plant.k_y;
+    m.plant.d = s.plant.disturbance;
+    m.plant.phase = i * s.plant.disturbance.phase_step;  // φ_i = iπ/4
+    m.plant.saturate = s.plant.saturate;
+    m.plant.u_max[0] = s.plant.u_max[0];
+    m.plant.u_max[1] = s.plant.u_max[1];
+    const ControllerSpec& c = s.controller;
+    m.gains = ControllerGains{{c.K1[0], c.K1[1]}, {c.K2[0], c.K2[1]}, c.C1,     c.C2,
+                              s.observer.L1,      s.observer.L2,      c.Gamma,  c.sigma_W,
+                              c.gamma_Theta,      c.sigma_Theta,      c.epsilon};
+    m.rbf = rbf;
+    m.delta[0] = vs.delta[0];
+    m.delta[1] = vs.delta[1];
+    m.b = topo.pinned(i) ? 1.0 : 0.0;
+    for (int j : topo.in_neighbours(i))
+      m.in.push_back({j, {s.vehicles[j - 1].delta[0], s.vehicles[j - 1].delta[1]}});
+    m.c = static_cast<double>(m.in.size()) + m.b;
+    pm.out[i - 1] = topo.out_neighbours(i);
+  }
+  return pm;
+}
+
+HeldInputs initial_held(const PlatoonModel& pm, const Scenario& s, int index) {
+  const VehicleModel& m = pm.vehicles[index];
+  HeldInputs h;
+  for (int a = 0; a < kAxes; ++a)
+    h.p_meas[a] = s.vehicles[index].p0[a] + measurement_noise(s.seed, m.id, a, 0, pm.zeta_bar);
+  for (const NeighbourLink& l : m.in) {
+    const VehicleSpec& vj = s.vehicles[l.j - 1];
+    Packet pk;
+    for (int a = 0; a < kAxes; ++a) {
+      pk.p_hat[a] = vj.p_hat0[a];
+      pk.v_hat[a] = vj.v_hat0[a];
+    }
+    h.neighbours.push_back(pk);
+  }
+  return h;
+}
+
+StateVector initial_state(const PlatoonModel& pm, const Scenario& s, int index,
+                          const HeldInputs& held) {
+  const VehicleModel& m = pm.vehicles[index];
+  const VehicleSpec& vs = s.vehicles[index];
+  StateVector x{};
+  const int stride = m.axis_stride();
+  for (int a = 0; a < kAxes; ++a) {
+    double* xa = x.data() + a * stride;
+    xa[slot::p] = vs.p0[a];
+    xa[slot::v] = vs.v0[a];
+    xa[slot::p_hat] = vs.p_hat0[a];
+    xa[slot::v_hat] = vs.v_hat0[a];
+    const Desired d = desired_trajectory(m, pm.reference, held, 0.0, a);
+    xa[slot::phi] = d.qdot;                                    // φ(0) = q̇_i(0)
+    xa[slot::varphi] = -m.gains.K1[a] * (vs.p_hat0[a] - d.q);  // ϕ(0) = α(0)
+  }
+  return x;
+}
+
+}  // namespace platoon::core

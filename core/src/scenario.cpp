@@ -1,0 +1,264 @@
+#include "platoon/core/scenario.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "platoon/core/error.hpp"
+#include "platoon/core/rbf.hpp"
+
+namespace platoon::core {
+
+namespace {
+
+// MODEL.md §3 and §10: the four vehicles shared by both built-in scenarios.
+std::vector<VehicleSpec> paper_vehicles(bool queue) {
+  const double mass[4] = {1800, 1900, 1850, 1760};
+  const double cda[4] = {0.68, 0.72, 0.70, 0.66};
+  const double c_r[4] = {0.010, 0.011, 0.012, 0.010};
+  const Vec2 p0[4] = {{50, 6.0}, {39, 5.8}, {28.5, 5.0}, {18, 6.2}};
+  const Vec2 p0q[4] = {{50, 6.0}, {39, 2.0}, {19, 8.8}, {8.5, 2.0}};
+  const Vec2 v0[4] = {{15, 0}, {14.5, 0}, {14, 0}, {13.5, 0}};
+  const Vec2 ph[4] = {{48, 5.5}, {37.5, 5.2}, {27, 5.6}, {16.8, 5.7}};
+  const Vec2 phq[4] = {{48, 5.5}, {37.5, 2.5}, {17.8, 8.2}, {7.5, 2.6}};
+  const Vec2 vh[4] = {{14, 0.2}, {13.6, 0.1}, {13.2, -0.1}, {12.8, 0.15}};
+  const Vec2 dl[4] = {{0, 0}, {-10, 0}, {-20, 0}, {-30, 0}};
+  const Vec2 dlq[4] = {{0, 0}, {-10, 0}, {-30, 0}, {-40, 0}};
+  std::vector<VehicleSpec> v(4);
+  for (int i = 0; i < 4; ++i) {
+    v[i].mass = v[i].mass_actuator = mass[i];
+    v[i].cda = cda[i];
+    v[i].c_r = c_r[i];
+    v[i].p0 = queue ? p0q[i] : p0[i];
+    v[i].v0 = v0[i];
+    v[i].p_hat0 = queue ? phq[i] : ph[i];
+    v[i].v_hat0 = vh[i];
+    v[i].delta = queue ? dlq[i] : dl[i];
+  }
+  return v;
+}
+
+Scenario paper_common() {
+  Scenario s;
+  s.reference_x = {
+      50.0, 12.0, {{SpeedSegment::Kind::hold, 25.0, 0.0}, {SpeedSegment::Kind::quintic, 6.0, 6.0}}};
+  s.reference_y = {5.4, 0.0, {}};
+  return s;
+}
+
+}  // namespace
+
+Scenario linear_scenario() {
+  Scenario s = paper_common();
+  s.name = "linear";
+  s.vehicles = paper_vehicles(false);
+  return s;
+}
+
+Scenario linear_queue_scenario() {
+  Scenario s = paper_common();
+  s.name = "linear-queue";
+  s.vehicles = paper_vehicles(true);
+  return s;
+}
+
+std::vector<std::string> builtin_scenario_names() {
+  return {"linear", "linear-queue"};
+}
+
+Scenario builtin_scenario(const std::string& name) {
+  if (name == "linear") return linear_scenario();
+  if (name == "linear-queue") return linear_queue_scenario();
+  throw InputError("scenario",
+                   "unknown built-in scenario '" + name + "' (built-ins: linear, linear-queue)");
+}
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream o;
+  o.precision(12);
+  o << v;
+  return o.str();
+}
+
+// Collects "field: must be in [lo, hi] unit, got v" messages.
+struct Checker {
+  std::vector<std::string> errors;
+  enum Bound { closed, open };
+  void range(const std::string& f, double v, double lo, Bound lb, double hi, Bound hb,
+             const char* unit = "") {
+    const std::string u = *unit ? std::string(" ") + unit : "";
+    if (!std::isfinite(v)) {
+      errors.push_back(f + ": must be a finite number" + u + ", got " + num(v));
+      return;
+    }
+    const bool ok = (lb == closed ? v >= lo : v > lo) && (hb == closed ? v <= hi : v < hi);
+    if (!ok) {
+      std::string lo_s = std::isinf(lo) ? "-inf" : num(lo), hi_s = std::isinf(hi) ? "inf" : num(hi);
+      errors.push_back(f + ": must be in " + (lb == closed ? "[" : "(") + lo_s + ", " + hi_s +
+                       (hb == closed ? "]" : ")") + u + ", got " + num(v));
+    }
+  }
+  void positive(const std::string& f, double v, double hi, const char* unit = "") {
+    range(f, v, 0, open, hi, closed, unit);
+  }
+  void nonneg(const std::string& f, double v, double hi, const char* unit = "") {
+    range(f, v, 0, closed, hi, closed, unit);
+  }
+  void finite(const std::string& f, double v, double bound, const char* unit = "") {
+    range(f, v, -bound, closed, bound, closed, unit);
+  }
+  void finite2(const std::string& f, const Vec2& v, double bound, const char* unit = "") {
+    finite(f + "[0]", v[0], bound, unit);
+    finite(f + "[1]", v[1], bound, unit);
+  }
+  void whole_ns(const std::string& f, double v) {
+    if (std::isfinite(v) && std::fabs(v * 1e9 - std::round(v * 1e9)) > 1e-6)
+      errors.push_back(f + ": must be a whole number of nanoseconds, got " + num(v) + " s");
+  }
+};
+
+void check_reference(Checker& c, const std::string& f, const ReferenceAxisSpec& r) {
+  c.finite(f + ".p0", r.p0, 1e9, "m");
+  c.finite(f + ".v0", r.v0, 200, "m/s");
+  for (std::size_t k = 0; k < r.segments.size(); ++k) {
+    const std::string g = f + ".segments[" + std::to_string(k) + "]";
+    c.positive(g + ".duration", r.segments[k].duration, 1e7, "s");
+    if (r.segments[k].kind == SpeedSegment::Kind::quintic)
+      c.finite(g + ".v_end", r.segments[k].v_end, 200, "m/s");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> validation_errors(const Scenario& s) {
+  Checker c;
+  using B = Checker::Bound;
+  if (s.name.empty()) c.errors.push_back("name: must not be empty");
+  c.range("measurement.T", s.measurement.T, 1e-6, B::closed, 1.0, B::closed, "s");
+  c.whole_ns("measurement.T", s.measurement.T);
+  const double T = std::isfinite(s.measurement.T) && s.measurement.T > 0 ? s.measurement.T : 1e-3;
+  c.range("duration", s.duration, T, B::closed, 1e6, B::closed, "s (at least one sample period T)");
+  c.whole_ns("duration", s.duration);
+  const double dur = std::isfinite(s.duration) && s.duration > 0 ? s.duration : 1.0;
+  c.nonneg("measurement.zeta_bar", s.measurement.zeta_bar, 10, "m");
+  check_reference(c, "reference.x", s.reference_x);
+  check_reference(c, "reference.y", s.reference_y);
+
+  if (s.vehicles.empty() || s.vehicles.size() > 100000)
+    c.errors.push_back("vehicles: must list between 1 and 100000 vehicles, got " +
+                       std::to_string(s.vehicles.size()));
+  for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
+    const VehicleSpec& v = s.vehicles[i];
+    const std::string f = "vehicles[" + std::to_string(i) + "]";
+    c.positive(f + ".mass", v.mass, 1e6, "kg");
+    c.positive(f + ".mass_actuator", v.mass_actuator, 1e6, "kg");
+    c.nonneg(f + ".c_r", v.c_r, 1.0);
+    c.nonneg(f + ".cda", v.cda, 100, "m^2");
+    c.finite2(f + ".p0", v.p0, 1e9, "m");
+    c.finite2(f + ".v0", v.v0, 200, "m/s");
+    c.finite2(f + ".p_hat0", v.p_hat0, 1e9, "m");
+    c.finite2(f + ".v_hat0", v.v_hat0, 200, "m/s");
+    c.finite2(f + ".delta", v.delta, 1e9, "m");
+  }
+
+  const auto& rt = s.topology.random;
+  c.nonneg("topology.random.extra_edge_probability", rt.extra_edge_probability, 1.0);
+  c.nonneg("topology.random.pin_probability", rt.pin_probability, 1.0);
+  if (s.topology.kind != TopologyKind::explicit_edges && !s.topology.edges.empty())
+    c.errors.push_back("topology.edges: only allowed with kind: explicit (kind is " +
+                       to_string(s.topology.kind) + ")");
+
+  c.positive("plant.g", s.plant.g, 100, "m/s^2");
+  c.nonneg("plant.rho", s.plant.rho, 100, "kg/m^3");
+  c.nonneg("plant.k_y", s.plant.k_y, 1e7, "N s/m");
+  const DisturbanceSpec& d = s.plant.disturbance;
+  c.finite("plant.disturbance.ax1", d.ax1, 1e7, "N");
+  c.finite("plant.disturbance.ax2", d.ax2, 1e7, "N");
+  c.finite("plant.disturbance.ay", d.ay, 1e7, "N");
+  c.nonneg("plant.disturbance.wx1", d.wx1, 1e4, "rad/s");
+  c.nonneg("plant.disturbance.wx2", d.wx2, 1e4, "rad/s");
+  c.nonneg("plant.disturbance.wy", d.wy, 1e4, "rad/s");
+  c.finite("plant.disturbance.phase_step", d.phase_step, 1e3, "rad");
+  c.positive("plant.u_max[0]", s.plant.u_max[0], 1e4, "m/s^2");
+  c.positive("plant.u_max[1]", s.plant.u_max[1], 1e4, "m/s^2");
+
+  c.positive("observer.L1", s.observer.L1, 1e6, "1/s");
+  c.positive("observer.L2", s.observer.L2, 1e8, "1/s^2");
+
+  const ControllerSpec& k = s.controller;
+  c.positive("controller.K1[0]", k.K1[0], 1e4);
+  c.positive("controller.K1[1]", k.K1[1], 1e4);
+  c.positive("controller.K2[0]", k.K2[0], 1e4);
+  c.positive("controller.K2[1]", k.K2[1], 1e4);
+  c.positive("controller.C1", k.C1, 1e5, "1/s");
+  c.positive("controller.C2", k.C2, 1e5, "1/s");
+  c.nonneg("controller.Gamma", k.Gamma, 1e5);
+  c.nonneg("controller.sigma_W", k.sigma_W, 1e5);
+  c.nonneg("controller.gamma_Theta", k.gamma_Theta, 1e5);
+  c.nonneg("controller.sigma_Theta", k.sigma_Theta, 1e5);
+  c.positive("controller.epsilon", k.epsilon, 1e3, "m/s");
+  c.range("controller.udot_step", k.udot_step, 0, B::open, T, B::closed, "s (at most T)");
+  c.range("controller.rbf.count", k.rbf.count, 1, B::closed, kMaxBasis, B::closed);
+  c.finite("controller.rbf.lo", k.rbf.lo, 1e4, "m/s");
+  c.finite("controller.rbf.hi", k.rbf.hi, 1e4, "m/s");
+  if (std::isfinite(k.rbf.lo) && std::isfinite(k.rbf.hi) && !(k.rbf.lo < k.rbf.hi))
+    c.errors.push_back("controller.rbf.hi: must be greater than controller.rbf.lo (" +
+                       num(k.rbf.lo) + "), got " + num(k.rbf.hi));
+  c.positive("controller.rbf.width", k.rbf.width, 1e4, "m/s");
+
+  const TriggerParams& t = s.trigger;
+  c.range("trigger.s_sigma", t.s_sigma, 0, B::open, 1, B::open);
+  c.positive("trigger.s_D", t.s_D, 1e4, "m/s^2");
+  c.positive("trigger.s_Lambda", t.s_Lambda, 1e9, "m/s^3");
+  c.positive("trigger.T_max", t.T_max, 1e6, "s");
+  c.range("trigger.T_p", t.T_p, 1e-9, B::closed, dur, B::closed, "s");
+  c.whole_ns("trigger.T_p", t.T_p);
+
+  const ChannelSpec& ch = s.channel;
+  c.nonneg("channel.delay", ch.delay, 10, "s");
+  c.whole_ns("channel.delay", ch.delay);
+  c.nonneg("channel.jitter", ch.jitter, 10, "s");
+  c.nonneg("channel.loss_probability", ch.loss_probability, 1);
+  c.nonneg("channel.p_good_to_bad", ch.p_good_to_bad, 1);
+  c.nonneg("channel.p_bad_to_good", ch.p_bad_to_good, 1);
+  c.nonneg("channel.loss_good", ch.loss_good, 1);
+  c.nonneg("channel.loss_bad", ch.loss_bad, 1);
+
+  const IntegratorSpec& in = s.integrator;
+  c.range("integrator.h_max", in.h_max, 1e-9, B::closed, T, B::closed, "s (at most T)");
+  c.range("integrator.rtol", in.rtol, 0, B::open, 1e-2, B::closed);
+  c.range("integrator.atol", in.atol, 0, B::open, 1e-2, B::closed);
+
+  const MetricsSpec& m = s.metrics;
+  c.range("metrics.t_settle", m.t_settle, 0, B::closed, dur, B::open, "s (less than the duration)");
+  c.range("metrics.record_interval", m.record_interval, T, B::closed, dur, B::closed,
+          "s (at least T)");
+  c.whole_ns("metrics.record_interval", m.record_interval);
+  c.positive("metrics.spacing_uub", m.spacing_uub, 1e6, "m");
+  c.positive("metrics.lateral_uub", m.lateral_uub, 1e6, "m");
+  c.nonneg("metrics.min_distance", m.min_distance, 1e6, "m");
+
+  // Topology last: its constructor checks edge ranges, then admissibility (MODEL.md §1).
+  if (!s.vehicles.empty() && s.vehicles.size() <= 100000) {
+    try {
+      Topology::build(s.topology, static_cast<int>(s.vehicles.size())).require_admissible();
+    } catch (const InputError& e) {
+      c.errors.push_back(e.what());
+    }
+  }
+  return c.errors;
+}
+
+void validate(const Scenario& s) {
+  const std::vector<std::string> errors = validation_errors(s);
+  if (errors.empty()) return;
+  std::string msg = errors.size() == 1
+                        ? "invalid scenario:"
+                        : "invalid scenario (" + std::to_string(errors.size()) + " problems):";
+  for (const auto& e : errors) msg += "\n  " + e;
+  // The first field is kept for programmatic use; the message lists them all.
+  throw InputError("", msg);
+}
+
+}  // namespace platoon::core

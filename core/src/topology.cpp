@@ -1,0 +1,166 @@
+#include "platoon/core/topology.hpp"
+
+#include <algorithm>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/breadth_first_search.hpp>
+#include <set>
+
+#include "platoon/core/error.hpp"
+#include "platoon/core/noise.hpp"
+
+namespace platoon::core {
+
+std::string to_string(TopologyKind k) {
+  switch (k) {
+    case TopologyKind::predecessor:
+      return "predecessor";
+    case TopologyKind::leader_predecessor:
+      return "leader-predecessor";
+    case TopologyKind::bidirectional:
+      return "bidirectional";
+    case TopologyKind::explicit_edges:
+      return "explicit";
+    case TopologyKind::random:
+      return "random";
+  }
+  return "?";
+}
+
+namespace {
+
+std::vector<Edge> random_edges(const RandomTopologySpec& r, int n) {
+  auto draw = [&](std::uint64_t a, std::uint64_t b) {
+    return counter_hash(r.seed, Stream::topology, a, b, static_cast<std::uint64_t>(n));
+  };
+  // A random order of the vehicles (Fisher–Yates); each one picks its parent among node 0 and
+  // the vehicles before it, so node 0 reaches everyone: a spanning tree rooted at node 0.
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i + 1;
+  for (int i = n - 1; i > 0; --i)
+    std::swap(order[i], order[draw(0, i) % static_cast<std::uint64_t>(i + 1)]);
+  std::set<std::pair<int, int>> edges;  // (to, from): sorted by receiver, deterministic
+  for (int k = 0; k < n; ++k) {
+    const std::uint64_t pick = draw(1, k) % static_cast<std::uint64_t>(k + 1);
+    edges.insert({order[k], pick == 0 ? 0 : order[pick - 1]});
+  }
+  for (int i = 1; i <= n; ++i) {
+    if (unit_uniform(draw(2, i)) < r.pin_probability) edges.insert({i, 0});
+    for (int j = 1; j <= n; ++j)
+      if (j != i && unit_uniform(draw(3, static_cast<std::uint64_t>(i) * 1000003ULL + j)) <
+                        r.extra_edge_probability)
+        edges.insert({i, j});
+  }
+  std::vector<Edge> out;
+  for (auto [to, from] : edges) out.push_back({from, to});
+  return out;
+}
+
+}  // namespace
+
+std::vector<Edge> topology_edges(const TopologySpec& spec, int n) {
+  std::vector<Edge> e;
+  switch (spec.kind) {
+    case TopologyKind::predecessor:
+    case TopologyKind::leader_predecessor:
+    case TopologyKind::bidirectional:
+      for (int i = 1; i <= n; ++i) e.push_back({i - 1, i});
+      if (spec.kind == TopologyKind::leader_predecessor)
+        for (int i = 2; i <= n; ++i) e.push_back({0, i});
+      if (spec.kind == TopologyKind::bidirectional)
+        for (int i = 1; i < n; ++i) e.push_back({i + 1, i});
+      return e;
+    case TopologyKind::explicit_edges:
+      return spec.edges;
+    case TopologyKind::random:
+      return random_edges(spec.random, n);
+  }
+  return e;
+}
+
+Topology::Topology(int vehicles, std::vector<Edge> edges) : n_(vehicles), edges_(std::move(edges)) {
+  std::set<std::pair<int, int>> seen;
+  for (std::size_t k = 0; k < edges_.size(); ++k) {
+    const Edge& e = edges_[k];
+    const std::string f = "topology.edges[" + std::to_string(k) + "]";
+    if (e.from < 0 || e.from > n_)
+      throw InputError(f + ".from", "must be a node id in [0, " + std::to_string(n_) + "], got " +
+                                        std::to_string(e.from));
+    if (e.to < 1 || e.to > n_)
+      throw InputError(f + ".to", "must be a vehicle id in [1, " + std::to_string(n_) + "], got " +
+                                      std::to_string(e.to));
+    if (e.from == e.to)
+      throw InputError(f, "self-loop on AV" + std::to_string(e.to) + " is not allowed");
+    if (!seen.insert({e.from, e.to}).second)
+      throw InputError(f,
+                       "duplicate edge " + std::to_string(e.from) + " -> " + std::to_string(e.to));
+  }
+}
+
+std::vector<int> Topology::in_neighbours(int i) const {
+  std::vector<int> r;
+  for (const Edge& e : edges_)
+    if (e.to == i && e.from != 0) r.push_back(e.from);
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+std::vector<int> Topology::out_neighbours(int j) const {
+  std::vector<int> r;
+  for (const Edge& e : edges_)
+    if (e.from == j) r.push_back(e.to);
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+bool Topology::pinned(int i) const {
+  return std::any_of(edges_.begin(), edges_.end(),
+                     [i](const Edge& e) { return e.from == 0 && e.to == i; });
+}
+
+std::vector<int> Topology::unreachable_from_reference() const {
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+  Graph g(static_cast<std::size_t>(n_) + 1);
+  for (const Edge& e : edges_)
+    boost::add_edge(static_cast<std::size_t>(e.from), static_cast<std::size_t>(e.to), g);
+  std::vector<boost::default_color_type> color(boost::num_vertices(g), boost::white_color);
+  boost::breadth_first_search(g, boost::vertex(0, g),
+                              boost::color_map(boost::make_iterator_property_map(
+                                  color.begin(), boost::get(boost::vertex_index, g))));
+  std::vector<int> r;
+  for (int i = 1; i <= n_; ++i)
+    if (color[static_cast<std::size_t>(i)] == boost::white_color) r.push_back(i);
+  return r;
+}
+
+void Topology::require_admissible() const {
+  const std::vector<int> bad = unreachable_from_reference();
+  if (bad.empty()) return;
+  std::string names;
+  for (int i : bad) names += (names.empty() ? "" : ", ") + std::string("AV") + std::to_string(i);
+  throw InputError(
+      "topology",
+      "not admissible: no directed spanning tree rooted at node 0; node 0 cannot reach " + names);
+}
+
+Eigen::MatrixXd Topology::adjacency() const {
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n_, n_);
+  for (const Edge& e : edges_)
+    if (e.from != 0) A(e.to - 1, e.from - 1) = 1.0;
+  return A;
+}
+
+Eigen::MatrixXd Topology::laplacian() const {
+  const Eigen::MatrixXd A = adjacency();
+  Eigen::MatrixXd L = -A;
+  L.diagonal() += A.rowwise().sum();
+  return L;
+}
+
+Eigen::MatrixXd Topology::pinning() const {
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n_, n_);
+  for (const Edge& e : edges_)
+    if (e.from == 0) B(e.to - 1, e.to - 1) = 1.0;
+  return B;
+}
+
+}  // namespace platoon::core

@@ -1,0 +1,28 @@
+#pragma once
+// Scenario files (YAML) ⇄ core::Scenario. The schema is written once (a visitor over the
+// struct, scenario_io.cpp), so reading, writing, unknown-key suggestions and `--set` paths
+// can never drift apart. docs/scenario-format.md documents every field.
+#include <string>
+#include <vector>
+
+#include "platoon/core/scenario.hpp"
+
+namespace platoon::io {
+
+// Loads a built-in name or a YAML file, then applies `key.path=value` overrides in order,
+// then validates. Every problem throws core::InputError naming the field (or file:line:col).
+core::Scenario load_scenario(const std::string& name_or_path,
+                             const std::vector<std::string>& overrides = {});
+
+// The effective scenario as YAML; parsing it back gives an equal Scenario.
+std::string to_yaml_string(const core::Scenario& s);
+
+// Parses YAML text (`origin` names it in messages). A top-level `base: <built-in>` picks the
+// defaults the file overrides (default `linear`); lists replace the base's lists.
+core::Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
+                              const std::vector<std::string>& overrides = {});
+
+// Levenshtein distance, for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+}  // namespace platoon::io

@@ -1,0 +1,3 @@
+platoon_add_library(proofs_numeric
+  SOURCES src/claims.cpp src/numerics.cpp
+  DEPS platoon::rt_executor Eigen3::Eigen Boost::graph)

@@ -1,0 +1,139 @@
+#pragma once
+// Future event set (ns-3 scheduler / OMNeT++ FES style).
+//
+// Key: (tick, phase, vehicle, seq), compared lexicographically. Ticks are integer nanoseconds
+// so simultaneous events tie exactly; phase orders what happens at one instant
+// (sample < packet < trigger < record, MODEL.md §9); vehicle orders triggers AV1 first; seq is
+// a counter bumped on every insert, so equal (tick, phase, vehicle) run FIFO and every run is
+// repeatable.
+//
+// Two implementations behind one interface:
+//   IndexedHeapQueue  binary heap whose slots store their heap index:
+//                     insert O(log n), pop O(log n), peek O(1), cancel O(log n) (true removal).
+//   LazyHeapQueue     plain binary heap with lazy cancellation (ns-3 style): cancel O(1) marks
+//                     the slot dead, pop skips dead entries; amortised O(log n) per event, but
+//                     cancelled entries occupy memory until they reach the top.
+// Both: memory O(capacity); after warm-up no heap allocation (vectors keep their capacity, and
+// freed slots are reused through a free list). Handles carry a generation counter, so a stale
+// handle (event already run or cancelled) is harmless to cancel.
+#include <cassert>
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+namespace platoon::rt {
+
+enum class Phase : std::uint8_t { sample = 0, packet = 1, trigger = 2, record = 3 };
+
+struct EventKey {
+  std::int64_t tick = 0;
+  Phase phase = Phase::sample;
+  std::uint32_t vehicle = 0;
+  std::uint64_t seq = 0;
+  friend constexpr bool operator<(const EventKey& a, const EventKey& b) noexcept {
+    if (a.tick != b.tick) return a.tick < b.tick;
+    if (a.phase != b.phase) return a.phase < b.phase;
+    if (a.vehicle != b.vehicle) return a.vehicle < b.vehicle;
+    return a.seq < b.seq;
+  }
+  friend constexpr bool operator==(const EventKey&, const EventKey&) = default;
+};
+
+struct Event {
+  EventKey key;
+  std::uint32_t kind = 0;     // interpreted by the executor
+  std::uint32_t payload = 0;  // e.g. an index into a packet pool
+};
+
+struct EventHandle {
+  std::uint32_t slot = UINT32_MAX;
+  std::uint32_t generation = 0;
+  bool valid() const noexcept { return slot != UINT32_MAX; }
+};
+
+class EventQueue {
+ public:
+  virtual ~EventQueue() = default;
+  // Schedules an event; the queue assigns key.seq.
+  virtual EventHandle insert(std::int64_t tick, Phase phase, std::uint32_t vehicle,
+                             std::uint32_t kind, std::uint32_t payload) = 0;
+  virtual bool empty() const noexcept = 0;
+  virtual const Event& peek() = 0;  // precondition: !empty()
+  virtual Event pop() = 0;          // precondition: !empty()
+  // Removes a pending event; returns false when the handle is stale.
+  virtual bool cancel(EventHandle h) = 0;
+  virtual std::size_t size() const noexcept = 0;  // live events
+  virtual void reserve(std::size_t n) = 0;
+  virtual std::string_view name() const noexcept = 0;
+};
+
+class IndexedHeapQueue final : public EventQueue {
+ public:
+  EventHandle insert(std::int64_t tick, Phase phase, std::uint32_t vehicle, std::uint32_t kind,
+                     std::uint32_t payload) override;
+  bool empty() const noexcept override { return heap_.empty(); }
+  const Event& peek() override { return slots_[heap_.front()].event; }
+  Event pop() override;
+  bool cancel(EventHandle h) override;
+  std::size_t size() const noexcept override { return heap_.size(); }
+  void reserve(std::size_t n) override;
+  std::string_view name() const noexcept override { return "indexed-heap"; }
+
+ private:
+  struct Slot {
+    Event event;
+    std::uint32_t heap_pos = UINT32_MAX;  // UINT32_MAX: free
+    std::uint32_t generation = 0;
+  };
+  bool less(std::uint32_t a, std::uint32_t b) const noexcept {
+    return slots_[a].event.key < slots_[b].event.key;
+  }
+  void place(std::size_t pos, std::uint32_t slot) noexcept {
+    heap_[pos] = slot;
+    slots_[slot].heap_pos = static_cast<std::uint32_t>(pos);
+  }
+  void sift_up(std::size_t pos) noexcept;
+  void sift_down(std::size_t pos) noexcept;
+  void remove_at(std::size_t pos) noexcept;
+  void release(std::uint32_t slot) noexcept;
+
+  std::vector<Slot> slots_;
+  std::vector<std::uint32_t> heap_;  // slot indices
+  std::vector<std::uint32_t> free_;
+  std::uint64_t seq_ = 0;
+};
+
+class LazyHeapQueue final : public EventQueue {
+ public:
+  EventHandle insert(std::int64_t tick, Phase phase, std::uint32_t vehicle, std::uint32_t kind,
+                     std::uint32_t payload) override;
+  bool empty() const noexcept override { return live_ == 0; }
+  const Event& peek() override;
+  Event pop() override;
+  bool cancel(EventHandle h) override;
+  std::size_t size() const noexcept override { return live_; }
+  void reserve(std::size_t n) override;
+  std::string_view name() const noexcept override { return "lazy-heap"; }
+
+ private:
+  struct Entry {
+    Event event;
+    std::uint32_t slot;
+  };
+  struct SlotState {
+    std::uint32_t generation = 0;
+    bool live = false;
+  };
+  void drop_dead_top();
+  std::vector<Entry> heap_;  // std::push_heap / pop_heap with a greater-than comparator
+  std::vector<SlotState> slots_;
+  std::vector<std::uint32_t> free_;
+  std::size_t live_ = 0;
+  std::uint64_t seq_ = 0;
+};
+
+enum class QueueKind { indexed_heap, lazy_heap };
+std::unique_ptr<EventQueue> make_queue(QueueKind k);
+
+}  // namespace platoon::rt

@@ -1,0 +1,131 @@
+#pragma once
+// The deterministic discrete-event executor (ARCHITECTURE.md "The data's way through").
+//
+// Step algorithm (Drake-simulator style):
+//
+//   build the const PlatoonModel; x_i(0), held_i(0) for every vehicle i
+//   schedule  sample(t=0), trigger_i(t=0) for every i, record(t=0) if a sink wants records
+//   loop:
+//     e ← pop the smallest (tick, phase, vehicle, seq)
+//     if e.tick ≥ duration: stop                 (events at exactly t = duration are not run)
+//     assert e.tick ≥ now; now ← e.tick           (time never goes back)
+//     fingerprint ← hash(fingerprint, tick, phase, vehicle)   (record events excluded: they
+//                                                              only observe)
+//     [real-time mode: sleep until wall0 + tick/speed, measure lateness]
+//     switch e.kind:
+//       sample:  for every vehicle i: advance_i(now); p̃_i ← p_i + ζ(seed, i, axis, k)
+//                (event, self+guard: schedule check_i(now) in the trigger phase)
+//                sinks.on_sample; schedule sample(now + T)
+//       packet:  advance_receiver(now); keep the packet if newer than the one held, else stale
+//       trigger: advance_i(now); u_i ← sat(ū_i(now)); u̇̂_i by the Euler copy (self policies)
+//                schedule trigger_i(now + Δ) by the policy's rule (if < duration)
+//                broadcast: per out-link the channel drops it, delivers it now (zero delay:
+//                advance the receiver to now and update its table, so later triggers at the
+//                same tick see it), or schedules packet(now + delay)
+//       check:   ū_i(now); if |u_i − ū_i| ≥ s_σ|u_i| + s_D: cancel trigger_i, trigger now
+//       record:  advance every vehicle to now; sinks.on_record; schedule record(now + Δ_rec)
+//   advance every vehicle to duration; fingerprint the final state; sinks.on_finish
+//
+//   advance_i(t): integrate vehicle i alone from its own time to t (RK4 or CVODE) with its held
+//   measurement, held input and neighbour packets. Vehicles are advanced lazily and
+//   independently, so the cost grows with the number of events, not with N × events.
+//
+// Simultaneous events: sample < packet < trigger < record; AV1 before AV2; then FIFO.
+// Failures: an integrator failure throws std::runtime_error naming the SUNDIALS function;
+// the run is abandoned (sinks get no on_finish).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "platoon/core/platoon.hpp"
+#include "platoon/rt_executor/channel.hpp"
+#include "platoon/rt_executor/event_queue.hpp"
+#include "platoon/rt_executor/fingerprint.hpp"
+#include "platoon/rt_executor/integrator.hpp"
+#include "platoon/rt_executor/sink.hpp"
+
+namespace platoon::rt {
+
+struct ExecutorOptions {
+  QueueKind queue = QueueKind::indexed_heap;
+  double realtime_speed = 0.0;  // 0: as fast as possible; 1: paced to the wall clock
+  // Called about once per simulated second with (t, duration).
+  std::function<void(double, double)> progress;
+};
+
+struct LatencySummary {
+  double p50 = 0, p99 = 0, max = 0;  // ns
+  std::uint64_t count = 0;
+};
+
+struct RealtimeReport {
+  bool enabled = false;
+  double speed = 0;
+  LatencySummary lateness_ns;         // handler start − deadline, every event
+  LatencySummary compute_ns;          // trigger handler duration
+  std::uint64_t deadline_misses = 0;  // handler finished after the next sample instant
+};
+
+struct RunResult {
+  std::uint64_t fingerprint = 0;
+  std::uint64_t events = 0;
+  std::vector<std::uint64_t> triggers;  // per vehicle
+  std::int64_t total_samples = 0;       // N_total = duration / T
+  ChannelCounters channel;
+  IntegratorStats integrator;
+  RealtimeReport realtime;
+  double wall_seconds = 0;
+  double duration = 0;
+};
+
+class Executor {
+ public:
+  explicit Executor(const core::Scenario& s, ExecutorOptions o = {});
+  ~Executor();
+  Executor(const Executor&) = delete;
+  Executor& operator=(const Executor&) = delete;
+
+  RunResult run(Sink& sink);  // one run per Executor
+
+  const core::PlatoonModel& model() const noexcept { return model_; }
+  const std::vector<VehicleRuntime>& vehicles() const noexcept { return vehicles_; }
+
+ private:
+  enum Kind : std::uint32_t { kSample, kTrigger, kCheck, kPacket, kRecord };
+  struct Link {
+    std::uint32_t receiver;  // index
+    std::uint32_t slot;      // index into the receiver's neighbour table
+  };
+  struct PendingPacket {
+    std::uint32_t link;
+    core::Packet packet;
+  };
+
+  static double seconds(std::int64_t tick) noexcept { return static_cast<double>(tick) / 1e9; }
+  RunView view(std::int64_t tick) const noexcept {
+    return RunView{seconds(tick), model_, vehicles_, scenario_};
+  }
+  void advance(std::size_t i, std::int64_t tick);
+  void on_sample(std::int64_t tick, Sink& sink);
+  void on_trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended_by, Sink& sink);
+  void on_check(std::size_t i, std::int64_t tick, Sink& sink);
+  void deliver(std::uint32_t link, const core::Packet& pk, std::int64_t tick, Sink& sink);
+
+  core::Scenario scenario_;
+  ExecutorOptions options_;
+  core::PlatoonModel model_;
+  std::vector<VehicleRuntime> vehicles_;
+  std::unique_ptr<EventQueue> queue_;
+  std::unique_ptr<Integrator> integrator_;
+  Channel channel_;
+  std::vector<std::uint32_t> link_offset_;  // sender index → first link id
+  std::vector<Link> links_;
+  std::vector<PendingPacket> packets_;
+  std::vector<std::uint32_t> free_packets_;
+  std::int64_t T_ticks_, Tp_ticks_, duration_ticks_, record_ticks_;
+  std::int64_t now_ = 0;
+  bool ran_ = false;
+};
+
+}  // namespace platoon::rt

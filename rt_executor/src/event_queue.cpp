@@ -1,0 +1,167 @@
+#include "platoon/rt_executor/event_queue.hpp"
+
+#include <algorithm>
+
+namespace platoon::rt {
+
+// ---------------------------------------------------------------- IndexedHeapQueue
+EventHandle IndexedHeapQueue::insert(std::int64_t tick, Phase phase, std::uint32_t vehicle,
+                                     std::uint32_t kind, std::uint32_t payload) {
+  std::uint32_t s;
+  if (!free_.empty()) {
+    s = free_.back();
+    free_.pop_back();
+  } else {
+    s = static_cast<std::uint32_t>(slots_.size());
+    slots_.emplace_back();
+  }
+  slots_[s].event = Event{EventKey{tick, phase, vehicle, seq_++}, kind, payload};
+  heap_.push_back(s);
+  slots_[s].heap_pos = static_cast<std::uint32_t>(heap_.size() - 1);
+  sift_up(heap_.size() - 1);
+  return {s, slots_[s].generation};
+}
+
+void IndexedHeapQueue::sift_up(std::size_t pos) noexcept {
+  const std::uint32_t s = heap_[pos];
+  while (pos > 0) {
+    const std::size_t parent = (pos - 1) / 2;
+    if (!less(s, heap_[parent])) break;
+    place(pos, heap_[parent]);
+    pos = parent;
+  }
+  place(pos, s);
+}
+
+void IndexedHeapQueue::sift_down(std::size_t pos) noexcept {
+  const std::size_t n = heap_.size();
+  const std::uint32_t s = heap_[pos];
+  for (;;) {
+    std::size_t child = 2 * pos + 1;
+    if (child >= n) break;
+    if (child + 1 < n && less(heap_[child + 1], heap_[child])) ++child;
+    if (!less(heap_[child], s)) break;
+    place(pos, heap_[child]);
+    pos = child;
+  }
+  place(pos, s);
+}
+
+void IndexedHeapQueue::release(std::uint32_t slot) noexcept {
+  slots_[slot].heap_pos = UINT32_MAX;
+  ++slots_[slot].generation;
+  free_.push_back(slot);
+}
+
+void IndexedHeapQueue::remove_at(std::size_t pos) noexcept {
+  const std::uint32_t victim = heap_[pos];
+  const std::uint32_t last = heap_.back();
+  heap_.pop_back();
+  if (pos < heap_.size()) {
+    place(pos, last);
+    // The moved element may need to go either way.
+    if (pos > 0 && less(last, heap_[(pos - 1) / 2]))
+      sift_up(pos);
+    else
+      sift_down(pos);
+  }
+  release(victim);
+}
+
+Event IndexedHeapQueue::pop() {
+  assert(!heap_.empty());
+  const Event e = slots_[heap_.front()].event;
+  remove_at(0);
+  return e;
+}
+
+bool IndexedHeapQueue::cancel(EventHandle h) {
+  if (!h.valid() || h.slot >= slots_.size()) return false;
+  Slot& s = slots_[h.slot];
+  if (s.generation != h.generation || s.heap_pos == UINT32_MAX) return false;
+  remove_at(s.heap_pos);
+  return true;
+}
+
+void IndexedHeapQueue::reserve(std::size_t n) {
+  slots_.reserve(n);
+  heap_.reserve(n);
+  free_.reserve(n);
+}
+
+// ---------------------------------------------------------------- LazyHeapQueue
+namespace {
+struct Later {
+  template <class E>
+  bool operator()(const E& a, const E& b) const noexcept {
+    return b.event.key < a.event.key;
+  }
+};
+}  // namespace
+
+EventHandle LazyHeapQueue::insert(std::int64_t tick, Phase phase, std::uint32_t vehicle,
+                                  std::uint32_t kind, std::uint32_t payload) {
+  std::uint32_t s;
+  if (!free_.empty()) {
+    s = free_.back();
+    free_.pop_back();
+  } else {
+    s = static_cast<std::uint32_t>(slots_.size());
+    slots_.emplace_back();
+  }
+  slots_[s].live = true;
+  heap_.push_back({Event{EventKey{tick, phase, vehicle, seq_++}, kind, payload}, s});
+  std::push_heap(heap_.begin(), heap_.end(), Later{});
+  ++live_;
+  return {s, slots_[s].generation};
+}
+
+void LazyHeapQueue::drop_dead_top() {
+  while (!heap_.empty() && !slots_[heap_.front().slot].live) {
+    const std::uint32_t s = heap_.front().slot;
+    std::pop_heap(heap_.begin(), heap_.end(), Later{});
+    heap_.pop_back();
+    ++slots_[s].generation;  // the slot can be reused only once its entry has left the heap
+    free_.push_back(s);
+  }
+}
+
+const Event& LazyHeapQueue::peek() {
+  drop_dead_top();
+  return heap_.front().event;
+}
+
+Event LazyHeapQueue::pop() {
+  drop_dead_top();
+  assert(!heap_.empty());
+  const Entry top = heap_.front();
+  std::pop_heap(heap_.begin(), heap_.end(), Later{});
+  heap_.pop_back();
+  slots_[top.slot].live = false;
+  ++slots_[top.slot].generation;
+  free_.push_back(top.slot);
+  --live_;
+  return top.event;
+}
+
+bool LazyHeapQueue::cancel(EventHandle h) {
+  if (!h.valid() || h.slot >= slots_.size()) return false;
+  SlotState& s = slots_[h.slot];
+  if (s.generation != h.generation || !s.live) return false;
+  s.live = false;  // the entry stays in the heap until it surfaces (then the generation moves)
+  --live_;
+  return true;
+}
+
+void LazyHeapQueue::reserve(std::size_t n) {
+  heap_.reserve(n);
+  slots_.reserve(n);
+  free_.reserve(n);
+}
+
+std::unique_ptr<EventQueue> make_queue(QueueKind k) {
+  if (k == QueueKind::lazy_heap) return std::make_unique<LazyHeapQueue>();
+  return std::make_unique<IndexedHeapQueue>();
+}
+
+}  // namespace platoon::rt

@@ -1,0 +1,31 @@
+include(GoogleTest)
+set(PLATOON_BINARY $<TARGET_FILE:platoon>)
+
+platoon_add_test(test_core
+  SOURCES core/test_reference.cpp core/test_noise.cpp core/test_rbf.cpp core/test_controller.cpp
+          core/test_trigger.cpp core/test_topology.cpp core/test_scenario.cpp
+  LIBS platoon::core LABELS core)
+
+platoon_add_test(test_rt_executor
+  SOURCES rt_executor/test_event_queue.cpp rt_executor/test_channel.cpp rt_executor/test_executor.cpp
+  LIBS platoon::rt_executor rapidcheck rapidcheck_gtest LABELS rt_executor)
+
+platoon_add_test(test_io
+  SOURCES io/test_scenario_io.cpp
+  LIBS platoon::io LABELS io)
+target_compile_definitions(test_io PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+platoon_add_test(test_cli
+  SOURCES cli/test_cli.cpp
+  LIBS platoon::io nlohmann_json::nlohmann_json LABELS cli)
+target_compile_definitions(test_cli PRIVATE PLATOON_BINARY="$<TARGET_FILE:platoon>" PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli platoon)
+
+add_subdirectory(proofs_numeric)
+
+# The installed package works for a consumer: install into a scratch prefix, then configure and
+# build tests/consumer against it with find_package(platoon).
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 300)

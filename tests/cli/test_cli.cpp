@@ -1,0 +1,186 @@
+// End-to-end tests through the real `platoon` binary.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(testing::TempDir()) / ("platoon_cli_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Result run(const std::string& args) {
+  const fs::path err = scratch("stderr.txt");
+  const std::string cmd = std::string(PLATOON_BINARY) + " " + args + " 2>" + err.string();
+  Result r{0, "", ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = slurp(err);
+  return r;
+}
+
+nlohmann::json summary(const fs::path& dir) {
+  return nlohmann::json::parse(slurp(dir / "summary.json"));
+}
+
+// Nothing named like the output directory may exist after a refused run (not even a temporary).
+void expect_nothing_left(const fs::path& dir) {
+  EXPECT_FALSE(fs::exists(dir)) << dir;
+  for (const auto& e : fs::directory_iterator(dir.parent_path()))
+    EXPECT_EQ(e.path().filename().string().rfind(dir.filename().string() + ".partial", 0),
+              std::string::npos)
+        << e.path();
+}
+
+}  // namespace
+
+TEST(Cli, RunLinearWritesOutputs) {
+  const fs::path out = scratch("linear");
+  const Result r = run("run linear --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"trajectories.csv", "events.csv", "summary.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto j = summary(out);
+  ASSERT_EQ(j["vehicles"].size(), 4u);
+  for (const auto& v : j["vehicles"]) {
+    const double ratio = v["triggering_ratio_percent"];
+    EXPECT_GT(ratio, 0.0);
+    EXPECT_LE(ratio, 100.0);
+  }
+  EXPECT_GT(j["min_pairwise_distance"].get<double>(), 5.0);
+  EXPECT_NE(r.out.find("Triggering ratio %"), std::string::npos);
+  EXPECT_NE(r.out.find("Reduction %"), std::string::npos);
+}
+
+// MODEL.md §10: the linear-queue followers reach the reference lane y = 5.4 (within 0.1 m) by
+// t = 15 s, and the spacing stays above 5 m.
+TEST(Cli, LinearQueueReachesLaneBy15s) {
+  const fs::path out = scratch("queue");
+  ASSERT_EQ(run("run linear-queue --quiet --out " + out.string()).code, 0);
+  std::ifstream in(out / "trajectories.csv");
+  std::string line;
+  std::getline(in, line);
+  int checked = 0;
+  double worst = 0;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<double> c;
+    while (std::getline(ss, cell, ',')) c.push_back(std::stod(cell));
+    if (c[0] >= 15.0 && c[1] >= 2) {
+      worst = std::max(worst, std::fabs(c[3] - 5.4));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 3 * 3000);
+  EXPECT_LE(worst, 0.1);
+  const auto j = summary(out);
+  for (std::size_t i = 1; i < 4; ++i) EXPECT_GT(j["vehicles"][i]["min_spacing"].get<double>(), 5.0);
+  EXPECT_GT(j["min_pairwise_distance"].get<double>(), 5.0);
+}
+
+// Each kind of bad input: exit 2, a message naming the field, and no output left behind.
+TEST(Cli, BadInputExitsTwoAndLeavesNothing) {
+  struct Case {
+    std::string yaml, expect;
+  };
+  const std::vector<Case> cases = {
+      {"trigger:\n  s_sigmaa: 0.1\n", "did you mean 's_sigma'"},
+      {"trigger: {s_sigma: [0.1\n", "malformed YAML"},
+      {"topology:\n  kind: explicit\n  edges: [{from: 0, to: 1}, {from: 1, to: 2}, {from: 2, to: "
+       "4}]\n",
+       "AV3"},
+      {"trigger: {s_sigma: 1.2}\n", "trigger.s_sigma: must be in (0, 1)"},
+      {"trigger: {T_max: 0}\n", "trigger.T_max"},
+      {"trigger: {T_max: -0.5}\n", "trigger.T_max"},
+      {"observer: {L1: .inf}\n", "observer.L1: must be a finite number"},
+      {"vehicles: [{mass: 1800, c_r: 0.01, cda: 0.7, p0: [0, 0], v0: [1, 0], p_hat0: [0, 0], "
+       "v_hat0: [1, 0], delta: [.nan, 0]}]\n",
+       "vehicles[0].delta[0]"},
+      {"measurement: {T: abc}\n", "measurement.T: expected a number"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    const fs::path file = scratch("bad" + std::to_string(k) + ".yaml");
+    std::ofstream(file) << c.yaml;
+    const fs::path out = scratch("bad_out" + std::to_string(k++));
+    const Result r = run("run " + file.string() + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << c.yaml << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos)
+        << "expected '" << c.expect << "' in: " << r.err;
+    expect_nothing_left(out);
+  }
+  const fs::path out = scratch("bad_missing");
+  Result r = run("run /no/such/file.yaml --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cannot open file"), std::string::npos) << r.err;
+  expect_nothing_left(out);
+  r = run("run linear --set trigger.s_sigma=0 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("trigger.s_sigma"), std::string::npos) << r.err;
+  expect_nothing_left(out);
+  EXPECT_EQ(run("frobnicate").code, 2);
+}
+
+// show-config prints the effective scenario; feeding it back reproduces the run exactly.
+TEST(Cli, ShowConfigRoundTripsFingerprint) {
+  const Result show =
+      run("show-config linear --set trigger.s_D=0.07 --set duration=10 --set metrics.t_settle=5");
+  ASSERT_EQ(show.code, 0) << show.err;
+  const fs::path file = scratch("effective.yaml");
+  std::ofstream(file) << show.out;
+  const fs::path a = scratch("fp_a"), b = scratch("fp_b");
+  ASSERT_EQ(run("run linear --quiet --set trigger.s_D=0.07 --set duration=10 --set "
+                "metrics.t_settle=5 --out " +
+                a.string())
+                .code,
+            0);
+  ASSERT_EQ(run("run " + file.string() + " --quiet --out " + b.string()).code, 0);
+  EXPECT_EQ(summary(a)["fingerprint"], summary(b)["fingerprint"]);
+  EXPECT_EQ(slurp(a / "events.csv"), slurp(b / "events.csv"));
+}
+
+TEST(Cli, CompareWritesOneRowPerPolicy) {
+  const fs::path out = scratch("compare");
+  const Result r =
+      run("run linear --set duration=5 --set metrics.t_settle=2 --compare "
+          "periodic,event,self,self+guard --out " +
+          out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out / "compare.json"));
+  ASSERT_EQ(j["policies"].size(), 4u);
+  // periodic triggers at every sample: ratio exactly 100 %.
+  EXPECT_DOUBLE_EQ(j["policies"][0]["triggering_ratio_percent"].get<double>(), 100.0);
+  EXPECT_EQ(run("run linear --compare periodic,sometimes --out " + scratch("c2").string()).code, 2);
+}
+
+TEST(Cli, ScenariosListsBuiltins) {
+  const Result r = run("scenarios");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("linear-queue"), std::string::npos);
+}

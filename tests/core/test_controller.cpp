@@ -1,0 +1,142 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "platoon/core/platoon.hpp"
+
+using namespace platoon::core;
+
+namespace {
+
+// A vehicle with no neighbours, pinned to a reference at rest at 0, and no learning.
+VehicleModel lone_vehicle() {
+  VehicleModel m;
+  m.rbf = RbfNetwork::evenly_spaced(5, -12, 12, 2.5);
+  m.b = 1.0;
+  m.c = 1.0;
+  return m;
+}
+ReferenceTrajectory still_reference() {
+  return ReferenceTrajectory({0.0, 0.0, {}}, {0.0, 0.0, {}});
+}
+
+}  // namespace
+
+// With u = 0 and Ŵ = 0 the observer error e = (p − p̂, v − v̂) of a constant-speed truth obeys
+// ė = A_o e, A_o = [[−L1, 1], [−L2, 0]] = [[−20, 1], [−100, 0]], a double pole at −10:
+// e_p(t) = (e_p0 + (e_v0 − 10 e_p0) t) e^{−10 t}. The 1 ms hold perturbs the measurement by at
+// most v T; the measurement → p̂ filter (L1 s + L2)/(s + 10)² has impulse response
+// (20 − 100 t) e^{−10 t}, whose L1 norm is 1 + 2e^{−2} ≈ 1.271, so |e_p − curve| ≤ 1.271 v T.
+TEST(Observer, ErrorDecaysLikeDoublePoleAtMinusTen) {
+  VehicleModel m = lone_vehicle();
+  m.gains.Gamma = 0.0;
+  const auto ref = still_reference();
+  HeldInputs in;
+  const double v = 10.0, ep0 = 1.0, ev0 = 0.5;
+  StateVector x{};
+  const int s = m.axis_stride();
+  x[slot::p_hat] = -ep0;  // truth p(0) = 0
+  x[slot::v_hat] = v - ev0;
+  const double T = 1e-3, h = T / 10;
+  for (int k = 0; k < 1000; ++k) {
+    in.p_meas[0] = v * k * T;  // exact sample of the truth, held for one period
+    for (int j = 0; j < 10; ++j) {
+      // RK4 on the observer slots only; the truth is analytic.
+      StateVector k1, k2, k3, k4, y = x;
+      const double t = k * T + j * h;
+      vehicle_rhs(m, ref, in, t, x.data(), k1.data());
+      for (int i = 0; i < 2 * s; ++i) y[i] = x[i] + 0.5 * h * k1[i];
+      vehicle_rhs(m, ref, in, t + h / 2, y.data(), k2.data());
+      for (int i = 0; i < 2 * s; ++i) y[i] = x[i] + 0.5 * h * k2[i];
+      vehicle_rhs(m, ref, in, t + h / 2, y.data(), k3.data());
+      for (int i = 0; i < 2 * s; ++i) y[i] = x[i] + h * k3[i];
+      vehicle_rhs(m, ref, in, t + h, y.data(), k4.data());
+      for (int i = slot::p_hat; i <= slot::v_hat; ++i)
+        x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    }
+    const double t = (k + 1) * T;
+    const double ep = v * t - x[slot::p_hat];
+    const double want = (ep0 + (ev0 - 10 * ep0) * t) * std::exp(-10 * t);
+    ASSERT_NEAR(ep, want, (1.0 + 2.0 * std::exp(-2.0)) * v * T) << "t = " << t;
+  }
+}
+
+// One neighbour and no pinning: q = δ_i + (p̂_{j|i} − δ_j), q̇ = v̂_{j|i}, with the prediction
+// p̂_j + v̂_j s + ½ u_j s² (MODEL.md §5, §8).
+TEST(Controller, DesiredTrajectoryFromOneNeighbour) {
+  VehicleModel m = lone_vehicle();
+  m.b = 0.0;
+  m.in = {NeighbourLink{1, {0.0, 0.0}}};
+  m.c = 1.0;
+  m.delta[0] = -10.0;
+  HeldInputs in;
+  Packet pk;
+  pk.t_s = 2.0;
+  pk.p_hat[0] = 100.0;
+  pk.v_hat[0] = 12.0;
+  pk.u[0] = 0.5;
+  in.neighbours = {pk};
+  const Desired d = desired_trajectory(m, still_reference(), in, 4.0, 0);
+  EXPECT_DOUBLE_EQ(d.q, -10.0 + 100.0 + 12.0 * 2.0 + 0.5 * 0.5 * 4.0);
+  EXPECT_DOUBLE_EQ(d.qdot, 12.0 + 0.5 * 2.0);
+}
+
+// ū at a hand-made state: z1 = p̂ − q = 1, α = −1.5, z2 = v̂ − φ − ϕ = 2 − 0 − (−1) = 3,
+// Ŵ = 0, Θ̂ = 0.5: ū = −1 − 35·3 + 8(0 − 0) + 8(−1.5 − (−1)) − 0 − 0.5 tanh(30).
+TEST(Controller, IdealControlByHand) {
+  VehicleModel m = lone_vehicle();
+  HeldInputs in;
+  StateVector x{};
+  x[slot::p_hat] = 1.0;
+  x[slot::v_hat] = 2.0;
+  x[slot::varphi] = -1.0;
+  x[slot::theta] = 0.5;
+  double u[2];
+  ideal_control(m, still_reference(), in, 0.0, x.data(), u);
+  EXPECT_NEAR(u[0], -1.0 - 105.0 + 8.0 * (-0.5) - 0.5 * std::tanh(30.0), 1e-12);
+  EXPECT_DOUBLE_EQ(u[1], 0.0);  // the y axis sits at its equilibrium
+}
+
+// u̇̂ by the Euler copy is a first-order estimate of dū/dt along the flow; shrinking h must
+// converge to the same slope as a fine central difference along an RK4 flow.
+TEST(Controller, ControlDerivativeMatchesFlowDerivative) {
+  const Scenario s = linear_scenario();
+  const PlatoonModel pm = build_platoon(s);
+  HeldInputs in = initial_held(pm, s, 1);
+  const StateVector x = initial_state(pm, s, 1, in);
+  const VehicleModel& m = pm.vehicles[1];
+  double ub[2];
+  ideal_control(m, pm.reference, in, 0.0, x.data(), ub);
+  in.u[0] = ub[0];
+  in.u[1] = ub[1];
+  double d_coarse[2], d_fine[2];
+  control_derivative(m, pm.reference, in, 0.0, x.data(), ub, 1e-4, d_coarse);
+  control_derivative(m, pm.reference, in, 0.0, x.data(), ub, 1e-7, d_fine);
+  // Central difference along the exact controller flow with tiny Euler substeps.
+  auto flow = [&](double h) {
+    StateVector y = x, d;
+    const int n = 1000;
+    for (int k = 0; k < n; ++k) {
+      vehicle_rhs(m, pm.reference, in, h * k / n, y.data(), d.data());
+      for (int i = 0; i < m.state_size(); ++i) y[i] += h / n * d[i];
+    }
+    double u[2];
+    ideal_control(m, pm.reference, in, h, y.data(), u);
+    return u[0];
+  };
+  const double h = 1e-6;
+  const double slope = (flow(h) - ub[0]) / h;
+  EXPECT_NEAR(d_fine[0], slope, 1e-3 * std::fabs(slope) + 1e-6);
+  EXPECT_NEAR(d_coarse[0], slope, 0.05 * std::fabs(slope) + 1e-3);
+}
+
+// Resistance: at rest only tanh(0) = 0; at 20 m/s rolling ≈ m g c_r and drag ½ρ CdA v².
+TEST(Plant, ResistanceForces) {
+  PlantParams p;
+  EXPECT_DOUBLE_EQ(resistance(p, 0, 0.0), 0.0);
+  EXPECT_NEAR(resistance(p, 0, 20.0), -(1800 * 9.81 * 0.01 + 0.5 * 1.225 * 0.68 * 400), 1e-6);
+  EXPECT_DOUBLE_EQ(resistance(p, 1, 2.0), -1800.0);
+  p.saturate = true;
+  p.u_max[0] = 3.0;
+  EXPECT_DOUBLE_EQ(saturate_input(p, 0, -7.0), -3.0);
+}

@@ -1,0 +1,97 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "platoon/core/error.hpp"
+#include "platoon/core/scenario.hpp"
+
+using namespace platoon::core;
+
+namespace {
+// The single error message for one bad scenario (the test fails if there is not exactly one).
+std::string only_error(const Scenario& s) {
+  const auto e = validation_errors(s);
+  EXPECT_EQ(e.size(), 1u);
+  return e.empty() ? "" : e.front();
+}
+bool has(const std::string& msg, const std::string& part) {
+  return msg.find(part) != std::string::npos;
+}
+}  // namespace
+
+TEST(Scenario, BuiltinsAreValid) {
+  EXPECT_TRUE(validation_errors(linear_scenario()).empty());
+  EXPECT_TRUE(validation_errors(linear_queue_scenario()).empty());
+  EXPECT_THROW(builtin_scenario("nope"), InputError);
+}
+
+// MODEL.md §10's table, spot-checked.
+TEST(Scenario, PaperConstants) {
+  const Scenario l = linear_scenario(), q = linear_queue_scenario();
+  EXPECT_EQ(l.vehicles.size(), 4u);
+  EXPECT_EQ(l.vehicles[2].delta[0], -20.0);
+  EXPECT_EQ(q.vehicles[2].delta[0], -30.0);
+  EXPECT_EQ(q.vehicles[2].p0[1], 8.8);
+  EXPECT_EQ(l.vehicles[3].mass, 1760.0);
+  EXPECT_EQ(l.trigger.T_max, 0.2);
+}
+
+TEST(Scenario, SSigmaOutsideOpenUnitInterval) {
+  Scenario s = linear_scenario();
+  s.trigger.s_sigma = 1.0;
+  const std::string e = only_error(s);
+  EXPECT_TRUE(has(e, "trigger.s_sigma")) << e;
+  EXPECT_TRUE(has(e, "(0, 1)")) << e;
+}
+
+TEST(Scenario, TMaxMustBePositive) {
+  Scenario s = linear_scenario();
+  s.trigger.T_max = 0.0;
+  EXPECT_TRUE(has(only_error(s), "trigger.T_max"));
+  s.trigger.T_max = -1.0;
+  EXPECT_TRUE(has(only_error(s), "trigger.T_max"));
+}
+
+TEST(Scenario, NonFiniteNumbersRefused) {
+  Scenario s = linear_scenario();
+  s.vehicles[1].p0[0] = NAN;
+  std::string e = only_error(s);
+  EXPECT_TRUE(has(e, "vehicles[1].p0[0]") && has(e, "finite")) << e;
+  s = linear_scenario();
+  s.observer.L1 = INFINITY;
+  e = only_error(s);
+  EXPECT_TRUE(has(e, "observer.L1")) << e;
+}
+
+TEST(Scenario, UnitsInMessages) {
+  Scenario s = linear_scenario();
+  s.vehicles[0].mass = -5;
+  const std::string e = only_error(s);
+  EXPECT_TRUE(has(e, "vehicles[0].mass") && has(e, "kg")) << e;
+}
+
+TEST(Scenario, EveryProblemListed) {
+  Scenario s = linear_scenario();
+  s.trigger.s_D = 0;
+  s.measurement.zeta_bar = -1;
+  s.controller.rbf.count = 99;
+  EXPECT_EQ(validation_errors(s).size(), 3u);
+  EXPECT_THROW(validate(s), InputError);
+}
+
+TEST(Scenario, NonAdmissibleTopologyNamesVehicles) {
+  Scenario s = linear_scenario();
+  s.topology.kind = TopologyKind::explicit_edges;
+  s.topology.edges = {{0, 1}, {1, 2}, {2, 4}};
+  const std::string e = only_error(s);
+  EXPECT_TRUE(has(e, "AV3") && has(e, "topology")) << e;
+}
+
+TEST(Scenario, SampleGridAndDuration) {
+  Scenario s = linear_scenario();
+  s.measurement.T = 1.5e-10;
+  EXPECT_FALSE(validation_errors(s).empty());
+  s = linear_scenario();
+  s.metrics.t_settle = 60;
+  EXPECT_TRUE(has(only_error(s), "metrics.t_settle"));
+}

@@ -1,0 +1,101 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "platoon/core/error.hpp"
+#include "platoon/io/scenario_io.hpp"
+
+using namespace platoon;
+
+namespace {
+std::string error_of(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+  try {
+    io::parse_scenario(yaml, "test.yaml", sets);
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+bool has(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+}  // namespace
+
+// Writing then reading gives back exactly the same struct (defaulted operator==).
+TEST(ScenarioIo, RoundTrip) {
+  for (const auto& name : core::builtin_scenario_names()) {
+    const core::Scenario s = core::builtin_scenario(name);
+    EXPECT_EQ(io::parse_scenario(io::to_yaml_string(s), name), s) << name;
+  }
+}
+
+// The shipped files and the built-ins must be the same scenarios.
+TEST(ScenarioIo, ShippedFilesEqualBuiltins) {
+  for (const auto& name : core::builtin_scenario_names()) {
+    const core::Scenario file =
+        io::load_scenario(std::string(PLATOON_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+    EXPECT_EQ(file, core::builtin_scenario(name)) << name;
+  }
+}
+
+// A file overrides its base; absent fields keep the base's values.
+TEST(ScenarioIo, PartialFileOverridesBase) {
+  const core::Scenario s = io::parse_scenario("base: linear-queue\ntrigger: {s_sigma: 0.2}\n", "t");
+  EXPECT_EQ(s.trigger.s_sigma, 0.2);
+  EXPECT_EQ(s.vehicles[2].delta[0], -30.0);
+  EXPECT_EQ(s.name, "linear-queue");
+}
+
+TEST(ScenarioIo, UnknownKeySuggestsClosest) {
+  const std::string e = error_of("trigger:\n  s_sigmaa: 0.2\n");
+  EXPECT_TRUE(has(e, "trigger.s_sigmaa")) << e;
+  EXPECT_TRUE(has(e, "did you mean 's_sigma'")) << e;
+  EXPECT_TRUE(has(error_of("durration: 3\n"), "did you mean 'duration'"));
+}
+
+TEST(ScenarioIo, MalformedYamlReportsLineAndColumn) {
+  const std::string e = error_of("trigger:\n  s_sigma: [0.1\nduration: 5\n");
+  EXPECT_TRUE(has(e, "test.yaml:")) << e;
+  EXPECT_TRUE(has(e, "malformed YAML")) << e;
+  EXPECT_TRUE(has(e, ":3:") || has(e, ":2:")) << e;
+}
+
+TEST(ScenarioIo, TypeErrorsNameTheField) {
+  EXPECT_TRUE(has(error_of("trigger: {s_sigma: abc}\n"), "trigger.s_sigma: expected a number"));
+  EXPECT_TRUE(has(error_of("trigger: {policy: sometimes}\n"),
+                  "trigger.policy: must be one of self, periodic"));
+  EXPECT_TRUE(has(error_of("vehicles: [{mass: 1}]\n"), "vehicles[0].c_r: missing field"));
+  EXPECT_TRUE(has(error_of("seed: -3\n"), "seed: expected a non-negative integer"));
+  EXPECT_TRUE(has(error_of("measurement: {T: .nan}\n"), "measurement.T"));
+  EXPECT_TRUE(has(error_of("trigger: {T_max: 0}\n"), "trigger.T_max: must be in (0"));
+}
+
+TEST(ScenarioIo, SetOverrides) {
+  const core::Scenario s =
+      io::load_scenario("linear", {"trigger.s_sigma=0.2", "vehicles[1].mass=2000",
+                                   "vehicles.2.delta=[-25, 0]", "trigger.policy=self+guard"});
+  EXPECT_EQ(s.trigger.s_sigma, 0.2);
+  EXPECT_EQ(s.vehicles[1].mass, 2000.0);
+  EXPECT_EQ(s.vehicles[2].delta[0], -25.0);
+  EXPECT_EQ(s.trigger.policy, core::TriggerPolicy::self_guard);
+  EXPECT_THROW(io::load_scenario("linear", {"trigger.s_sigma=1.5"}), core::InputError);
+  EXPECT_THROW(io::load_scenario("linear", {"vehicles[9].mass=1"}), core::InputError);
+  EXPECT_THROW(io::load_scenario("linear", {"nonsense"}), core::InputError);
+  EXPECT_TRUE(has(error_of("", {"trigger.s_sgma=0.2"}), "did you mean 's_sigma'"));
+}
+
+TEST(ScenarioIo, MissingFileIsInputError) {
+  try {
+    io::load_scenario("/nonexistent/x.yaml");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_TRUE(has(e.what(), "cannot open file")) << e.what();
+  }
+}
+
+TEST(ScenarioIo, EditDistance) {
+  EXPECT_EQ(io::edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(io::edit_distance("", "abc"), 3u);
+  EXPECT_EQ(io::edit_distance("same", "same"), 0u);
+}

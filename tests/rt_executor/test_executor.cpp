@@ -1,0 +1,170 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "platoon/rt_executor/csv_sink.hpp"
+#include "platoon/rt_executor/executor.hpp"
+#include "platoon/rt_executor/metrics.hpp"
+
+using namespace platoon;
+
+namespace {
+
+// Positions of every vehicle at every record instant.
+struct PositionSink final : rt::Sink {
+  std::vector<double> p;
+  bool wants_records() const override { return true; }
+  void on_record(const rt::RunView& v) override {
+    for (std::size_t i = 0; i < v.vehicles.size(); ++i)
+      for (int a = 0; a < 2; ++a) p.push_back(v.state(i, a, core::slot::p));
+  }
+};
+
+core::Scenario short_linear(double duration) {
+  core::Scenario s = core::linear_scenario();
+  s.duration = duration;
+  s.metrics.t_settle = 0.0;
+  return s;
+}
+
+}  // namespace
+
+// Same scenario and seed: the event sequence and every printed number are identical.
+TEST(Executor, DeterministicFingerprintAndCsv) {
+  auto once = [](std::string& traj, std::string& events) {
+    std::ostringstream t, e;
+    rt::CsvSink csv(&t, &e);
+    rt::Executor ex(core::linear_scenario());
+    const auto r = ex.run(csv);
+    traj = t.str();
+    events = e.str();
+    return r.fingerprint;
+  };
+  std::string t1, e1, t2, e2;
+  const auto f1 = once(t1, e1), f2 = once(t2, e2);
+  EXPECT_EQ(f1, f2);
+  EXPECT_EQ(t1, t2);
+  EXPECT_EQ(e1, e2);
+  EXPECT_GT(t1.size(), 100000u);
+}
+
+// The fingerprint does not depend on the queue implementation or on which sinks listen.
+TEST(Executor, FingerprintIndependentOfQueueAndSinks) {
+  const core::Scenario s = short_linear(5.0);
+  rt::ExecutorOptions lazy;
+  lazy.queue = rt::QueueKind::lazy_heap;
+  rt::Sink none;
+  PositionSink pos;
+  rt::Executor a(s), b(s, lazy);
+  EXPECT_EQ(a.run(none).fingerprint, b.run(pos).fingerprint);
+}
+
+// MODEL.md §9 conventions: triggers at t = 0, k T, ..., and none at t = duration, so periodic
+// with T_p = T triggers exactly duration/T times per vehicle.
+TEST(Executor, PeriodicTriggersDurationOverT) {
+  core::Scenario s = short_linear(5.0);
+  s.trigger.policy = core::TriggerPolicy::periodic;
+  rt::Sink none;
+  rt::Executor ex(s);
+  const auto r = ex.run(none);
+  ASSERT_EQ(r.total_samples, 5000);
+  for (auto n : r.triggers) EXPECT_EQ(n, 5000u);
+}
+
+// With zero delay a packet sent by AV1's trigger at t is in AV2's table when AV2 triggers at
+// the same t (periodic: both trigger at every sample, AV1 first).
+TEST(Executor, ZeroDelayPacketSeenAtSameTick) {
+  core::Scenario s = short_linear(0.05);
+  s.trigger.policy = core::TriggerPolicy::periodic;
+  struct Check final : rt::Sink {
+    int checked = 0;
+    void on_trigger(const rt::TriggerRecord& r, const rt::RunView& v) override {
+      if (r.vehicle != 2 || r.t == 0.0) return;
+      EXPECT_EQ(v.vehicles[1].held.neighbours[0].t_s, r.t);
+      ++checked;
+    }
+  } check;
+  rt::Executor ex(s);
+  ex.run(check);
+  EXPECT_EQ(check.checked, 49);
+}
+
+// A packet delayed by d (not a multiple of T) arrives at exactly t_s + d, in integer ticks.
+TEST(Executor, DelayedPacketArrivesAtExactlyTPlusD) {
+  core::Scenario s = short_linear(0.5);
+  s.channel.delay = 0.0004375;
+  struct Check final : rt::Sink {
+    int packets = 0;
+    void on_packet(int, const core::Packet& p, double t, bool kept) override {
+      EXPECT_TRUE(kept);
+      EXPECT_EQ(std::llround(t * 1e9) - std::llround(p.t_s * 1e9), 437500);
+      ++packets;
+    }
+  } check;
+  rt::Executor ex(s);
+  const auto r = ex.run(check);
+  EXPECT_GT(check.packets, 100);
+  EXPECT_EQ(r.channel.delivered, static_cast<std::uint64_t>(check.packets));
+}
+
+// Jitter larger than the trigger interval reorders packets; the older ones must be discarded.
+TEST(Executor, StalePacketsDiscarded) {
+  core::Scenario s = short_linear(2.0);
+  s.trigger.policy = core::TriggerPolicy::periodic;
+  s.channel.jitter = 0.005;
+  rt::Sink none;
+  rt::Executor ex(s);
+  const auto r = ex.run(none);
+  EXPECT_GT(r.channel.stale, 0u);
+  EXPECT_LE(r.channel.delivered + r.channel.stale + r.channel.dropped, r.channel.sent);
+}
+
+// MODEL.md §11: with ζ̄ = 0 and a `periodic` schedule nothing is chaotic, so RK4 (h = T) and
+// CVODE (rtol 1e-8) must agree on every position to 1e-4 m over the whole 50 s scenario.
+// (Under `sampled` timing they do not at the default CVODE tolerances: see docs/reproduction.md.)
+TEST(Executor, Rk4AndCvodeAgreeUnderPeriodicTriggering) {
+  core::Scenario s = core::linear_scenario();
+  s.measurement.zeta_bar = 0.0;
+  s.trigger.policy = core::TriggerPolicy::periodic;
+  s.metrics.record_interval = 0.1;
+  PositionSink a, b;
+  rt::Executor rk(s);
+  rk.run(a);
+  s.integrator.kind = core::IntegratorKind::cvode;
+  rt::Executor cv(s);
+  cv.run(b);
+  ASSERT_EQ(a.p.size(), b.p.size());
+  double worst = 0;
+  for (std::size_t k = 0; k < a.p.size(); ++k) worst = std::max(worst, std::fabs(a.p[k] - b.p[k]));
+  EXPECT_LT(worst, 1e-4);
+}
+
+// Pacing only waits: a real-time run (speed 1, 50 ms) dispatches the same events.
+TEST(Executor, RealtimePacingDoesNotChangeResults) {
+  const core::Scenario s = short_linear(0.05);
+  rt::ExecutorOptions rt_opts;
+  rt_opts.realtime_speed = 1.0;
+  rt::Sink none;
+  rt::Executor a(s), b(s, rt_opts);
+  const auto ra = a.run(none), rb = b.run(none);
+  EXPECT_EQ(ra.fingerprint, rb.fingerprint);
+  EXPECT_TRUE(rb.realtime.enabled);
+  EXPECT_GT(rb.realtime.lateness_ns.count, 0u);
+}
+
+// Streaming metrics of the default scenario: every vehicle triggers at t = 0, intervals are
+// strictly positive, and the platoon never gets closer than 5 m.
+TEST(Executor, MetricsOfLinear) {
+  rt::MetricsSink m;
+  rt::Executor ex(core::linear_scenario());
+  const auto r = ex.run(m);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& v = m.metrics().vehicles[i];
+    EXPECT_EQ(v.triggers, r.triggers[i]);
+    EXPECT_EQ(v.intervals.size() + 1, v.triggers);
+    EXPECT_GT(v.min_interval, 0.0);
+    EXPECT_LE(v.max_interval, core::linear_scenario().trigger.T_max + 1e-9);
+  }
+  EXPECT_GT(m.metrics().min_pairwise_distance, 5.0);
+}
