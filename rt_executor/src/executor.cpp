@@ -103,7 +103,7 @@ void Executor::advance(std::size_t i, std::int64_t tick) {
   v.tick = tick;
 }
 
-void Executor::on_sample(std::int64_t tick, Sink& sink) {
+void Executor::on_sample(std::int64_t tick) {
   const std::int64_t k = tick / T_ticks_;
   const bool checks = model_.trigger.policy == core::TriggerPolicy::event ||
                       model_.trigger.policy == core::TriggerPolicy::self_guard;
@@ -118,7 +118,9 @@ void Executor::on_sample(std::int64_t tick, Sink& sink) {
     v.dirty = true;
     if (checks) queue_->insert(tick, Phase::trigger, static_cast<std::uint32_t>(i + 1), kCheck, 0);
   }
-  sink.on_sample(view(tick));
+  // Observers see the sample instant after its packets and triggers (the record phase), so
+  // the hold error they measure is the one the policy leaves in place at that instant.
+  if (observe_samples_) queue_->insert(tick, Phase::record, 0, kObserve, 0);
   if (tick + T_ticks_ < duration_ticks_)
     queue_->insert(tick + T_ticks_, Phase::sample, 0, kSample, 0);
 }
@@ -251,6 +253,7 @@ RunResult Executor::run(Sink& sink) {
   for (std::size_t i = 0; i < n; ++i)
     vehicles_[i].next_trigger =
         queue_->insert(0, Phase::trigger, static_cast<std::uint32_t>(i + 1), kTrigger, 0);
+  observe_samples_ = sink.wants_samples();
   const bool records = sink.wants_records();
   if (records) queue_->insert(0, Phase::record, 0, kRecord, 0);
   sink.on_start(view(0));
@@ -287,7 +290,7 @@ RunResult Executor::run(Sink& sink) {
     }
     switch (e.kind) {
       case kSample:
-        on_sample(now_, sink);
+        on_sample(now_);
         break;
       case kTrigger: {
         const std::size_t i = e.key.vehicle - 1;
@@ -303,6 +306,9 @@ RunResult Executor::run(Sink& sink) {
         deliver(pp.link, pp.packet, now_, sink);
         break;
       }
+      case kObserve:
+        sink.on_sample(view(now_));
+        break;
       case kRecord:
         for (std::size_t i = 0; i < n; ++i) advance(i, now_);
         sink.on_record(view(now_));

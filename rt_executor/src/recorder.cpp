@@ -7,6 +7,7 @@ namespace platoon::rt {
 void Recorder::on_start(const RunView& v) {
   rec_.samples.assign(v.vehicles.size(), {});
   rec_.triggers.assign(v.vehicles.size(), {});
+  rec_.arrivals.assign(v.vehicles.size(), {});
   rec_.axis_stride = v.model.vehicles.front().axis_stride();
   const auto n =
       static_cast<std::size_t>(std::llround(v.scenario.duration / v.scenario.measurement.T)) /

@@ -1,6 +1,7 @@
 // End-to-end tests through the real `platoon` binary.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -32,7 +33,9 @@ std::string slurp(const fs::path& p) {
 }
 
 Result run(const std::string& args) {
-  const fs::path err = scratch("stderr.txt");
+  static int calls = 0;  // ctest runs tests in parallel processes: one capture file per call
+  const fs::path err =
+      scratch("stderr_" + std::to_string(::getpid()) + "_" + std::to_string(calls++) + ".txt");
   const std::string cmd = std::string(PLATOON_BINARY) + " " + args + " 2>" + err.string();
   Result r{0, "", ""};
   FILE* p = popen(cmd.c_str(), "r");
@@ -41,6 +44,7 @@ Result run(const std::string& args) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.err = slurp(err);
+  fs::remove(err);
   return r;
 }
 

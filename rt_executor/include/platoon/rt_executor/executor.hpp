@@ -15,7 +15,7 @@
 //     switch e.kind:
 //       sample:  for every vehicle i: advance_i(now); p̃_i ← p_i + ζ(seed, i, axis, k)
 //                (event, self+guard: schedule check_i(now) in the trigger phase)
-//                sinks.on_sample; schedule sample(now + T)
+//                schedule observe(now) in the record phase; schedule sample(now + T)
 //       packet:  advance_receiver(now); keep the packet if newer than the one held, else stale
 //       trigger: advance_i(now); u_i ← sat(ū_i(now)); u̇̂_i by the Euler copy (self policies)
 //                schedule trigger_i(now + Δ) by the policy's rule (if < duration)
@@ -23,6 +23,7 @@
 //                advance the receiver to now and update its table, so later triggers at the
 //                same tick see it), or schedules packet(now + delay)
 //       check:   ū_i(now); if |u_i − ū_i| ≥ s_σ|u_i| + s_D: cancel trigger_i, trigger now
+//       observe: sinks.on_sample (after this instant's packets and triggers)
 //       record:  advance every vehicle to now; sinks.on_record; schedule record(now + Δ_rec)
 //   advance every vehicle to duration; fingerprint the final state; sinks.on_finish
 //
@@ -92,7 +93,7 @@ class Executor {
   const std::vector<VehicleRuntime>& vehicles() const noexcept { return vehicles_; }
 
  private:
-  enum Kind : std::uint32_t { kSample, kTrigger, kCheck, kPacket, kRecord };
+  enum Kind : std::uint32_t { kSample, kTrigger, kCheck, kPacket, kRecord, kObserve };
   struct Link {
     std::uint32_t receiver;  // index
     std::uint32_t slot;      // index into the receiver's neighbour table
@@ -107,7 +108,7 @@ class Executor {
     return RunView{seconds(tick), model_, vehicles_, scenario_};
   }
   void advance(std::size_t i, std::int64_t tick);
-  void on_sample(std::int64_t tick, Sink& sink);
+  void on_sample(std::int64_t tick);
   void on_trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended_by, Sink& sink);
   void on_check(std::size_t i, std::int64_t tick, Sink& sink);
   void deliver(std::uint32_t link, const core::Packet& pk, std::int64_t tick, Sink& sink);
@@ -126,6 +127,7 @@ class Executor {
   std::int64_t T_ticks_, Tp_ticks_, duration_ticks_, record_ticks_;
   std::int64_t now_ = 0;
   bool ran_ = false;
+  bool observe_samples_ = false;
 };
 
 }  // namespace platoon::rt

@@ -20,6 +20,7 @@ struct SampleRow {
 struct Recording {
   std::vector<std::vector<SampleRow>> samples;       // [vehicle][sample]
   std::vector<std::vector<TriggerRecord>> triggers;  // [vehicle][trigger]
+  std::vector<std::vector<double>> arrivals;  // [vehicle] packet arrival times (jumps of q_i)
   int axis_stride = 0;
 };
 
@@ -31,6 +32,9 @@ class Recorder final : public Sink {
   void on_start(const RunView& v) override;
   void on_sample(const RunView& v) override;
   void on_trigger(const TriggerRecord& r, const RunView& v) override;
+  void on_packet(int receiver, const core::Packet&, double t, bool kept) override {
+    if (kept) rec_.arrivals[static_cast<std::size_t>(receiver - 1)].push_back(t);
+  }
   const Recording& recording() const noexcept { return rec_; }
 
  private:

@@ -57,7 +57,10 @@ struct RunView {
 class Sink {
  public:
   virtual ~Sink() = default;
-  virtual bool wants_samples() const { return false; }  // on_sample at every sample instant
+  virtual bool wants_samples() const {
+    return false;
+  }                                                     // on_sample at every sample instant,
+                                                        // after its packets and triggers
   virtual bool wants_records() const { return false; }  // on_record every record_interval
   virtual void on_start(const RunView&) {}
   virtual void on_sample(const RunView&) {}
