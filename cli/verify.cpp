@@ -173,7 +173,7 @@ int verify_random(const VerifyOptions& o) {
   std::cout << fmt::format(
       "wrote {}/verify-random.json{}\n", dir.string(),
       failing
-          ? fmt::format(" and {} failing-case-*.yaml (reproduce with `platoon run FILE`)", failing)
+          ? fmt::format(" and {} failing-case-*.yaml (reproduce with `platoon verify FILE` or `platoon run FILE`)", failing)
           : "");
   return failing ? 3 : 0;
 }

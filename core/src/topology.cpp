@@ -94,27 +94,19 @@ Topology::Topology(int vehicles, std::vector<Edge> edges) : n_(vehicles), edges_
       throw InputError(f,
                        "duplicate edge " + std::to_string(e.from) + " -> " + std::to_string(e.to));
   }
-}
-
-std::vector<int> Topology::in_neighbours(int i) const {
-  std::vector<int> r;
-  for (const Edge& e : edges_)
-    if (e.to == i && e.from != 0) r.push_back(e.from);
-  std::sort(r.begin(), r.end());
-  return r;
-}
-
-std::vector<int> Topology::out_neighbours(int j) const {
-  std::vector<int> r;
-  for (const Edge& e : edges_)
-    if (e.from == j) r.push_back(e.to);
-  std::sort(r.begin(), r.end());
-  return r;
-}
-
-bool Topology::pinned(int i) const {
-  return std::any_of(edges_.begin(), edges_.end(),
-                     [i](const Edge& e) { return e.from == 0 && e.to == i; });
+  const auto nodes = static_cast<std::size_t>(n_) + 1;
+  in_.assign(nodes, {});
+  out_.assign(nodes, {});
+  pinned_.assign(nodes, 0);
+  for (const Edge& e : edges_) {
+    if (e.from == 0)
+      pinned_[static_cast<std::size_t>(e.to)] = 1;
+    else
+      in_[static_cast<std::size_t>(e.to)].push_back(e.from);
+    out_[static_cast<std::size_t>(e.from)].push_back(e.to);
+  }
+  for (auto& v : in_) std::sort(v.begin(), v.end());
+  for (auto& v : out_) std::sort(v.begin(), v.end());
 }
 
 std::vector<int> Topology::unreachable_from_reference() const {

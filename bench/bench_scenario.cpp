@@ -1,0 +1,100 @@
+// Whole runs: the paper's `linear` scenario with each integrator, and scaling to 10,000
+// vehicles (1 simulated second each, no trajectory recorded).
+#include <benchmark/benchmark.h>
+
+#include "alloc_counter.hpp"
+#include "platoon/rt_executor/executor.hpp"
+
+using namespace platoon;
+
+namespace {
+
+void BM_LinearScenario(benchmark::State& state) {
+  core::Scenario s = core::linear_scenario();
+  s.integrator.kind = state.range(0) == 0 ? core::IntegratorKind::rk4 : core::IntegratorKind::cvode;
+  double triggers = 0, wall = 0;
+  for (auto _ : state) {
+    rt::Executor ex(s);
+    rt::Sink none;
+    const rt::RunResult r = ex.run(none);
+    for (auto n : r.triggers) triggers += static_cast<double>(n);
+    wall += r.wall_seconds;
+  }
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(s.duration * static_cast<double>(state.iterations()) / wall);
+  state.counters["triggers_per_s"] = benchmark::Counter(triggers / wall);
+  state.SetLabel(state.range(0) == 0 ? "rk4" : "cvode");
+}
+BENCHMARK(BM_LinearScenario)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+// N vehicles in formation 10 m apart behind the paper's reference, small initial errors.
+core::Scenario platoon_of(int n, bool random) {
+  core::Scenario s = core::linear_scenario();
+  s.name = (random ? "random-" : "chain-") + std::to_string(n);
+  s.duration = 1.0;
+  s.metrics.t_settle = 0.5;
+  s.vehicles.clear();
+  for (int i = 0; i < n; ++i) {
+    core::VehicleSpec v;
+    v.mass = v.mass_actuator = 1800.0 + 10.0 * (i % 7);
+    v.delta = {-10.0 * i, 0.0};
+    v.p0 = {50.0 + v.delta[0] + 0.3, 5.4};
+    v.v0 = {12.0, 0.0};
+    v.p_hat0 = {v.p0[0] - 0.2, 5.45};
+    v.v_hat0 = {11.9, 0.0};
+    s.vehicles.push_back(v);
+  }
+  if (random) s.topology = {core::TopologyKind::random, {}, {std::min(0.2, 2.0 / n), std::min(0.2, 1.0 / n), 7}};
+  return s;
+}
+
+// Counts heap allocations from t = 0.5 s to the end (steady state).
+struct SteadyAllocs final : rt::Sink {
+  std::uint64_t at_half = 0;
+  bool marked = false;
+  bool wants_samples() const override { return true; }
+  void on_sample(const rt::RunView& v) override {
+    if (!marked && v.t >= 0.5) {
+      at_half = bench::alloc_stats().allocations;
+      marked = true;
+    }
+  }
+};
+
+void BM_Scaling(benchmark::State& state) {
+  const bool random = state.range(0) == 1;
+  const int n = static_cast<int>(state.range(1));
+  const core::Scenario s = platoon_of(n, random);
+  double bytes = 0, steady_allocs = 0, events = 0;
+  for (auto _ : state) {
+    bench::reset_peak();
+    const std::int64_t before = bench::alloc_stats().live_bytes;
+    rt::Executor ex(s);
+    SteadyAllocs sink;
+    const rt::RunResult r = ex.run(sink);
+    bytes = static_cast<double>(bench::alloc_stats().peak_bytes - before);
+    steady_allocs = static_cast<double>(bench::alloc_stats().allocations - sink.at_half);
+    events = static_cast<double>(r.events);
+  }
+  const double vehicle_samples = static_cast<double>(n) * s.duration / s.measurement.T;
+  state.counters["ns_per_vehicle_sample"] =
+      benchmark::Counter(vehicle_samples * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["bytes_per_vehicle"] = bytes / n;
+  state.counters["steady_allocs"] = steady_allocs;
+  state.counters["events"] = events;
+  state.SetComplexityN(n);
+  state.SetLabel(random ? "random" : "chain");
+}
+BENCHMARK(BM_Scaling)
+    ->ArgsProduct({{0}, {4, 16, 64, 256, 1024, 4096, 10000}})
+    ->ArgNames({"random", "N"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Complexity(benchmark::oN);
+BENCHMARK(BM_Scaling)
+    ->ArgsProduct({{1}, {4, 16, 64, 256, 1024, 4096, 10000}})
+    ->ArgNames({"random", "N"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Complexity(benchmark::oN);
+
+}  // namespace
