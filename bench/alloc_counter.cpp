@@ -26,14 +26,27 @@ void* counted_alloc(std::size_t n) {
 void counted_free(void* q) noexcept {
   if (!q) return;
   auto* p = static_cast<unsigned char*>(q) - kHeader;
-  platoon::bench::alloc_stats().live_bytes -= static_cast<std::int64_t>(*reinterpret_cast<std::size_t*>(p));
+  platoon::bench::alloc_stats().live_bytes -=
+      static_cast<std::int64_t>(*reinterpret_cast<std::size_t*>(p));
   std::free(p);
 }
 }  // namespace
 
-void* operator new(std::size_t n) { return counted_alloc(n); }
-void* operator new[](std::size_t n) { return counted_alloc(n); }
-void operator delete(void* p) noexcept { counted_free(p); }
-void operator delete[](void* p) noexcept { counted_free(p); }
-void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
+void* operator new(std::size_t n) {
+  return counted_alloc(n);
+}
+void* operator new[](std::size_t n) {
+  return counted_alloc(n);
+}
+void operator delete(void* p) noexcept {
+  counted_free(p);
+}
+void operator delete[](void* p) noexcept {
+  counted_free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  counted_free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  counted_free(p);
+}

@@ -11,5 +11,7 @@ struct AllocStats {
   std::int64_t live_bytes = 0, peak_bytes = 0;
 };
 AllocStats& alloc_stats();
-inline void reset_peak() { alloc_stats().peak_bytes = alloc_stats().live_bytes; }
+inline void reset_peak() {
+  alloc_stats().peak_bytes = alloc_stats().live_bytes;
+}
 }  // namespace platoon::bench

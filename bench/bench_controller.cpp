@@ -30,7 +30,8 @@ inline double trigger_compute(OneVehicle& v, double t, core::TriggerPolicy polic
     core::control_derivative(v.m(), v.pm.reference, v.held, t, v.x.data(), ub, 1e-4, ud);
     return core::self_trigger_interval(v.pm.trigger, v.held.u, ud).interval;
   }
-  if (policy == core::TriggerPolicy::event) return core::hold_error_reached(v.pm.trigger, v.held.u, ub) ? 1.0 : 0.0;
+  if (policy == core::TriggerPolicy::event)
+    return core::hold_error_reached(v.pm.trigger, v.held.u, ub) ? 1.0 : 0.0;
   return v.pm.trigger.T_p;
 }
 

@@ -20,7 +20,8 @@ void BM_QueueHold(benchmark::State& state) {
     x ^= x << 17;
     return static_cast<std::int64_t>(x >> 44);
   };
-  for (std::size_t i = 0; i < n; ++i) q->insert(next(), Phase::trigger, static_cast<std::uint32_t>(i & 1023), 0, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    q->insert(next(), Phase::trigger, static_cast<std::uint32_t>(i & 1023), 0, 0);
   for (auto _ : state) {
     const Event e = q->pop();
     q->insert(e.key.tick + next(), Phase::trigger, e.key.vehicle, 0, 0);
@@ -30,7 +31,8 @@ void BM_QueueHold(benchmark::State& state) {
   state.SetLabel(std::string(q->name()));
 }
 BENCHMARK(BM_QueueHold)
-    ->ArgsProduct({{static_cast<int>(QueueKind::indexed_heap), static_cast<int>(QueueKind::lazy_heap)},
+    ->ArgsProduct({{static_cast<int>(QueueKind::indexed_heap),
+                    static_cast<int>(QueueKind::lazy_heap)},
                    {10, 1000, 100000}})
     ->ArgNames({"impl", "pending"});
 

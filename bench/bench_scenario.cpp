@@ -20,11 +20,17 @@ void BM_LinearScenario(benchmark::State& state) {
     for (auto n : r.triggers) triggers += static_cast<double>(n);
     wall += r.wall_seconds;
   }
-  state.counters["sim_s_per_wall_s"] = benchmark::Counter(s.duration * static_cast<double>(state.iterations()) / wall);
+  state.counters["sim_s_per_wall_s"] =
+      benchmark::Counter(s.duration * static_cast<double>(state.iterations()) / wall);
   state.counters["triggers_per_s"] = benchmark::Counter(triggers / wall);
   state.SetLabel(state.range(0) == 0 ? "rk4" : "cvode");
 }
-BENCHMARK(BM_LinearScenario)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_LinearScenario)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // N vehicles in formation 10 m apart behind the paper's reference, small initial errors.
 core::Scenario platoon_of(int n, bool random) {
@@ -43,20 +49,25 @@ core::Scenario platoon_of(int n, bool random) {
     v.v_hat0 = {11.9, 0.0};
     s.vehicles.push_back(v);
   }
-  if (random) s.topology = {core::TopologyKind::random, {}, {std::min(0.2, 2.0 / n), std::min(0.2, 1.0 / n), 7}};
+  if (random)
+    s.topology = {
+        core::TopologyKind::random, {}, {std::min(0.2, 2.0 / n), std::min(0.2, 1.0 / n), 7}};
   return s;
 }
 
-// Counts heap allocations from t = 0.5 s to the end (steady state).
+// Counts heap allocations between the sample instant t = 0.5 s and the last sample instant:
+// the steady state, without set-up or the end-of-run bookkeeping.
 struct SteadyAllocs final : rt::Sink {
-  std::uint64_t at_half = 0;
+  std::uint64_t at_half = 0, at_last = 0;
   bool marked = false;
   bool wants_samples() const override { return true; }
   void on_sample(const rt::RunView& v) override {
+    const std::uint64_t now = bench::alloc_stats().allocations;
     if (!marked && v.t >= 0.5) {
-      at_half = bench::alloc_stats().allocations;
+      at_half = now;
       marked = true;
     }
+    at_last = now;
   }
 };
 
@@ -72,12 +83,13 @@ void BM_Scaling(benchmark::State& state) {
     SteadyAllocs sink;
     const rt::RunResult r = ex.run(sink);
     bytes = static_cast<double>(bench::alloc_stats().peak_bytes - before);
-    steady_allocs = static_cast<double>(bench::alloc_stats().allocations - sink.at_half);
+    steady_allocs = static_cast<double>(sink.at_last - sink.at_half);
     events = static_cast<double>(r.events);
   }
   const double vehicle_samples = static_cast<double>(n) * s.duration / s.measurement.T;
   state.counters["ns_per_vehicle_sample"] =
-      benchmark::Counter(vehicle_samples * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+      benchmark::Counter(vehicle_samples * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
   state.counters["bytes_per_vehicle"] = bytes / n;
   state.counters["steady_allocs"] = steady_allocs;
   state.counters["events"] = events;

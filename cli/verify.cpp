@@ -21,6 +21,10 @@ using nlohmann::json;
 
 namespace {
 
+std::string who(int vehicle) {
+  return vehicle ? fmt::format("AV{}", vehicle) : "all";
+}
+
 std::string fmt_num(double v) {
   return std::isnan(v) ? "-" : fmt::format("{:.4g}", v);
 }
@@ -32,8 +36,8 @@ std::string verdict_table(const std::vector<proofs::Verdict>& vs) {
   for (const auto& v : vs) {
     const std::string result = v.pass ? "pass" : (v.asserted ? "FAIL" : "viol.");
     o += fmt::format("  {:<4} {:<7} {:<36} {:>6} {:>12} {:>12} {:>12} {:>10}\n", v.claim,
-                     v.vehicle ? fmt::format("AV{}", v.vehicle) : "all", v.what, result,
-                     fmt_num(v.measured), fmt_num(v.bound), fmt_num(v.margin), fmt_num(v.time));
+                     who(v.vehicle), v.what, result, fmt_num(v.measured), fmt_num(v.bound),
+                     fmt_num(v.margin), fmt_num(v.time));
   }
   return o;
 }
@@ -41,7 +45,7 @@ std::string verdict_table(const std::vector<proofs::Verdict>& vs) {
 json verdict_json(const proofs::Verdict& v) {
   return {{"claim", v.claim},
           {"quantity", v.what},
-          {"vehicle", v.vehicle ? json(fmt::format("AV{}", v.vehicle)) : json("all")},
+          {"vehicle", who(v.vehicle)},
           {"pass", v.pass},
           {"asserted", v.asserted},
           {"measured", io::finite_or_null(v.measured)},
@@ -164,17 +168,17 @@ int verify_random(const VerifyOptions& o) {
   json summary = json::object();
   for (const auto& [claim, t] : tally) {
     const auto& wv = worst[claim];
-    std::cout << fmt::format("  {:<4} {:>8} {:>8}   margin {} (AV{}, {})\n", claim, t.first,
-                             t.second, fmt_num(wv.margin), wv.vehicle, wv.what);
+    std::cout << fmt::format("  {:<4} {:>8} {:>8}   margin {} ({}, {})\n", claim, t.first, t.second,
+                             fmt_num(wv.margin), who(wv.vehicle), wv.what);
     summary[claim] = {{"passed", t.first}, {"cases", t.second}, {"worst", verdict_json(wv)}};
   }
   out.write_file("verify-random.json", json{{"claims", summary}, {"cases", cases}}.dump(2) + "\n");
   out.commit();
-  std::cout << fmt::format(
-      "wrote {}/verify-random.json{}\n", dir.string(),
-      failing
-          ? fmt::format(" and {} failing-case-*.yaml (reproduce with `platoon verify FILE` or `platoon run FILE`)", failing)
-          : "");
+  std::cout << fmt::format("wrote {}/verify-random.json{}\n", dir.string(),
+                           failing ? fmt::format(" and {} failing-case-*.yaml (reproduce with "
+                                                 "`platoon verify FILE` or `platoon run FILE`)",
+                                                 failing)
+                                   : "");
   return failing ? 3 : 0;
 }
 
@@ -194,7 +198,7 @@ int cmd_verify(const VerifyOptions& o) {
             << verdict_table(rep.verdicts);
   for (const auto& v : rep.verdicts)
     if (!v.pass || v.claim == "C1" || v.claim == "C4")
-      std::cout << fmt::format("  {} AV{}: {}\n", v.claim, v.vehicle, v.detail);
+      std::cout << fmt::format("  {} {}: {}\n", v.claim, who(v.vehicle), v.detail);
   const fs::path json_path =
       o.json.empty() ? fs::path("out") / s.name / "verify.json" : fs::path(o.json);
   if (json_path.has_parent_path()) fs::create_directories(json_path.parent_path());

@@ -74,8 +74,24 @@ void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const 
     u_bar[axis] = axis_terms(m, axis, x, desired_trajectory(m, ref, in, t, axis)).u_bar;
 }
 
+void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                   double t, const double* x, AxisTerms terms[2]) noexcept {
+  for (int axis = 0; axis < kAxes; ++axis)
+    terms[axis] = axis_terms(m, axis, x, desired_trajectory(m, ref, in, t, axis));
+}
+
 void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                         double t, const double* x, const double u_bar[2], double h,
+                        double u_dot[2]) noexcept {
+  AxisTerms terms[2];
+  ideal_control(m, ref, in, t, x, terms);
+  terms[0].u_bar = u_bar[0];
+  terms[1].u_bar = u_bar[1];
+  control_derivative(m, ref, in, t, x, terms, h, u_dot);
+}
+
+void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                        double t, const double* x, const AxisTerms terms[2], double h,
                         double u_dot[2]) noexcept {
   // One explicit Euler step of the controller state only (the controller never reads the
   // truth); the held measurement stays, the reference and predictions move to t + h.
@@ -84,9 +100,8 @@ void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, c
   for (int axis = 0; axis < kAxes; ++axis) {
     const double* xa = x + axis * stride;
     double* ya = y.data() + axis * stride;
-    const AxisTerms a = axis_terms(m, axis, x, desired_trajectory(m, ref, in, t, axis));
     double d[axis_size(kMaxBasis)];
-    controller_rhs_axis(m, axis, in, xa, a, d);
+    controller_rhs_axis(m, axis, in, xa, terms[axis], d);
     ya[slot::p] = xa[slot::p];
     ya[slot::v] = xa[slot::v];
     for (int s = slot::p_hat; s < stride; ++s) ya[s] = xa[s] + h * d[s];
@@ -94,7 +109,7 @@ void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, c
   for (int axis = 0; axis < kAxes; ++axis) {
     const double ub =
         axis_terms(m, axis, y.data(), desired_trajectory(m, ref, in, t + h, axis)).u_bar;
-    u_dot[axis] = (ub - u_bar[axis]) / h;
+    u_dot[axis] = (ub - terms[axis].u_bar) / h;
   }
 }
 

@@ -16,17 +16,17 @@ EventHandle IndexedHeapQueue::insert(std::int64_t tick, Phase phase, std::uint32
     slots_.emplace_back();
   }
   slots_[s].event = Event{EventKey{tick, phase, vehicle, seq_++}, kind, payload};
-  heap_.push_back(s);
+  heap_.push_back({PackedKey::of(slots_[s].event.key), s});
   slots_[s].heap_pos = static_cast<std::uint32_t>(heap_.size() - 1);
   sift_up(heap_.size() - 1);
   return {s, slots_[s].generation};
 }
 
 void IndexedHeapQueue::sift_up(std::size_t pos) noexcept {
-  const std::uint32_t s = heap_[pos];
+  const Node s = heap_[pos];
   while (pos > 0) {
     const std::size_t parent = (pos - 1) / 2;
-    if (!less(s, heap_[parent])) break;
+    if (!(s.key < heap_[parent].key)) break;
     place(pos, heap_[parent]);
     pos = parent;
   }
@@ -35,12 +35,12 @@ void IndexedHeapQueue::sift_up(std::size_t pos) noexcept {
 
 void IndexedHeapQueue::sift_down(std::size_t pos) noexcept {
   const std::size_t n = heap_.size();
-  const std::uint32_t s = heap_[pos];
+  const Node s = heap_[pos];
   for (;;) {
     std::size_t child = 2 * pos + 1;
     if (child >= n) break;
-    if (child + 1 < n && less(heap_[child + 1], heap_[child])) ++child;
-    if (!less(heap_[child], s)) break;
+    if (child + 1 < n && heap_[child + 1].key < heap_[child].key) ++child;
+    if (!(heap_[child].key < s.key)) break;
     place(pos, heap_[child]);
     pos = child;
   }
@@ -54,13 +54,13 @@ void IndexedHeapQueue::release(std::uint32_t slot) noexcept {
 }
 
 void IndexedHeapQueue::remove_at(std::size_t pos) noexcept {
-  const std::uint32_t victim = heap_[pos];
-  const std::uint32_t last = heap_.back();
+  const std::uint32_t victim = heap_[pos].slot;
+  const Node last = heap_.back();
   heap_.pop_back();
   if (pos < heap_.size()) {
     place(pos, last);
     // The moved element may need to go either way.
-    if (pos > 0 && less(last, heap_[(pos - 1) / 2]))
+    if (pos > 0 && last.key < heap_[(pos - 1) / 2].key)
       sift_up(pos);
     else
       sift_down(pos);
@@ -70,8 +70,25 @@ void IndexedHeapQueue::remove_at(std::size_t pos) noexcept {
 
 Event IndexedHeapQueue::pop() {
   assert(!heap_.empty());
-  const Event e = slots_[heap_.front()].event;
-  remove_at(0);
+  const std::uint32_t victim = heap_.front().slot;
+  const Event e = slots_[victim].event;
+  const Node last = heap_.back();
+  heap_.pop_back();
+  const std::size_t n = heap_.size();
+  if (n > 0) {
+    // Bottom-up deletion (Wegener): walk the hole from the root to a leaf along the smaller
+    // children with a branch-free choice, then sift the former last element up from there.
+    // About log2(n) comparisons instead of 2·log2(n), and no unpredictable early exit.
+    std::size_t pos = 0;
+    for (std::size_t child = 1; child < n; child = 2 * pos + 1) {
+      child += static_cast<std::size_t>(child + 1 < n && heap_[child + 1].key < heap_[child].key);
+      place(pos, heap_[child]);
+      pos = child;
+    }
+    heap_[pos] = last;
+    sift_up(pos);
+  }
+  release(victim);
   return e;
 }
 
@@ -110,7 +127,8 @@ EventHandle LazyHeapQueue::insert(std::int64_t tick, Phase phase, std::uint32_t 
     slots_.emplace_back();
   }
   slots_[s].live = true;
-  heap_.push_back({Event{EventKey{tick, phase, vehicle, seq_++}, kind, payload}, s});
+  const EventKey key{tick, phase, vehicle, seq_++};
+  heap_.push_back({PackedKey::of(key), Event{key, kind, payload}, s});
   std::push_heap(heap_.begin(), heap_.end(), Later{});
   ++live_;
   return {s, slots_[s].generation};

@@ -139,17 +139,17 @@ void Executor::on_trigger(std::size_t i, std::int64_t tick, core::TriggerTerm en
   rec.ended_by = ended_by;
   if (v.last_trigger_tick >= 0) rec.since_last = seconds(tick - v.last_trigger_tick);
 
-  double u_bar[2];
-  core::ideal_control(m, model_.reference, v.held, t, v.x.data(), u_bar);
+  core::AxisTerms terms[2];
+  core::ideal_control(m, model_.reference, v.held, t, v.x.data(), terms);
   for (int a = 0; a < core::kAxes; ++a)
-    v.held.u[a] = rec.u[a] = core::saturate_input(m.plant, a, u_bar[a]);
+    v.held.u[a] = rec.u[a] = core::saturate_input(m.plant, a, terms[a].u_bar);
   v.dirty = true;
 
   std::int64_t next = -1;
   switch (tp.policy) {
     case core::TriggerPolicy::self:
     case core::TriggerPolicy::self_guard: {
-      core::control_derivative(m, model_.reference, v.held, t, v.x.data(), u_bar, model_.udot_step,
+      core::control_derivative(m, model_.reference, v.held, t, v.x.data(), terms, model_.udot_step,
                                v.u_dot);
       const core::TriggerDecision d = core::self_trigger_interval(tp, v.held.u, v.u_dot);
       rec.u_dot[0] = v.u_dot[0];
@@ -272,7 +272,8 @@ RunResult Executor::run(Sink& sink) {
   while (!queue_->empty()) {
     const Event e = queue_->pop();
     if (e.key.tick >= duration_ticks_) break;  // events at exactly t = duration are not run
-    assert(e.key.tick >= now_ && "simulated time went back");
+    // Kept in release builds: one compare per event, and a broken queue must not go unnoticed.
+    if (e.key.tick < now_) throw std::logic_error("event queue returned an event in the past");
     now_ = e.key.tick;
     if (e.key.phase != Phase::record) {  // records observe; they do not change the simulation
       fp.add(static_cast<std::uint64_t>(e.key.tick));

@@ -105,7 +105,10 @@ AxisTerms axis_terms(const VehicleModel& m, int axis, const double* x, Desired d
 void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                  double t, const double* x, double* dx) noexcept;
 
-// ū(t) on both axes (MODEL.md §8).
+// ū(t) on both axes (MODEL.md §8); the second form also returns the shared terms, which
+// control_derivative can reuse (one evaluation fewer per trigger).
+void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                   double t, const double* x, AxisTerms terms[2]) noexcept;
 void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                    double t, const double* x, double u_bar[2]) noexcept;
 
@@ -114,6 +117,10 @@ void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const 
 // h and a difference of ū (MODEL.md §9 conventions). u_bar is ū(t) from the caller.
 void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                         double t, const double* x, const double u_bar[2], double h,
+                        double u_dot[2]) noexcept;
+// The same with the terms of ideal_control at (t, x) already computed.
+void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                        double t, const double* x, const AxisTerms terms[2], double h,
                         double u_dot[2]) noexcept;
 
 }  // namespace platoon::core

@@ -53,9 +53,13 @@ class Topology {
   int vehicles() const noexcept { return n_; }
   const std::vector<Edge>& edges() const noexcept { return edges_; }
   // O(degree): adjacency lists are built once in the constructor (10,000-vehicle platoons).
-  const std::vector<int>& in_neighbours(int i) const { return in_[static_cast<std::size_t>(i)]; }   // a_ij = 1, j ≥ 1
-  const std::vector<int>& out_neighbours(int j) const { return out_[static_cast<std::size_t>(j)]; }  // receivers of j
-  bool pinned(int i) const { return pinned_[static_cast<std::size_t>(i)] != 0; }                    // b_i = 1
+  const std::vector<int>& in_neighbours(int i) const {
+    return in_[static_cast<std::size_t>(i)];
+  }  // a_ij = 1, j ≥ 1
+  const std::vector<int>& out_neighbours(int j) const {
+    return out_[static_cast<std::size_t>(j)];
+  }                                                                               // receivers of j
+  bool pinned(int i) const { return pinned_[static_cast<std::size_t>(i)] != 0; }  // b_i = 1
 
   // Vehicles that node 0 cannot reach (Boost.Graph breadth-first search), ascending.
   std::vector<int> unreachable_from_reference() const;

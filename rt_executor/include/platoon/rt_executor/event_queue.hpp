@@ -46,6 +46,22 @@ struct Event {
   std::uint32_t payload = 0;  // e.g. an index into a packet pool
 };
 
+// The key packed into two words so that a heap comparison is two integer compares:
+// hi = tick, lo = phase (2 bits) | vehicle (20 bits) | seq (42 bits). Limits: vehicle < 2^20
+// (scenarios allow 100,000), seq < 2^42 ≈ 4.4·10^12 inserts per run.
+struct PackedKey {
+  std::int64_t hi;
+  std::uint64_t lo;
+  static PackedKey of(const EventKey& k) noexcept {
+    return {k.tick, (static_cast<std::uint64_t>(k.phase) << 62) |
+                        (static_cast<std::uint64_t>(k.vehicle) << 42) |
+                        (k.seq & ((1ULL << 42) - 1))};
+  }
+  friend bool operator<(const PackedKey& a, const PackedKey& b) noexcept {
+    return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo);
+  }
+};
+
 struct EventHandle {
   std::uint32_t slot = UINT32_MAX;
   std::uint32_t generation = 0;
@@ -73,7 +89,7 @@ class IndexedHeapQueue final : public EventQueue {
   EventHandle insert(std::int64_t tick, Phase phase, std::uint32_t vehicle, std::uint32_t kind,
                      std::uint32_t payload) override;
   bool empty() const noexcept override { return heap_.empty(); }
-  const Event& peek() override { return slots_[heap_.front()].event; }
+  const Event& peek() override { return slots_[heap_.front().slot].event; }
   Event pop() override;
   bool cancel(EventHandle h) override;
   std::size_t size() const noexcept override { return heap_.size(); }
@@ -86,12 +102,15 @@ class IndexedHeapQueue final : public EventQueue {
     std::uint32_t heap_pos = UINT32_MAX;  // UINT32_MAX: free
     std::uint32_t generation = 0;
   };
-  bool less(std::uint32_t a, std::uint32_t b) const noexcept {
-    return slots_[a].event.key < slots_[b].event.key;
-  }
-  void place(std::size_t pos, std::uint32_t slot) noexcept {
-    heap_[pos] = slot;
-    slots_[slot].heap_pos = static_cast<std::uint32_t>(pos);
+  // Heap nodes carry their packed key, so sifting never touches the slots except to record
+  // the new position (one store per move).
+  struct Node {
+    PackedKey key;
+    std::uint32_t slot;
+  };
+  void place(std::size_t pos, const Node& n) noexcept {
+    heap_[pos] = n;
+    slots_[n.slot].heap_pos = static_cast<std::uint32_t>(pos);
   }
   void sift_up(std::size_t pos) noexcept;
   void sift_down(std::size_t pos) noexcept;
@@ -99,7 +118,7 @@ class IndexedHeapQueue final : public EventQueue {
   void release(std::uint32_t slot) noexcept;
 
   std::vector<Slot> slots_;
-  std::vector<std::uint32_t> heap_;  // slot indices
+  std::vector<Node> heap_;
   std::vector<std::uint32_t> free_;
   std::uint64_t seq_ = 0;
 };
@@ -118,6 +137,7 @@ class LazyHeapQueue final : public EventQueue {
 
  private:
   struct Entry {
+    PackedKey key;
     Event event;
     std::uint32_t slot;
   };
