@@ -27,6 +27,7 @@ struct VerifyOptions {
   unsigned long long seed = 1;
   double duration = 10.0;
   std::string out;
+  bool trend = false;
 };
 
 int cmd_run(const RunOptions& o);

@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
                          "Simulated seconds per random case (default 10)");
   verify_cmd->add_option("--out,-o", verify.out,
                          "Output directory for --random (default out/verify-random)");
+  verify_cmd->add_flag("--trend", verify.trend,
+                       "Also check C3's trend: 6 more runs with s_sigma and s_D at 2x, 1x, 1/2x");
 
   try {
     app.parse(argc, argv);

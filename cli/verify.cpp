@@ -1,6 +1,7 @@
 // `platoon verify`: claims C1–C6 on one run, or over random admissible topologies.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -191,13 +192,20 @@ int cmd_verify(const VerifyOptions& o) {
   ProgressLine progress(s.name + " verify");
   rt::ExecutorOptions opts;
   opts.progress = std::ref(progress);
-  const proofs::Report rep = proofs::verify_scenario(s, opts);
+  proofs::Report rep = proofs::verify_scenario(s, opts);
+  if (o.trend) {
+    auto t = proofs::check_c3_trend(s);
+    // Keep the trend rows beside the other C3 rows.
+    const auto at = std::find_if(rep.verdicts.begin(), rep.verdicts.end(),
+                                 [](const auto& v) { return v.claim == "C4"; });
+    rep.verdicts.insert(at, t.begin(), t.end());
+  }
   std::cout << fmt::format("Claims on {} (policy {}, {} timing, {} s; fingerprint {})\n", s.name,
                            core::to_string(s.trigger.policy), core::to_string(s.trigger.timing),
                            s.duration, io::hex64(rep.result.fingerprint))
             << verdict_table(rep.verdicts);
   for (const auto& v : rep.verdicts)
-    if (!v.pass || v.claim == "C1" || v.claim == "C4")
+    if (!v.pass || v.claim == "C1" || v.claim == "C4" || v.what.rfind("trend", 0) == 0)
       std::cout << fmt::format("  {} {}: {}\n", v.claim, who(v.vehicle), v.detail);
   const fs::path json_path =
       o.json.empty() ? fs::path("out") / s.name / "verify.json" : fs::path(o.json);

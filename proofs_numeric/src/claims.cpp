@@ -307,6 +307,51 @@ std::vector<Verdict> check_c6(const RunRecord& r) {
   return {vd};
 }
 
+std::vector<Verdict> check_c3_trend(const core::Scenario& base, std::vector<TrendPoint>* points) {
+  std::vector<Verdict> out;
+  for (int which = 0; which < 2; ++which) {
+    std::vector<TrendPoint> seq;
+    for (double f : {2.0, 1.0, 0.5}) {
+      core::Scenario s = base;
+      if (which == 0)
+        s.trigger.s_sigma = std::min(0.99, base.trigger.s_sigma * f);
+      else
+        s.trigger.s_D = base.trigger.s_D * f;
+      rt::Executor ex(s);
+      rt::MetricsSink m;
+      const rt::RunResult r = ex.run(m);
+      double b = 0, trig = 0;
+      for (std::size_t i = 0; i < m.metrics().vehicles.size(); ++i) {
+        b = std::max(b, m.metrics().vehicles[i].max_long_error);
+        trig += static_cast<double>(r.triggers[i]);
+      }
+      seq.push_back({s.trigger.s_sigma, s.trigger.s_D, b,
+                     100.0 * trig /
+                         static_cast<double>(r.total_samples *
+                                             static_cast<std::int64_t>(r.triggers.size()))});
+    }
+    Verdict vd;
+    vd.claim = "C3";
+    vd.what = which == 0 ? "trend: b as s_sigma shrinks [m]" : "trend: b as s_D shrinks [m]";
+    // Measured: the largest growth of b from one step to the next (≤ 0 passes).
+    double growth = -kInf;
+    for (std::size_t k = 1; k < seq.size(); ++k)
+      growth = std::max(growth, seq[k].bound - seq[k - 1].bound);
+    vd.measured = growth;
+    vd.bound = 0.0;
+    vd.margin = -growth;
+    vd.pass = growth <= 0.0;
+    vd.detail = "b = ";
+    for (const auto& p : seq)
+      vd.detail += fmt::format("{:.4g} m at {} = {:.4g} ({:.2f}% triggers); ", p.bound,
+                               which == 0 ? "s_sigma" : "s_D", which == 0 ? p.s_sigma : p.s_D,
+                               p.triggers_ratio);
+    out.push_back(vd);
+    if (points) points->insert(points->end(), seq.begin(), seq.end());
+  }
+  return out;
+}
+
 Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts) {
   rt::Executor ex(s, opts);
   rt::Recorder rec;

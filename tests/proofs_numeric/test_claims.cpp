@@ -154,3 +154,26 @@ TEST(Verify, CounterexampleYamlReproduces) {
   }
   GTEST_SKIP() << "no failing case among seeds 1..20: nothing to reproduce";
 }
+
+// The trend check runs three values per constant and passes exactly when b never grows along
+// the shrinking sequence; its verdict must agree with the numbers it reports.
+TEST(C3, TrendVerdictMatchesItsPoints) {
+  core::Scenario s = core::linear_scenario();
+  s.duration = 5.0;
+  s.metrics.t_settle = 2.0;
+  std::vector<proofs::TrendPoint> pts;
+  const auto v = proofs::check_c3_trend(s, &pts);
+  ASSERT_EQ(v.size(), 2u);
+  ASSERT_EQ(pts.size(), 6u);
+  EXPECT_DOUBLE_EQ(pts[0].s_sigma, 0.2);
+  EXPECT_DOUBLE_EQ(pts[2].s_sigma, 0.05);
+  EXPECT_DOUBLE_EQ(pts[5].s_D, 0.025);
+  for (int c = 0; c < 2; ++c) {
+    const auto* p = &pts[static_cast<std::size_t>(3 * c)];
+    const double growth = std::max(p[1].bound - p[0].bound, p[2].bound - p[1].bound);
+    EXPECT_DOUBLE_EQ(v[static_cast<std::size_t>(c)].measured, growth);
+    EXPECT_EQ(v[static_cast<std::size_t>(c)].pass, growth <= 0.0);
+    // Smaller thresholds trigger more often: the ratio must rise along the sequence.
+    EXPECT_LT(p[0].triggers_ratio, p[2].triggers_ratio);
+  }
+}

@@ -100,3 +100,30 @@ TEST(TopologyCondition, EigenvaluesMatchSpanningTree) {
   EXPECT_FALSE(bad.admissible());
   EXPECT_NEAR(proofs::min_real_eigenvalue(bad.H()), 0.0, 1e-12);
 }
+
+// V of a recording: with one vehicle at a hand-made state the series is that vehicle's V_i at
+// every sample; an interval with a packet arrival is marked unclean and counted, and V̇ is the
+// forward difference elsewhere.
+TEST(LyapunovSeries, JumpIntervalsExcluded) {
+  const core::Scenario s = core::linear_scenario();
+  const core::PlatoonModel pm = core::build_platoon(s);
+  rt::Recording rec;
+  rec.samples.resize(1);
+  rec.triggers.resize(1);
+  rec.arrivals = {{0.0025}};
+  for (int k = 0; k < 5; ++k) {
+    rt::SampleRow r;
+    r.t = 0.001 * k;
+    r.z1[0] = 1.0 - 0.1 * k;  // ½ z1² decreases
+    rec.samples[0].push_back(r);
+  }
+  std::vector<proofs::AxisWeights> ideal(1);
+  for (auto& w : ideal[0]) w.w.assign(5, 0.0);
+  const proofs::LyapunovSeries ls = proofs::lyapunov_series(pm, rec, ideal);
+  ASSERT_EQ(ls.V.size(), 5u);
+  EXPECT_NEAR(ls.V[0], 0.5, 1e-12);  // W̃ = Θ̃ = 0, e_o = 0: only ½ z1²
+  EXPECT_NEAR(ls.Vdot[0], (0.5 * 0.81 - 0.5) / 0.001, 1e-9);
+  EXPECT_EQ(ls.clean[2], 0);  // [2 ms, 3 ms] contains the arrival at 2.5 ms
+  EXPECT_EQ(ls.clean[1], 1);
+  EXPECT_EQ(ls.jumps, 1u);
+}

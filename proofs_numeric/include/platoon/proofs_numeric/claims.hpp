@@ -68,6 +68,16 @@ struct Report {
   }
 };
 
+// C3's trend (CLAIMS.md): the ultimate bound b (largest |longitudinal error| of any vehicle
+// after t_settle) must not grow as s_σ and s_D shrink. Runs the scenario at s_σ ∈ {2, 1, ½}×
+// and s_D ∈ {2, 1, ½}× the scenario's value (one constant at a time, metrics only) and returns
+// one verdict per constant: pass when b is non-increasing along the shrinking sequence.
+struct TrendPoint {
+  double s_sigma, s_D, bound, triggers_ratio;
+};
+std::vector<Verdict> check_c3_trend(const core::Scenario& s,
+                                    std::vector<TrendPoint>* points = nullptr);
+
 // Runs the scenario with a Recorder and checks C1–C6.
 Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts = {});
 
