@@ -45,11 +45,11 @@ void ProgressLine::operator()(double t, double duration) {
             << std::flush;
 }
 
-core::TriggerPolicy parse_policy(const std::string& name) {
+core::TriggerPolicy parse_policy(const std::string& name, const std::string& option) {
   for (auto p : {core::TriggerPolicy::self, core::TriggerPolicy::periodic,
                  core::TriggerPolicy::event, core::TriggerPolicy::self_guard})
     if (core::to_string(p) == name) return p;
-  throw core::InputError("--policy",
+  throw core::InputError(option,
                          "must be one of self, periodic, event, self+guard, got '" + name + "'");
 }
 
@@ -71,7 +71,7 @@ int run_compare(const RunOptions& o, const core::Scenario& base) {
   std::vector<io::CompareRow> rows;
   for (const std::string& name : o.compare) {
     core::Scenario s = base;
-    s.trigger.policy = parse_policy(name);
+    s.trigger.policy = parse_policy(name, "--compare");
     MetricsRun r = run_metrics(s, base.name + " / " + name);
     rows.push_back({name, r.result, r.metrics});
   }

@@ -23,7 +23,8 @@ class ProgressLine {
   int last_decile_ = -1;
 };
 
-core::TriggerPolicy parse_policy(const std::string& name);
+// `option` names the flag in the error (--policy, --compare).
+core::TriggerPolicy parse_policy(const std::string& name, const std::string& option = "--policy");
 
 struct MetricsRun {
   rt::RunResult result;

@@ -1,5 +1,4 @@
 include(GoogleTest)
-set(PLATOON_BINARY $<TARGET_FILE:platoon>)
 
 platoon_add_test(test_core
   SOURCES core/test_reference.cpp core/test_noise.cpp core/test_rbf.cpp core/test_controller.cpp

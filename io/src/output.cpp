@@ -4,12 +4,16 @@
 
 #include <stdexcept>
 
+#include "platoon/core/error.hpp"
+
 namespace platoon::io {
 
 namespace fs = std::filesystem;
 
 OutputDir::OutputDir(fs::path final_dir) : final_(std::move(final_dir)) {
   if (final_.empty()) final_ = ".";
+  if (fs::exists(final_) && !fs::is_directory(final_))
+    throw core::InputError("--out", "'" + final_.string() + "' exists and is not a directory");
   fs::path parent = fs::absolute(final_).parent_path();
   if (!fs::exists(parent))
     fs::create_directories(parent);  // only parents; DIR itself comes at commit

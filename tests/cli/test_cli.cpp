@@ -149,6 +149,16 @@ TEST(Cli, BadInputExitsTwoAndLeavesNothing) {
   EXPECT_NE(r.err.find("trigger.s_sigma"), std::string::npos) << r.err;
   expect_nothing_left(out);
   EXPECT_EQ(run("frobnicate").code, 2);
+  // --out naming an existing file, a policy name that does not exist, a negative speed.
+  const fs::path file = scratch("plain_file");
+  std::ofstream(file) << "x";
+  r = run("run linear --set duration=1 --set metrics.t_settle=0 --out " + file.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  r = run("run linear --compare periodic,sometimes --out " + scratch("c3").string());
+  EXPECT_NE(r.err.find("--compare"), std::string::npos) << r.err;
+  EXPECT_EQ(run("run linear --realtime -1").code, 2);
+  EXPECT_EQ(run("verify --random 3 --vehicles 9..2").code, 2);
 }
 
 // show-config prints the effective scenario; feeding it back reproduces the run exactly.
