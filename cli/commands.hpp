@@ -28,6 +28,7 @@ struct VerifyOptions {
   double duration = 10.0;
   std::string out;
   bool trend = false;
+  int jobs = 1;
 };
 
 int cmd_run(const RunOptions& o);

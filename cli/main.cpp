@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
+#include <thread>
 
 #include "commands.hpp"
 #include "platoon/core/error.hpp"
@@ -66,6 +68,12 @@ int main(int argc, char** argv) {
                          "Simulated seconds per random case (default 10)");
   verify_cmd->add_option("--out,-o", verify.out,
                          "Output directory for --random (default out/verify-random)");
+  verify.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  verify_cmd
+      ->add_option("--jobs,-j", verify.jobs,
+                   "Threads for --random (default: all cores; results do not depend on it)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   verify_cmd->add_flag("--trend", verify.trend,
                        "Also check C3's trend: 6 more runs with s_sigma and s_D at 2x, 1x, 1/2x");
 

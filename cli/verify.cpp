@@ -2,9 +2,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "commands.hpp"
 #include "platoon/core/error.hpp"
@@ -131,13 +135,46 @@ int verify_random(const VerifyOptions& o) {
   std::map<std::string, proofs::Verdict> worst;
   json cases = json::array();
   int failing = 0;
+  // Cases are independent: run them on --jobs threads, each case single-threaded and keyed only
+  // by its seed, then fold the results in case order, so every output byte is the same whatever
+  // the thread count.
+  if (o.policy.size()) parse_policy(o.policy);  // bad input fails before any work
+  struct Outcome {
+    core::Scenario scenario;
+    std::vector<proofs::Verdict> verdicts;
+  };
+  std::vector<Outcome> outcomes(static_cast<std::size_t>(o.random));
+  std::atomic<int> next{0}, done{0};
+  std::mutex progress_mutex;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (int c; (c = next++) < o.random;) {
+      try {
+        const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(c);
+        core::Scenario s = proofs::random_case(proofs::draw_case(seed, lo, hi, o.duration));
+        if (!o.policy.empty()) s.trigger.policy = parse_policy(o.policy);
+        outcomes[static_cast<std::size_t>(c)] = {s, proofs::verify_scenario(s).verdicts};
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        if (!error) error = std::current_exception();
+      }
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      std::cerr << fmt::format("\r[platoon] verify --random: case {}/{}", ++done, o.random)
+                << std::flush;
+    }
+  };
+  const int jobs = std::clamp(o.jobs, 1, 256);
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
   for (int c = 0; c < o.random; ++c) {
     const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(c);
-    core::Scenario s = proofs::random_case(proofs::draw_case(seed, lo, hi, o.duration));
-    if (!o.policy.empty()) s.trigger.policy = parse_policy(o.policy);
-    const proofs::Report rep = proofs::verify_scenario(s);
+    const Outcome& oc = outcomes[static_cast<std::size_t>(c)];
+    const core::Scenario& s = oc.scenario;
     bool ok = true;
-    for (const auto& v : rep.verdicts) {
+    for (const auto& v : oc.verdicts) {
       if (!v.asserted) continue;
       auto& t = tally[v.claim];
       ++t.second;
@@ -156,9 +193,6 @@ int verify_random(const VerifyOptions& o) {
     }
     cases.push_back(
         {{"seed", seed}, {"vehicles", s.vehicles.size()}, {"pass", ok}, {"yaml", file}});
-    std::cerr << fmt::format("\r[platoon] verify --random: case {}/{} ({} failing)", c + 1,
-                             o.random, failing)
-              << std::flush;
   }
   std::cerr << "\n";
   std::cout << fmt::format(

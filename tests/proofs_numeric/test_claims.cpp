@@ -177,3 +177,25 @@ TEST(C3, TrendVerdictMatchesItsPoints) {
     EXPECT_LT(p[0].triggers_ratio, p[2].triggers_ratio);
   }
 }
+
+// verify --random: the output files are byte-identical whatever the thread count.
+TEST(Verify, RandomSweepIndependentOfJobs) {
+  const fs::path a = fs::path(testing::TempDir()) / "vr_j1",
+                 b = fs::path(testing::TempDir()) / "vr_j2";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  std::string out;
+  const std::string common = "verify --random 4 --vehicles 2..5 --duration 2 --seed 11 ";
+  const int c1 = run_binary(common + "--jobs 1 --out " + a.string(), out);
+  const int c2 = run_binary(common + "--jobs 2 --out " + b.string(), out);
+  EXPECT_EQ(c1, c2);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string ja = slurp(a / "verify-random.json");
+  EXPECT_GT(ja.size(), 100u);
+  EXPECT_EQ(ja, slurp(b / "verify-random.json"));
+}
