@@ -216,6 +216,53 @@ std::vector<Verdict> check_c3(const RunRecord& r) {
   return out;
 }
 
+namespace {
+
+// Fits (α, β) and checks V(t) ≤ β/α + (V(0) − β/α)e^{−αt} pointwise (CLAIMS.md C4).
+void bound_check(C4Detail& d, double t_settle) {
+  const auto& S = d.series;
+  d.V0 = S.V.front();
+  std::size_t ks = 0;
+  while (ks + 1 < S.t.size() && S.t[ks] < t_settle) ++ks;
+  d.V_settle = S.V[ks];
+  d.ab = fit_alpha_beta(S, d.V_settle);
+  const double a = d.ab.alpha, ratio = d.ab.beta / d.ab.alpha;
+  std::size_t outside = 0, rising = 0;
+  d.worst_excess = -kInf;
+  for (std::size_t k = 0; k < S.V.size(); ++k) {
+    const double excess = S.V[k] - (ratio + (d.V0 - ratio) * std::exp(-a * S.t[k]));
+    if (excess > d.worst_excess) d.worst_excess = excess, d.worst_excess_time = S.t[k];
+    if (S.clean[k] && S.V[k] > ratio) {
+      ++outside;
+      if (S.Vdot[k] >= 0) ++rising;
+    }
+  }
+  d.rising_outside_fraction =
+      outside ? static_cast<double>(rising) / static_cast<double>(outside) : 0.0;
+}
+
+Verdict c4_verdict(const C4Detail& d, const std::string& what) {
+  Verdict vd;
+  vd.claim = "C4";
+  vd.what = what;
+  vd.measured = d.worst_excess;
+  vd.bound = 0.0;
+  vd.margin = -d.worst_excess;
+  vd.time = d.worst_excess_time;
+  // Pointwise with a relative float tolerance: V and the bound are O(V0).
+  vd.pass = d.ab.found && d.worst_excess <= 1e-9 * std::max(1.0, d.V0);
+  const double ratio = d.ab.beta / d.ab.alpha;
+  vd.detail = fmt::format(
+      "alpha = {:.4g}, beta = {:.4g}, beta/alpha = {:.4g} (V(t_settle) = {:.4g}, V(0) = {:.4g}){}; "
+      "{:.2f}% of clean instants with V > beta/alpha have Vdot >= 0; {} jump intervals excluded",
+      d.ab.alpha, d.ab.beta, ratio, d.V_settle, d.V0,
+      d.ab.found ? "" : " - NO alpha keeps beta/alpha <= V(t_settle)",
+      100.0 * d.rising_outside_fraction, d.series.jumps);
+  return vd;
+}
+
+}  // namespace
+
 std::vector<Verdict> check_c4(const RunRecord& r, C4Detail* detail) {
   C4Detail d;
   const std::size_t n = r.rec.samples.size();
@@ -233,44 +280,20 @@ std::vector<Verdict> check_c4(const RunRecord& r, C4Detail* detail) {
     }
   }
   d.series = lyapunov_series(r.model, r.rec, ideal);
-  const auto& S = d.series;
-  Verdict vd;
-  vd.claim = "C4";
-  vd.what = "max V(t) - [b/a + (V0 - b/a)e^-at]";
-  if (S.V.empty()) return {};
-  d.V0 = S.V.front();
-  std::size_t ks = 0;
-  while (ks + 1 < S.t.size() && S.t[ks] < r.scenario.metrics.t_settle) ++ks;
-  d.V_settle = S.V[ks];
-  d.ab = fit_alpha_beta(S, d.V_settle);
-  const double a = d.ab.alpha, ratio = d.ab.beta / d.ab.alpha;
-  std::size_t outside = 0, rising = 0;
-  d.worst_excess = -kInf;
-  for (std::size_t k = 0; k < S.V.size(); ++k) {
-    const double bound = ratio + (d.V0 - ratio) * std::exp(-a * S.t[k]);
-    const double excess = S.V[k] - bound;
-    if (excess > d.worst_excess) d.worst_excess = excess, d.worst_excess_time = S.t[k];
-    if (S.clean[k] && S.V[k] > ratio) {
-      ++outside;
-      if (S.Vdot[k] >= 0) ++rising;
-    }
-  }
-  d.rising_outside_fraction =
-      outside ? static_cast<double>(rising) / static_cast<double>(outside) : 0.0;
-  vd.measured = d.worst_excess;
-  vd.bound = 0.0;
-  vd.margin = -d.worst_excess;
-  vd.time = d.worst_excess_time;
-  // Pointwise with a relative float tolerance: V and the bound are O(V0).
-  vd.pass = d.ab.found && d.worst_excess <= 1e-9 * std::max(1.0, d.V0);
-  vd.detail = fmt::format(
-      "alpha = {:.4g}, beta = {:.4g}, beta/alpha = {:.4g} (V(t_settle) = {:.4g}, V(0) = {:.4g}){}; "
-      "{:.2f}% of clean instants with V > beta/alpha have Vdot >= 0; {} jump intervals excluded",
-      a, d.ab.beta, ratio, d.V_settle, d.V0,
-      d.ab.found ? "" : " - NO alpha keeps beta/alpha <= V(t_settle)",
-      100.0 * d.rising_outside_fraction, S.jumps);
+  if (d.series.V.empty()) return {};
+  bound_check(d, r.scenario.metrics.t_settle);
+  Verdict vd = c4_verdict(d, "max V(t) - [b/a + (V0 - b/a)e^-at]");
+  // Diagnostic: the same check on the tracking and observer part of V alone, which tells
+  // whether a failure comes from the weight-error terms. Reported, not asserted (CLAIMS.md
+  // defines C4 with the whole V).
+  C4Detail e;
+  e.series = lyapunov_series(r.model, r.rec, ideal, false);
+  bound_check(e, r.scenario.metrics.t_settle);
+  Verdict ve = c4_verdict(e, "same, V without W~ and Theta~ terms");
+  ve.asserted = false;
+  ve.detail = "diagnostic, not asserted: " + ve.detail;
   if (detail) *detail = std::move(d);
-  return {vd};
+  return {vd, ve};
 }
 
 std::vector<Verdict> check_c5(const core::Topology& t) {

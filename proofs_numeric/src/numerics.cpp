@@ -65,13 +65,14 @@ IdealWeights fit_ideal_weights(const core::RbfNetwork& rbf, const core::PlantPar
 }
 
 double lyapunov_term(const core::VehicleModel& m, const rt::SampleRow& row,
-                     const Eigen::Matrix2d& P_o, const AxisWeights& ideal) {
+                     const Eigen::Matrix2d& P_o, const AxisWeights& ideal, bool with_weights) {
   const int stride = m.axis_stride();
   double V = 0;
   for (int a = 0; a < core::kAxes; ++a) {
     const double* x = row.x.data() + a * stride;
     Eigen::Vector2d e(x[p] - x[p_hat], x[v] - x[v_hat]);
     V += 0.5 * row.z1[a] * row.z1[a] + 0.5 * row.z2[a] * row.z2[a] + 0.5 * e.dot(P_o * e);
+    if (!with_weights) continue;
     if (m.gains.Gamma > 0)
       for (int k = 0; k < m.rbf.count; ++k) {
         const double wt = ideal[a].w[static_cast<std::size_t>(k)] - x[w + k];
@@ -86,7 +87,7 @@ double lyapunov_term(const core::VehicleModel& m, const rt::SampleRow& row,
 }
 
 LyapunovSeries lyapunov_series(const core::PlatoonModel& pm, const rt::Recording& rec,
-                               const std::vector<AxisWeights>& ideal) {
+                               const std::vector<AxisWeights>& ideal, bool with_weights) {
   LyapunovSeries s;
   const std::size_t n = rec.samples.size();
   if (n == 0) return s;
@@ -96,7 +97,7 @@ LyapunovSeries lyapunov_series(const core::PlatoonModel& pm, const rt::Recording
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Matrix2d P_o = observer_lyapunov(pm.vehicles[i].gains.L1, pm.vehicles[i].gains.L2);
     for (std::size_t k = 0; k < K; ++k)
-      s.V[k] += lyapunov_term(pm.vehicles[i], rec.samples[i][k], P_o, ideal[i]);
+      s.V[k] += lyapunov_term(pm.vehicles[i], rec.samples[i][k], P_o, ideal[i], with_weights);
   }
   for (std::size_t k = 0; k < K; ++k) s.t[k] = rec.samples[0][k].t;
   s.Vdot.assign(K, 0.0);

@@ -109,7 +109,7 @@ TEST(Verify, LinearSelfGuard) {
     if (v.claim != "C4") {
       EXPECT_TRUE(v.pass) << v.claim << " AV" << v.vehicle << ": " << v.detail;
     }
-  EXPECT_EQ(rep.verdicts.size(), 4u + 4u + 8u + 1u + 1u + 1u);
+  EXPECT_EQ(rep.verdicts.size(), 4u + 4u + 8u + 2u + 1u + 1u);  // C4: V and its tracking part
 }
 
 // The exit code agrees with the printed table: 3 exactly when some asserted claim prints FAIL.

@@ -28,9 +28,11 @@ IdealWeights fit_ideal_weights(const core::RbfNetwork& rbf, const core::PlantPar
                                double v_min, double v_max, int grid = 401);
 using AxisWeights = std::array<IdealWeights, 2>;
 
-// One vehicle's Lyapunov term V_i at one sample (CLAIMS.md C4).
+// One vehicle's Lyapunov term V_i at one sample (CLAIMS.md C4). Without the weights it is the
+// tracking and observer part ½z1² + ½z2² + ½e_oᵀP_o e_o only (a diagnostic of C4).
 double lyapunov_term(const core::VehicleModel& m, const rt::SampleRow& row,
-                     const Eigen::Matrix2d& P_o, const AxisWeights& ideal);
+                     const Eigen::Matrix2d& P_o, const AxisWeights& ideal,
+                     bool with_weights = true);
 
 // V(t) = Σ_i V_i at every recorded sample, and V̇ by forward differences over the sample
 // intervals in which no vehicle received a packet (q_i jumps there); `clean[k]` says whether
@@ -41,7 +43,7 @@ struct LyapunovSeries {
   std::size_t jumps = 0;  // intervals excluded
 };
 LyapunovSeries lyapunov_series(const core::PlatoonModel& pm, const rt::Recording& rec,
-                               const std::vector<AxisWeights>& ideal);
+                               const std::vector<AxisWeights>& ideal, bool with_weights = true);
 
 // The (α, β) of V̇ ≤ −αV + β: for α on a log grid in [1e-4, 1e3], β(α) = max over clean
 // instants of (V̇ + αV); the largest α with β(α)/α ≤ V_settle is chosen. found = false when no α
