@@ -5,7 +5,9 @@
 namespace platoon::core {
 
 PlatoonModel build_platoon(const Scenario& s) {
-  validate(s);
+  std::optional<Topology> built;
+  validate(s, &built);  // builds the topology once; an admissible scenario always yields it
+  const Topology& topo = *built;
   PlatoonModel pm;
   pm.reference = ReferenceTrajectory(s.reference_x, s.reference_y);
   pm.trigger = s.trigger;
@@ -13,7 +15,6 @@ PlatoonModel build_platoon(const Scenario& s) {
   pm.zeta_bar = s.measurement.zeta_bar;
   pm.udot_step = s.controller.udot_step;
   const int n = static_cast<int>(s.vehicles.size());
-  const Topology topo = Topology::build(s.topology, n);
   const RbfNetwork rbf = RbfNetwork::evenly_spaced(s.controller.rbf.count, s.controller.rbf.lo,
                                                    s.controller.rbf.hi, s.controller.rbf.width);
   pm.vehicles.resize(n);

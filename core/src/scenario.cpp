@@ -131,7 +131,7 @@ void check_reference(Checker& c, const std::string& f, const ReferenceAxisSpec& 
 
 }  // namespace
 
-std::vector<std::string> validation_errors(const Scenario& s) {
+std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topology>* topology) {
   Checker c;
   using B = Checker::Bound;
   if (s.name.empty()) c.errors.push_back("name: must not be empty");
@@ -242,7 +242,9 @@ std::vector<std::string> validation_errors(const Scenario& s) {
   // Topology last: its constructor checks edge ranges, then admissibility (MODEL.md §1).
   if (!s.vehicles.empty() && s.vehicles.size() <= 100000) {
     try {
-      Topology::build(s.topology, static_cast<int>(s.vehicles.size())).require_admissible();
+      Topology t = Topology::build(s.topology, static_cast<int>(s.vehicles.size()));
+      t.require_admissible();
+      if (topology) topology->emplace(std::move(t));
     } catch (const InputError& e) {
       c.errors.push_back(e.what());
     }
@@ -250,8 +252,8 @@ std::vector<std::string> validation_errors(const Scenario& s) {
   return c.errors;
 }
 
-void validate(const Scenario& s) {
-  const std::vector<std::string> errors = validation_errors(s);
+void validate(const Scenario& s, std::optional<Topology>* topology) {
+  const std::vector<std::string> errors = validation_errors(s, topology);
   if (errors.empty()) return;
   std::string msg = errors.size() == 1
                         ? "invalid scenario:"

@@ -23,16 +23,12 @@ void FormationCsvSink::on_record(const rt::RunView& v) {
   const double rx = v.model.reference.at(v.t, 0).p, ry = v.model.reference.at(v.t, 1).p;
   fmt::format_to(std::back_inserter(b), "{:.6f},{:.9g},{:.9g}", v.t, rx, ry);
   for (std::size_t i = 0; i < v.vehicles.size(); ++i) {
-    const auto& m = v.model.vehicles[i];
     const double px = v.state(i, 0, p), py = v.state(i, 1, p);
-    double e_long = px - (rx + m.delta[0]), dist = 0.0;
-    if (i > 0) {
-      const double qx = v.state(i - 1, 0, p), qy = v.state(i - 1, 1, p);
-      e_long = (qx - px) - (v.model.vehicles[i - 1].delta[0] - m.delta[0]);
-      dist = std::hypot(qx - px, qy - py);
-    }
-    fmt::format_to(std::back_inserter(b), ",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", px, py, e_long,
-                   py - (ry + m.delta[1]), dist);
+    const double qx = i > 0 ? v.state(i - 1, 0, p) : 0.0, qy = i > 0 ? v.state(i - 1, 1, p) : 0.0;
+    const double dist = i > 0 ? std::hypot(qx - px, qy - py) : 0.0;
+    fmt::format_to(std::back_inserter(b), ",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", px, py,
+                   core::longitudinal_error(v.model, i, px, qx, rx),
+                   core::lateral_error(v.model, i, py, ry), dist);
   }
   b.push_back('\n');
   out_.write(b.data(), static_cast<std::streamsize>(b.size()));

@@ -161,11 +161,10 @@ std::vector<Verdict> check_c3(const RunRecord& r) {
       for (int j = 0; j < m.state_size(); ++j)
         finite = finite && std::isfinite(s.x[static_cast<std::size_t>(j)]);
       const double rx = r.model.reference.at(s.t, 0).p, ry = r.model.reference.at(s.t, 1).p;
-      double e_long = s.x[p] - (rx + m.delta[0]);
-      if (i > 0)
-        e_long = (r.rec.samples[i - 1][k].x[p] - s.x[p]) -
-                 (r.model.vehicles[i - 1].delta[0] - m.delta[0]);
-      const double e_lat = s.x[static_cast<std::size_t>(st + p)] - (ry + m.delta[1]);
+      const double prev_x = i > 0 ? r.rec.samples[i - 1][k].x[p] : 0.0;
+      const double e_long = core::longitudinal_error(r.model, i, s.x[p], prev_x, rx);
+      const double e_lat =
+          core::lateral_error(r.model, i, s.x[static_cast<std::size_t>(st + p)], ry);
       if (std::fabs(e_long) > ms.spacing_uub) settle_long = s.t;
       if (s.t < ms.t_settle) continue;
       if (std::fabs(e_long) > b_long) b_long = std::fabs(e_long), t_long = s.t;

@@ -150,12 +150,9 @@ void Executor::on_trigger(std::size_t i, std::int64_t tick, core::TriggerTerm en
     case core::TriggerPolicy::self:
     case core::TriggerPolicy::self_guard: {
       core::control_derivative(m, model_.reference, v.held, t, v.x.data(), terms, model_.udot_step,
-                               v.u_dot);
-      const core::TriggerDecision d = core::self_trigger_interval(tp, v.held.u, v.u_dot);
-      rec.u_dot[0] = v.u_dot[0];
-      rec.u_dot[1] = v.u_dot[1];
+                               rec.u_dot);
+      const core::TriggerDecision d = core::self_trigger_interval(tp, v.held.u, rec.u_dot);
       rec.next_term = d.term;
-      rec.axis = d.axis;
       next =
           tp.timing == core::TriggerTiming::sampled
               ? tick + core::sampled_steps(d.interval, model_.T) * T_ticks_

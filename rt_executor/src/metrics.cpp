@@ -21,18 +21,15 @@ void MetricsSink::on_sample(const RunView& v) {
   const core::ReferenceSample rx = v.model.reference.at(t, 0), ry = v.model.reference.at(t, 1);
   for (std::size_t i = 0; i < n; ++i) {
     VehicleMetrics& vm = m_.vehicles[i];
-    const core::VehicleModel& mod = v.model.vehicles[i];
     const double px = v.state(i, 0, p), py = v.state(i, 1, p);
-    double e_long;
-    if (i == 0) {
-      e_long = px - (rx.p + mod.delta[0]);
-    } else {
-      const double gap = v.state(i - 1, 0, p) - px;
-      e_long = gap - (v.model.vehicles[i - 1].delta[0] - mod.delta[0]);
+    const double prev_x = i > 0 ? v.state(i - 1, 0, p) : 0.0;
+    const double e_long = core::longitudinal_error(v.model, i, px, prev_x, rx.p);
+    if (i > 0) {
+      const double gap = prev_x - px;
       vm.min_spacing = std::min(vm.min_spacing, gap);
       if (gap <= 0) m_.spacing_reversed = true;
     }
-    const double e_lat = py - (ry.p + mod.delta[1]);
+    const double e_lat = core::lateral_error(v.model, i, py, ry.p);
     const double eo = std::hypot(px - v.state(i, 0, p_hat), py - v.state(i, 1, p_hat));
     vm.max_observer_error_all = std::max(vm.max_observer_error_all, eo);
     if (std::fabs(e_lat) > lateral_uub_) vm.lateral_settling_time = t;

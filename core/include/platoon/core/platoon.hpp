@@ -19,6 +19,20 @@ struct PlatoonModel {
   double udot_step = 1e-4;
 };
 
+// Formation errors of vehicle index i, one definition for the metrics, the figures and C3:
+// longitudinal: AV1 to the reference, p_1x − (r_x + δ_1x); AVi (i ≥ 2) to its predecessor's
+// spacing, (p_{i−1,x} − p_{i,x}) − (δ_{i−1,x} − δ_{i,x}) (p_prev_x unused for AV1);
+// lateral: p_iy − (r_y + δ_iy).
+inline double longitudinal_error(const PlatoonModel& pm, std::size_t i, double p_x, double p_prev_x,
+                                 double r_x) noexcept {
+  if (i == 0) return p_x - (r_x + pm.vehicles[0].delta[0]);
+  return (p_prev_x - p_x) - (pm.vehicles[i - 1].delta[0] - pm.vehicles[i].delta[0]);
+}
+inline double lateral_error(const PlatoonModel& pm, std::size_t i, double p_y,
+                            double r_y) noexcept {
+  return p_y - (r_y + pm.vehicles[i].delta[1]);
+}
+
 // Validates first (throws InputError); then builds.
 PlatoonModel build_platoon(const Scenario& s);
 

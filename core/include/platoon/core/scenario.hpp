@@ -2,6 +2,7 @@
 // A scenario: plain structs with every constant of MODEL.md, the built-in `linear` and
 // `linear-queue` defaults of MODEL.md §10, and validation that names the bad field.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -113,8 +114,11 @@ std::vector<std::string> builtin_scenario_names();
 Scenario builtin_scenario(const std::string& name);
 
 // Every out-of-range value, each with its field path and allowed range; empty when valid.
-std::vector<std::string> validation_errors(const Scenario& s);
+// The topology is built on the way (a random one of 10,000 vehicles costs O(N²) draws);
+// `topology`, when given, receives it if it is admissible, so callers need not build it again.
+std::vector<std::string> validation_errors(const Scenario& s,
+                                           std::optional<Topology>* topology = nullptr);
 // Throws InputError listing every problem (including a non-admissible topology).
-void validate(const Scenario& s);
+void validate(const Scenario& s, std::optional<Topology>* topology = nullptr);
 
 }  // namespace platoon::core

@@ -27,9 +27,6 @@ class Channel {
   void count_delivered() noexcept { ++counters_.delivered; }
   void count_stale() noexcept { ++counters_.stale; }
   const ChannelCounters& counters() const noexcept { return counters_; }
-  bool ideal() const noexcept {
-    return spec_.delay == 0.0 && spec_.jitter == 0.0 && spec_.loss == core::LossModel::none;
-  }
 
  private:
   core::ChannelSpec spec_;

@@ -20,7 +20,6 @@ struct VehicleRuntime {
   std::int64_t last_trigger_tick = -1;
   std::uint64_t triggers = 0;
   std::uint64_t packets_sent = 0;
-  double u_dot[2] = {NAN, NAN};  // u̇̂ at the last trigger
 };
 
 // One trigger t_k of one vehicle.
@@ -31,7 +30,6 @@ struct TriggerRecord {
   core::TriggerTerm ended_by = core::TriggerTerm::start;  // the term that set since_last
   double next_interval = NAN;  // interval scheduled at t_k; NaN when none (event policy, end)
   core::TriggerTerm next_term = core::TriggerTerm::event;  // the term that set next_interval
-  int axis = 0;                                            // axis of next_term
   double u[2] = {0, 0};                                    // u(t_k) applied
   double u_dot[2] = {NAN, NAN};                            // u̇̂(t_k) (self policies)
 };
