@@ -16,9 +16,14 @@ EventHandle IndexedHeapQueue::insert(std::int64_t tick, Phase phase, std::uint32
     slots_.emplace_back();
   }
   slots_[s].event = Event{EventKey{tick, phase, vehicle, seq_++}, kind, payload};
-  heap_.push_back({PackedKey::of(slots_[s].event.key), s});
-  slots_[s].heap_pos = static_cast<std::uint32_t>(heap_.size() - 1);
-  sift_up(heap_.size() - 1);
+  const Node node{PackedKey::of(slots_[s].event.key), s};
+  if (hole_) {
+    hole_ = false;
+    sift_into_root_hole(node);
+  } else {
+    heap_.push_back(node);
+    sift_up(heap_.size() - 1);
+  }
   return {s, slots_[s].generation};
 }
 
@@ -47,6 +52,54 @@ void IndexedHeapQueue::sift_down(std::size_t pos) noexcept {
   place(pos, s);
 }
 
+// Bottom-up deletion (Wegener): walk the hole from the root to a leaf along the smaller
+// children, then sift n up from there. About log2(n) comparisons instead of 2·log2(n), and no
+// unpredictable early exit.
+//
+// The walk is latency-bound: each level's loads wait for the previous level's comparison. So it
+// goes two levels per iteration: the comparison of the two children and those of both pairs of
+// grandchildren are independent and run in parallel, and two branch-free selections pick the
+// path. The result is exactly that of the one-level walk.
+void IndexedHeapQueue::sift_into_root_hole(const Node& n) noexcept {
+  const std::size_t size = heap_.size();
+  std::size_t pos = 0;
+  for (;;) {
+    const std::size_t c = 2 * pos + 1;  // children c, c + 1
+    const std::size_t g = 2 * c + 1;    // grandchildren g, g + 1 (of c) and g + 2, g + 3 (of c + 1)
+    if (g + 3 < size) {
+      const auto right = static_cast<std::size_t>(heap_[c + 1].key < heap_[c].key);
+      const auto left_pair = static_cast<std::size_t>(heap_[g + 1].key < heap_[g].key);
+      const auto right_pair = static_cast<std::size_t>(heap_[g + 3].key < heap_[g + 2].key);
+      const std::size_t child = c + right;
+      // right ? right_pair : left_pair, without a branch
+      const std::size_t pair = left_pair ^ ((left_pair ^ right_pair) & (0 - right));
+      const std::size_t grandchild = g + 2 * right + pair;
+      place(pos, heap_[child]);
+      place(child, heap_[grandchild]);
+      pos = grandchild;
+    } else if (c + 1 < size) {
+      const std::size_t child = c + static_cast<std::size_t>(heap_[c + 1].key < heap_[c].key);
+      place(pos, heap_[child]);
+      pos = child;
+    } else {
+      if (c < size) {  // a lone left child
+        place(pos, heap_[c]);
+        pos = c;
+      }
+      break;
+    }
+  }
+  heap_[pos] = n;
+  sift_up(pos);
+}
+
+void IndexedHeapQueue::fill_hole() noexcept {
+  hole_ = false;
+  const Node last = heap_.back();
+  heap_.pop_back();
+  sift_into_root_hole(last);  // pop() leaves a hole only when another event remains
+}
+
 void IndexedHeapQueue::release(std::uint32_t slot) noexcept {
   slots_[slot].heap_pos = UINT32_MAX;
   ++slots_[slot].generation;
@@ -69,25 +122,14 @@ void IndexedHeapQueue::remove_at(std::size_t pos) noexcept {
 }
 
 Event IndexedHeapQueue::pop() {
+  if (hole_) fill_hole();
   assert(!heap_.empty());
   const std::uint32_t victim = heap_.front().slot;
   const Event e = slots_[victim].event;
-  const Node last = heap_.back();
-  heap_.pop_back();
-  const std::size_t n = heap_.size();
-  if (n > 0) {
-    // Bottom-up deletion (Wegener): walk the hole from the root to a leaf along the smaller
-    // children with a branch-free choice, then sift the former last element up from there.
-    // About log2(n) comparisons instead of 2·log2(n), and no unpredictable early exit.
-    std::size_t pos = 0;
-    for (std::size_t child = 1; child < n; child = 2 * pos + 1) {
-      child += static_cast<std::size_t>(child + 1 < n && heap_[child + 1].key < heap_[child].key);
-      place(pos, heap_[child]);
-      pos = child;
-    }
-    heap_[pos] = last;
-    sift_up(pos);
-  }
+  if (heap_.size() == 1)
+    heap_.pop_back();
+  else
+    hole_ = true;  // refilled by the next insert (or by the next pop, peek or cancel)
   release(victim);
   return e;
 }
@@ -96,6 +138,7 @@ bool IndexedHeapQueue::cancel(EventHandle h) {
   if (!h.valid() || h.slot >= slots_.size()) return false;
   Slot& s = slots_[h.slot];
   if (s.generation != h.generation || s.heap_pos == UINT32_MAX) return false;
+  if (hole_) fill_hole();  // moves s.heap_pos
   remove_at(s.heap_pos);
   return true;
 }

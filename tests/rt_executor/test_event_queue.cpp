@@ -11,16 +11,18 @@ using namespace platoon::rt;
 namespace {
 
 struct Op {
-  bool cancel;
+  enum Kind { insert, cancel, pop } kind;
   std::int64_t tick;
   std::uint8_t phase;
   std::uint32_t vehicle;
   std::size_t victim;  // index into the handles inserted so far
 };
 
-// Runs a random sequence of inserts and cancels on q, then pops everything: the pop order must
-// equal a stable sort by key of the events that were not cancelled (seq is the insertion order,
-// so a stable sort by (tick, phase, vehicle) is exactly the key order).
+// Runs a random sequence of inserts, cancels and pops on q against a reference list, then pops
+// everything. Every pop (and peek) must return the earliest live event of the reference, where
+// "earliest" is a stable sort by (tick, phase, vehicle): seq is the insertion order, so that is
+// exactly the key order. Interleaved pops exercise the indexed heap's deferred root refill
+// (pop, then insert / cancel / peek / pop into the hole).
 void check_against_sort(EventQueue& q, const std::vector<Op>& ops) {
   struct Ref {
     EventKey key;
@@ -29,29 +31,48 @@ void check_against_sort(EventQueue& q, const std::vector<Op>& ops) {
   };
   std::vector<Ref> ref;
   std::vector<EventHandle> handles;
+  const auto earlier = [](const Ref& a, const Ref& b) {
+    if (a.key.tick != b.key.tick) return a.key.tick < b.key.tick;
+    if (a.key.phase != b.key.phase) return a.key.phase < b.key.phase;
+    if (a.key.vehicle != b.key.vehicle) return a.key.vehicle < b.key.vehicle;
+    return a.payload < b.payload;  // insertion order
+  };
+  const auto earliest_live = [&]() -> Ref* {
+    Ref* best = nullptr;
+    for (Ref& r : ref)
+      if (r.live && (best == nullptr || earlier(r, *best))) best = &r;
+    return best;
+  };
+  std::size_t live_count = 0;
   for (const Op& op : ops) {
-    if (op.cancel && !handles.empty()) {
+    if (op.kind == Op::cancel && !handles.empty()) {
       const std::size_t k = op.victim % handles.size();
       const bool was_live = ref[k].live;
       RC_ASSERT(q.cancel(handles[k]) == was_live);
+      if (was_live) --live_count;
       ref[k].live = false;
       RC_ASSERT(!q.cancel(handles[k]));  // a second cancel is harmless
+    } else if (op.kind == Op::pop && live_count > 0) {
+      Ref* first = earliest_live();
+      RC_ASSERT(q.pop().payload == first->payload);
+      first->live = false;
+      --live_count;
+      RC_ASSERT(!q.cancel(handles[first->payload]));  // an event already run cannot be cancelled
     } else {
       const auto payload = static_cast<std::uint32_t>(ref.size());
       handles.push_back(
           q.insert(op.tick, static_cast<Phase>(op.phase % 4), op.vehicle, 0, payload));
       ref.push_back({EventKey{op.tick, static_cast<Phase>(op.phase % 4), op.vehicle, payload},
                      payload, true});
+      ++live_count;
     }
+    RC_ASSERT(q.size() == live_count);
+    RC_ASSERT(q.empty() == (live_count == 0));
   }
   std::vector<Ref> live;
   std::copy_if(ref.begin(), ref.end(), std::back_inserter(live),
                [](const Ref& r) { return r.live; });
-  std::stable_sort(live.begin(), live.end(), [](const Ref& a, const Ref& b) {
-    if (a.key.tick != b.key.tick) return a.key.tick < b.key.tick;
-    if (a.key.phase != b.key.phase) return a.key.phase < b.key.phase;
-    return a.key.vehicle < b.key.vehicle;
-  });
+  std::sort(live.begin(), live.end(), earlier);
   RC_ASSERT(q.size() == live.size());
   for (const Ref& r : live) {
     RC_ASSERT(!q.empty());
@@ -63,10 +84,12 @@ void check_against_sort(EventQueue& q, const std::vector<Op>& ops) {
 }
 
 rc::Gen<std::vector<Op>> ops_gen() {
-  // Few distinct ticks/vehicles so that ties (the FIFO part of the key) are common.
+  // Few distinct ticks/vehicles so that ties (the FIFO part of the key) are common; negative
+  // ticks check the signed order of the packed key.
   return rc::gen::container<std::vector<Op>>(rc::gen::build<Op>(
-      rc::gen::set(&Op::cancel, rc::gen::weightedElement<bool>({{3, false}, {1, true}})),
-      rc::gen::set(&Op::tick, rc::gen::inRange<std::int64_t>(0, 20)),
+      rc::gen::set(&Op::kind, rc::gen::weightedElement<Op::Kind>(
+                                  {{4, Op::insert}, {1, Op::cancel}, {2, Op::pop}})),
+      rc::gen::set(&Op::tick, rc::gen::inRange<std::int64_t>(-5, 20)),
       rc::gen::set(&Op::phase, rc::gen::inRange<std::uint8_t>(0, 4)),
       rc::gen::set(&Op::vehicle, rc::gen::inRange<std::uint32_t>(0, 4)),
       rc::gen::set(&Op::victim, rc::gen::inRange<std::size_t>(0, 1000))));

@@ -46,19 +46,22 @@ struct Event {
   std::uint32_t payload = 0;  // e.g. an index into a packet pool
 };
 
-// The key packed into two words so that a heap comparison is two integer compares:
-// hi = tick, lo = phase (2 bits) | vehicle (20 bits) | seq (42 bits). Limits: vehicle < 2^20
-// (scenarios allow 100,000), seq < 2^42 ≈ 4.4·10^12 inserts per run.
+// The key packed into two words so that a heap comparison is one branch-free 128-bit compare
+// (cmp + sbb): hi = tick with its sign bit flipped (unsigned order = signed order), lo = phase
+// (2 bits) | vehicle (20 bits) | seq (42 bits). Limits: vehicle < 2^20 (scenarios allow
+// 100,000), seq < 2^42 ≈ 4.4·10^12 inserts per run.
 struct PackedKey {
-  std::int64_t hi;
   std::uint64_t lo;
+  std::uint64_t hi;
   static PackedKey of(const EventKey& k) noexcept {
-    return {k.tick, (static_cast<std::uint64_t>(k.phase) << 62) |
-                        (static_cast<std::uint64_t>(k.vehicle) << 42) |
-                        (k.seq & ((1ULL << 42) - 1))};
+    return {(static_cast<std::uint64_t>(k.phase) << 62) |
+                (static_cast<std::uint64_t>(k.vehicle) << 42) | (k.seq & ((1ULL << 42) - 1)),
+            static_cast<std::uint64_t>(k.tick) ^ (1ULL << 63)};
   }
   friend bool operator<(const PackedKey& a, const PackedKey& b) noexcept {
-    return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo);
+    // A branch on the ticks would be mispredicted about half the time inside the sift loops.
+    __extension__ using u128 = unsigned __int128;
+    return ((static_cast<u128>(a.hi) << 64) | a.lo) < ((static_cast<u128>(b.hi) << 64) | b.lo);
   }
 };
 
@@ -84,15 +87,22 @@ class EventQueue {
   virtual std::string_view name() const noexcept = 0;
 };
 
+// Deferred refill: pop() leaves a hole at the root and refills it at the next operation. When
+// that is an insert (a discrete-event loop's usual pattern: the handler of the event just
+// popped schedules its successor), the new event drops into the hole directly: one root-to-leaf
+// pass instead of two partial ones, and no detour through the back of the array.
 class IndexedHeapQueue final : public EventQueue {
  public:
   EventHandle insert(std::int64_t tick, Phase phase, std::uint32_t vehicle, std::uint32_t kind,
                      std::uint32_t payload) override;
-  bool empty() const noexcept override { return heap_.empty(); }
-  const Event& peek() override { return slots_[heap_.front().slot].event; }
+  bool empty() const noexcept override { return size() == 0; }
+  const Event& peek() override {
+    if (hole_) fill_hole();
+    return slots_[heap_.front().slot].event;
+  }
   Event pop() override;
   bool cancel(EventHandle h) override;
-  std::size_t size() const noexcept override { return heap_.size(); }
+  std::size_t size() const noexcept override { return heap_.size() - (hole_ ? 1 : 0); }
   void reserve(std::size_t n) override;
   std::string_view name() const noexcept override { return "indexed-heap"; }
 
@@ -114,6 +124,8 @@ class IndexedHeapQueue final : public EventQueue {
   }
   void sift_up(std::size_t pos) noexcept;
   void sift_down(std::size_t pos) noexcept;
+  void sift_into_root_hole(const Node& n) noexcept;
+  void fill_hole() noexcept;
   void remove_at(std::size_t pos) noexcept;
   void release(std::uint32_t slot) noexcept;
 
@@ -121,6 +133,7 @@ class IndexedHeapQueue final : public EventQueue {
   std::vector<Node> heap_;
   std::vector<std::uint32_t> free_;
   std::uint64_t seq_ = 0;
+  bool hole_ = false;  // heap_[0] is a popped event whose place has not been refilled yet
 };
 
 class LazyHeapQueue final : public EventQueue {
