@@ -55,17 +55,41 @@ void controller_rhs_axis(const VehicleModel& m, int axis, const HeldInputs& in, 
 
 }  // namespace
 
-void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
-                 double t, const double* x, double* dx) noexcept {
+void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& ref,
+                            const HeldInputs& in, double t) noexcept {
+  if (!disturbance_valid_ || t != t_disturbance_) {
+    for (int axis = 0; axis < kAxes; ++axis)
+      disturbance_[axis] = core::disturbance(m.plant, axis, t);
+    t_disturbance_ = t;
+    disturbance_valid_ = true;
+  }
+  if (!desired_valid_ || t != t_desired_) {
+    for (int axis = 0; axis < kAxes; ++axis)
+      desired_[axis] = desired_trajectory(m, ref, in, t, axis);
+    t_desired_ = t;
+    desired_valid_ = true;
+  }
+}
+
+void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCache& tt,
+                 const double* x, double* dx) noexcept {
   const int stride = m.axis_stride();
   for (int axis = 0; axis < kAxes; ++axis) {
     const double* xa = x + axis * stride;
     double* dxa = dx + axis * stride;
     dxa[slot::p] = xa[slot::v];
-    dxa[slot::v] = plant_acceleration(m.plant, axis, xa[slot::v], in.u[axis], t);
-    const AxisTerms a = axis_terms(m, axis, x, desired_trajectory(m, ref, in, t, axis));
+    dxa[slot::v] =
+        plant_acceleration_with(m.plant, axis, xa[slot::v], in.u[axis], tt.disturbance(axis));
+    const AxisTerms a = axis_terms(m, axis, x, tt.desired(axis));
     controller_rhs_axis(m, axis, in, xa, a, dxa);
   }
+}
+
+void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                 double t, const double* x, double* dx) noexcept {
+  TimeTermsCache tt;
+  tt.update(m, ref, in, t);
+  vehicle_rhs(m, in, tt, x, dx);
 }
 
 void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,

@@ -88,7 +88,7 @@ Executor::Executor(const core::Scenario& s, ExecutorOptions o)
   if (s.integrator.kind == core::IntegratorKind::cvode)
     integrator_ = make_cvode(model_, vehicles_, s.integrator, s.integrator.h_max);
   else
-    integrator_ = make_rk4(model_.reference, s.integrator.h_max);
+    integrator_ = make_rk4(model_.reference, s.integrator.h_max, vehicles_.size());
   queue_->reserve(4 * n + 4 * links_.size() + 16);
   packets_.reserve(links_.size() + 16);
 }

@@ -7,6 +7,8 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include "platoon/rt_executor/fast_nvector.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -17,9 +19,10 @@ namespace {
 
 class Rk4 final : public Integrator {
  public:
-  Rk4(const core::ReferenceTrajectory& ref, double h_max) : ref_(ref), h_max_(h_max) {}
+  Rk4(const core::ReferenceTrajectory& ref, double h_max, std::size_t vehicles)
+      : ref_(ref), h_max_(h_max), cache_(vehicles) {}
 
-  void advance(std::size_t, const core::VehicleModel& m, VehicleRuntime& v, double t0,
+  void advance(std::size_t i, const core::VehicleModel& m, VehicleRuntime& v, double t0,
                double t1) override {
     const double span = t1 - t0;
     // ⌈span/h_max⌉ even steps; the 1e-9 keeps an exact multiple from gaining a step to rounding.
@@ -28,15 +31,23 @@ class Rk4 final : public Integrator {
     const int size = m.state_size();
     double* x = v.x.data();
     core::StateVector k1, k2, k3, k4, y;
+    // The time-only terms are shared by stages 2 and 3 and, when the times agree exactly, by
+    // stage 4 and the next step's stage 1 (also across segments, for the disturbance).
+    core::TimeTermsCache& tt = cache_[i];
+    tt.held_changed();
+    const auto rhs = [&](double t, const double* state, double* out) {
+      tt.update(m, ref_, v.held, t);
+      core::vehicle_rhs(m, v.held, tt, state, out);
+    };
     for (long s = 0; s < n; ++s) {
       const double t = t0 + h * static_cast<double>(s);
-      core::vehicle_rhs(m, ref_, v.held, t, x, k1.data());
+      rhs(t, x, k1.data());
       for (int j = 0; j < size; ++j) y[j] = x[j] + 0.5 * h * k1[j];
-      core::vehicle_rhs(m, ref_, v.held, t + 0.5 * h, y.data(), k2.data());
+      rhs(t + 0.5 * h, y.data(), k2.data());
       for (int j = 0; j < size; ++j) y[j] = x[j] + 0.5 * h * k2[j];
-      core::vehicle_rhs(m, ref_, v.held, t + 0.5 * h, y.data(), k3.data());
+      rhs(t + 0.5 * h, y.data(), k3.data());
       for (int j = 0; j < size; ++j) y[j] = x[j] + h * k3[j];
-      core::vehicle_rhs(m, ref_, v.held, t + h, y.data(), k4.data());
+      rhs(t + h, y.data(), k4.data());
       for (int j = 0; j < size; ++j) x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
     }
     stats_.steps += static_cast<std::uint64_t>(n);
@@ -47,6 +58,7 @@ class Rk4 final : public Integrator {
  private:
   const core::ReferenceTrajectory& ref_;
   double h_max_;
+  std::vector<core::TimeTermsCache> cache_;  // per vehicle
   IntegratorStats stats_;
 };
 
@@ -68,11 +80,13 @@ struct RhsContext {
   const core::ReferenceTrajectory* ref;
   const core::HeldInputs* held;
   IntegratorStats* stats;
+  core::TimeTermsCache time_terms;  // the corrector iterations evaluate at one t repeatedly
 };
 
 int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* c = static_cast<RhsContext*>(user);
-  core::vehicle_rhs(*c->model, *c->ref, *c->held, t, N_VGetArrayPointer(y),
+  c->time_terms.update(*c->model, *c->ref, *c->held, t);
+  core::vehicle_rhs(*c->model, *c->held, c->time_terms, N_VGetArrayPointer(y),
                     N_VGetArrayPointer(ydot));
   ++c->stats->rhs_evals;
   return 0;
@@ -83,9 +97,11 @@ int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
 class CvodeInstance {
  public:
   CvodeInstance(SUNContext ctx, const core::IntegratorSpec& spec, double h_max, VehicleRuntime& v,
-                const core::VehicleModel& m, RhsContext* rc) {
+                const core::VehicleModel& m, RhsContext* rc)
+      : rc_(rc) {
     const sunindextype n = m.state_size();
     y_ = check_ptr(N_VMake_Serial(n, v.x.data(), ctx), "N_VMake_Serial");
+    use_fast_serial_kernels(y_);  // before CVodeInit, so its clones inherit them
     mem_ = check_ptr(CVodeCreate(spec.method == core::CvodeMethod::adams ? CV_ADAMS : CV_BDF, ctx),
                      "CVodeCreate");
     check(CVodeInit(mem_, cvode_rhs, 0.0, y_), "CVodeInit");
@@ -113,6 +129,7 @@ class CvodeInstance {
   CvodeInstance& operator=(const CvodeInstance&) = delete;
 
   void advance(VehicleRuntime& v, double t0, double t1, IntegratorStats& stats) {
+    rc_->time_terms.held_changed();
     if (v.dirty) {
       // The held values changed at t0: the solution's history is no longer smooth there.
       check(CVodeReInit(mem_, t0, y_), "CVodeReInit");
@@ -135,6 +152,7 @@ class CvodeInstance {
   SUNMatrix A_ = nullptr;
   SUNLinearSolver ls_ = nullptr;
   SUNNonlinearSolver nls_ = nullptr;
+  RhsContext* rc_;
   long last_steps_ = 0;
 };
 
@@ -146,7 +164,7 @@ class Cvode final : public Integrator {
     contexts_.resize(vehicles.size());
     instances_.reserve(vehicles.size());
     for (std::size_t i = 0; i < vehicles.size(); ++i) {
-      contexts_[i] = {&pm.vehicles[i], &pm.reference, &vehicles[i].held, &stats_};
+      contexts_[i] = {&pm.vehicles[i], &pm.reference, &vehicles[i].held, &stats_, {}};
       instances_.push_back(std::make_unique<CvodeInstance>(ctx_, spec, h_max, vehicles[i],
                                                            pm.vehicles[i], &contexts_[i]));
     }
@@ -170,8 +188,9 @@ class Cvode final : public Integrator {
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_rk4(const core::ReferenceTrajectory& ref, double h_max) {
-  return std::make_unique<Rk4>(ref, h_max);
+std::unique_ptr<Integrator> make_rk4(const core::ReferenceTrajectory& ref, double h_max,
+                                     std::size_t vehicles) {
+  return std::make_unique<Rk4>(ref, h_max, vehicles);
 }
 
 std::unique_ptr<Integrator> make_cvode(const core::PlatoonModel& pm,

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "platoon/core/platoon.hpp"
 
@@ -139,4 +140,32 @@ TEST(Plant, ResistanceForces) {
   p.saturate = true;
   p.u_max[0] = 3.0;
   EXPECT_DOUBLE_EQ(saturate_input(p, 0, -7.0), -3.0);
+}
+
+// The cached time terms give exactly the plain right-hand side, at repeated and new times and
+// after the held packets change (held_changed); without that call the desired trajectory would
+// still be the one of the old packet, which is why integrators call it at every segment start.
+TEST(Controller, TimeTermsCacheIsBitIdenticalToTheDirectRhs) {
+  const Scenario s = linear_scenario();
+  const PlatoonModel pm = build_platoon(s);
+  const VehicleModel& m = pm.vehicles[1];  // AV2 listens to AV1
+  HeldInputs in = initial_held(pm, s, 1);
+  const StateVector x = initial_state(pm, s, 1, in);
+  ASSERT_FALSE(in.neighbours.empty());
+  TimeTermsCache cache;
+  const auto same = [&](double t) {
+    StateVector direct{}, cached{};
+    vehicle_rhs(m, pm.reference, in, t, x.data(), direct.data());
+    cache.update(m, pm.reference, in, t);
+    vehicle_rhs(m, in, cache, x.data(), cached.data());
+    return std::memcmp(direct.data(), cached.data(), sizeof(double) * m.state_size()) == 0;
+  };
+  EXPECT_TRUE(same(0.3));
+  EXPECT_TRUE(same(0.3));  // served from the cache
+  EXPECT_TRUE(same(0.30025));
+  in.neighbours[0].p_hat[0] += 1.0;  // a new packet at the same instant
+  cache.held_changed();
+  EXPECT_TRUE(same(0.30025));
+  in.neighbours[0].p_hat[0] += 1.0;  // ... and without telling the cache
+  EXPECT_FALSE(same(0.30025));
 }

@@ -105,6 +105,35 @@ AxisTerms axis_terms(const VehicleModel& m, int axis, const double* x, Desired d
 void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                  double t, const double* x, double* dx) noexcept;
 
+// The parts of the right-hand side that depend on t but not on x: the disturbance d_a(t)
+// (three sines, MODEL.md §3) and q_i, q̇_i (the reference and the neighbours' predictions).
+// An integrator evaluates the RHS several times at one t (RK4's two midpoint stages and the
+// last stage of one step with the first of the next; CVODE's corrector iterations), so it keeps
+// these in a cache. Results are bit-identical to vehicle_rhs(m, ref, in, t, x, dx).
+//
+// The disturbance is a function of t alone and stays valid across events; q, q̇ also depend on
+// the held packets, so the owner calls held_changed() whenever `in` may have changed (at the
+// start of every inter-event segment).
+class TimeTermsCache {
+ public:
+  void held_changed() noexcept { desired_valid_ = false; }
+  // Brings the cache to time t.
+  void update(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+              double t) noexcept;
+  double disturbance(int axis) const noexcept { return disturbance_[axis]; }
+  const Desired& desired(int axis) const noexcept { return desired_[axis]; }
+
+ private:
+  double t_disturbance_ = 0.0, t_desired_ = 0.0;
+  bool disturbance_valid_ = false, desired_valid_ = false;
+  double disturbance_[2] = {0, 0};
+  Desired desired_[2];
+};
+
+// dx/dt at the time the cache was last updated to.
+void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCache& tt,
+                 const double* x, double* dx) noexcept;
+
 // ū(t) on both axes (MODEL.md §8); the second form also returns the shared terms, which
 // control_derivative can reuse (one evaluation fewer per trigger).
 void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,

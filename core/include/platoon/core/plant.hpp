@@ -39,9 +39,15 @@ inline double disturbance(const PlantParams& p, int axis, double t) noexcept {
   return p.d.ay * std::sin(p.d.wy * t + p.phase);
 }
 
+// The same with the disturbance d_a(t) already evaluated (integrators cache it per time).
+inline double plant_acceleration_with(const PlantParams& p, int axis, double v, double u,
+                                      double d) noexcept {
+  return (p.mass_actuator * u + resistance(p, axis, v) + d) / p.mass;
+}
+
 inline double plant_acceleration(const PlantParams& p, int axis, double v, double u,
                                  double t) noexcept {
-  return (p.mass_actuator * u + resistance(p, axis, v) + disturbance(p, axis, t)) / p.mass;
+  return plant_acceleration_with(p, axis, v, u, disturbance(p, axis, t));
 }
 
 // The lumped uncertainty of the compact model v̇ = u + Δ (paper eq. (5)) with m̂ = m, without

@@ -24,7 +24,8 @@ class Integrator {
 };
 
 // Classic RK4 with a fixed step ≤ h_max: a segment of length Δ takes n = ⌈Δ/h_max⌉ even steps.
-std::unique_ptr<Integrator> make_rk4(const core::ReferenceTrajectory& ref, double h_max);
+std::unique_ptr<Integrator> make_rk4(const core::ReferenceTrajectory& ref, double h_max,
+                                     std::size_t vehicles);
 
 // SUNDIALS CVODE, one instance per vehicle, CVodeSetStopTime at the vehicle's next event and
 // CVodeReInit after every event that changed its right-hand side (SUNDIALS cvDisc example).
