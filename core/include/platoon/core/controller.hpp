@@ -96,7 +96,9 @@ struct AxisTerms {
   double nn = 0;                     // Ŵᵀ Ψ(v̂)
   double tanh_z2 = 0;                // tanh(z2/ε)
   double u_bar = 0;                  // ideal continuous control ū
-  std::array<double, kMaxBasis> psi{};
+  // Ψ(v̂); only [0, ℓ) is written. Deliberately not zeroed: value-initialising it cost a
+  // `rep stos` (~3 % of a run) on every evaluation.
+  std::array<double, kMaxBasis> psi;
 };
 
 AxisTerms axis_terms(const VehicleModel& m, int axis, const double* x, Desired d) noexcept;
