@@ -21,18 +21,19 @@ EventHandle IndexedHeapQueue::insert(std::int64_t tick, Phase phase, std::uint32
     hole_ = false;
     sift_into_root_hole(node);
   } else {
-    heap_.push_back(node);
+    heap_.key.push_back(node.key);
+    heap_.slot.push_back(node.slot);
     sift_up(heap_.size() - 1);
   }
   return {s, slots_[s].generation};
 }
 
 void IndexedHeapQueue::sift_up(std::size_t pos) noexcept {
-  const Node s = heap_[pos];
+  const Node s = heap_.get(pos);
   while (pos > 0) {
     const std::size_t parent = (pos - 1) / 2;
-    if (!(s.key < heap_[parent].key)) break;
-    place(pos, heap_[parent]);
+    if (!(s.key < heap_.key[parent])) break;
+    place(pos, heap_.get(parent));
     pos = parent;
   }
   place(pos, s);
@@ -40,13 +41,13 @@ void IndexedHeapQueue::sift_up(std::size_t pos) noexcept {
 
 void IndexedHeapQueue::sift_down(std::size_t pos) noexcept {
   const std::size_t n = heap_.size();
-  const Node s = heap_[pos];
+  const Node s = heap_.get(pos);
   for (;;) {
     std::size_t child = 2 * pos + 1;
     if (child >= n) break;
-    if (child + 1 < n && heap_[child + 1].key < heap_[child].key) ++child;
-    if (!(heap_[child].key < s.key)) break;
-    place(pos, heap_[child]);
+    if (child + 1 < n && heap_.key[child + 1] < heap_.key[child]) ++child;
+    if (!(heap_.key[child] < s.key)) break;
+    place(pos, heap_.get(child));
     pos = child;
   }
   place(pos, s);
@@ -67,36 +68,38 @@ void IndexedHeapQueue::sift_into_root_hole(const Node& n) noexcept {
     const std::size_t c = 2 * pos + 1;  // children c, c + 1
     const std::size_t g = 2 * c + 1;    // grandchildren g, g + 1 (of c) and g + 2, g + 3 (of c + 1)
     if (g + 3 < size) {
-      const auto right = static_cast<std::size_t>(heap_[c + 1].key < heap_[c].key);
-      const auto left_pair = static_cast<std::size_t>(heap_[g + 1].key < heap_[g].key);
-      const auto right_pair = static_cast<std::size_t>(heap_[g + 3].key < heap_[g + 2].key);
+      const auto right = static_cast<std::size_t>(heap_.key[c + 1] < heap_.key[c]);
+      const auto left_pair = static_cast<std::size_t>(heap_.key[g + 1] < heap_.key[g]);
+      const auto right_pair = static_cast<std::size_t>(heap_.key[g + 3] < heap_.key[g + 2]);
       const std::size_t child = c + right;
       // right ? right_pair : left_pair, without a branch
       const std::size_t pair = left_pair ^ ((left_pair ^ right_pair) & (0 - right));
       const std::size_t grandchild = g + 2 * right + pair;
-      place(pos, heap_[child]);
-      place(child, heap_[grandchild]);
+      place(pos, heap_.get(child));
+      place(child, heap_.get(grandchild));
       pos = grandchild;
     } else if (c + 1 < size) {
-      const std::size_t child = c + static_cast<std::size_t>(heap_[c + 1].key < heap_[c].key);
-      place(pos, heap_[child]);
+      const std::size_t child = c + static_cast<std::size_t>(heap_.key[c + 1] < heap_.key[c]);
+      place(pos, heap_.get(child));
       pos = child;
     } else {
       if (c < size) {  // a lone left child
-        place(pos, heap_[c]);
+        place(pos, heap_.get(c));
         pos = c;
       }
       break;
     }
   }
-  heap_[pos] = n;
+  heap_.key[pos] = n.key;
+  heap_.slot[pos] = n.slot;
   sift_up(pos);
 }
 
 void IndexedHeapQueue::fill_hole() noexcept {
   hole_ = false;
-  const Node last = heap_.back();
-  heap_.pop_back();
+  const Node last = heap_.get(heap_.size() - 1);
+  heap_.key.pop_back();
+  heap_.slot.pop_back();
   sift_into_root_hole(last);  // pop() leaves a hole only when another event remains
 }
 
@@ -107,13 +110,14 @@ void IndexedHeapQueue::release(std::uint32_t slot) noexcept {
 }
 
 void IndexedHeapQueue::remove_at(std::size_t pos) noexcept {
-  const std::uint32_t victim = heap_[pos].slot;
-  const Node last = heap_.back();
-  heap_.pop_back();
+  const std::uint32_t victim = heap_.slot[pos];
+  const Node last = heap_.get(heap_.size() - 1);
+  heap_.key.pop_back();
+  heap_.slot.pop_back();
   if (pos < heap_.size()) {
     place(pos, last);
     // The moved element may need to go either way.
-    if (pos > 0 && last.key < heap_[(pos - 1) / 2].key)
+    if (pos > 0 && last.key < heap_.key[(pos - 1) / 2])
       sift_up(pos);
     else
       sift_down(pos);
@@ -123,13 +127,15 @@ void IndexedHeapQueue::remove_at(std::size_t pos) noexcept {
 
 Event IndexedHeapQueue::pop() {
   if (hole_) fill_hole();
-  assert(!heap_.empty());
-  const std::uint32_t victim = heap_.front().slot;
+  assert(heap_.size() > 0);
+  const std::uint32_t victim = heap_.slot[0];
   const Event e = slots_[victim].event;
-  if (heap_.size() == 1)
-    heap_.pop_back();
-  else
+  if (heap_.size() == 1) {
+    heap_.key.pop_back();
+    heap_.slot.pop_back();
+  } else {
     hole_ = true;  // refilled by the next insert (or by the next pop, peek or cancel)
+  }
   release(victim);
   return e;
 }
@@ -145,7 +151,8 @@ bool IndexedHeapQueue::cancel(EventHandle h) {
 
 void IndexedHeapQueue::reserve(std::size_t n) {
   slots_.reserve(n);
-  heap_.reserve(n);
+  heap_.key.reserve(n);
+  heap_.slot.reserve(n);
   free_.reserve(n);
 }
 

@@ -98,11 +98,11 @@ class IndexedHeapQueue final : public EventQueue {
   bool empty() const noexcept override { return size() == 0; }
   const Event& peek() override {
     if (hole_) fill_hole();
-    return slots_[heap_.front().slot].event;
+    return slots_[heap_.slot[0]].event;
   }
   Event pop() override;
   bool cancel(EventHandle h) override;
-  std::size_t size() const noexcept override { return heap_.size() - (hole_ ? 1 : 0); }
+  std::size_t size() const noexcept override { return heap_.key.size() - (hole_ ? 1 : 0); }
   void reserve(std::size_t n) override;
   std::string_view name() const noexcept override { return "indexed-heap"; }
 
@@ -112,14 +112,22 @@ class IndexedHeapQueue final : public EventQueue {
     std::uint32_t heap_pos = UINT32_MAX;  // UINT32_MAX: free
     std::uint32_t generation = 0;
   };
-  // Heap nodes carry their packed key, so sifting never touches the slots except to record
+  // The heap stores (packed key, slot) pairs as two parallel arrays, so the comparisons of the
+  // sift loops read only keys (four per cache line); sifting touches the slots only to record
   // the new position (one store per move).
   struct Node {
     PackedKey key;
     std::uint32_t slot;
   };
+  struct Heap {
+    std::vector<PackedKey> key;
+    std::vector<std::uint32_t> slot;
+    Node get(std::size_t i) const noexcept { return {key[i], slot[i]}; }
+    std::size_t size() const noexcept { return key.size(); }
+  };
   void place(std::size_t pos, const Node& n) noexcept {
-    heap_[pos] = n;
+    heap_.key[pos] = n.key;
+    heap_.slot[pos] = n.slot;
     slots_[n.slot].heap_pos = static_cast<std::uint32_t>(pos);
   }
   void sift_up(std::size_t pos) noexcept;
@@ -130,7 +138,7 @@ class IndexedHeapQueue final : public EventQueue {
   void release(std::uint32_t slot) noexcept;
 
   std::vector<Slot> slots_;
-  std::vector<Node> heap_;
+  Heap heap_;
   std::vector<std::uint32_t> free_;
   std::uint64_t seq_ = 0;
   bool hole_ = false;  // heap_[0] is a popped event whose place has not been refilled yet
