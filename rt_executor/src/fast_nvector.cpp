@@ -16,6 +16,16 @@ inline Arr arr(N_Vector v) noexcept {
   return {NV_LENGTH_S(v), NV_DATA_S(v)};
 }
 
+// y ← c x + y, with the library's ±1 cases (exactly the same values, one multiply fewer).
+void axpy(realtype c, const realtype* x, realtype* y, sunindextype n) {
+  if (c == 1.0)
+    for (sunindextype i = 0; i < n; ++i) y[i] += x[i];
+  else if (c == -1.0)
+    for (sunindextype i = 0; i < n; ++i) y[i] -= x[i];
+  else
+    for (sunindextype i = 0; i < n; ++i) y[i] += c * x[i];
+}
+
 void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
   // The same case analysis as N_VLinearSum_Serial, because the cases round differently
   // (c(x + y) is not c·x + c·y in floating point).
@@ -23,26 +33,8 @@ void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
   const realtype* xd = NV_DATA_S(x);
   const realtype* yd = NV_DATA_S(y);
   realtype* zd = NV_DATA_S(z);
-  if (b == 1.0 && z == y) {  // y ← a x + y
-    realtype* w = NV_DATA_S(y);
-    if (a == 1.0)
-      for (sunindextype i = 0; i < n; ++i) w[i] += xd[i];
-    else if (a == -1.0)
-      for (sunindextype i = 0; i < n; ++i) w[i] -= xd[i];
-    else
-      for (sunindextype i = 0; i < n; ++i) w[i] += a * xd[i];
-    return;
-  }
-  if (a == 1.0 && z == x) {  // x ← b y + x
-    realtype* w = NV_DATA_S(x);
-    if (b == 1.0)
-      for (sunindextype i = 0; i < n; ++i) w[i] += yd[i];
-    else if (b == -1.0)
-      for (sunindextype i = 0; i < n; ++i) w[i] -= yd[i];
-    else
-      for (sunindextype i = 0; i < n; ++i) w[i] += b * yd[i];
-    return;
-  }
+  if (b == 1.0 && z == y) return axpy(a, xd, NV_DATA_S(y), n);  // y ← a x + y
+  if (a == 1.0 && z == x) return axpy(b, yd, NV_DATA_S(x), n);  // x ← b y + x
   if (a == 1.0 && b == 1.0) {
     for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
     return;
