@@ -74,14 +74,17 @@ void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& re
 void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCache& tt,
                  const double* x, double* dx) noexcept {
   const int stride = m.axis_stride();
+  // Both axes' terms first: their libm calls are independent, and issuing them back to back
+  // lets the out-of-order core overlap them (same operations, same results).
+  const AxisTerms a[kAxes] = {axis_terms(m, 0, x, tt.desired(0)),
+                              axis_terms(m, 1, x, tt.desired(1))};
   for (int axis = 0; axis < kAxes; ++axis) {
     const double* xa = x + axis * stride;
     double* dxa = dx + axis * stride;
     dxa[slot::p] = xa[slot::v];
     dxa[slot::v] =
         plant_acceleration_with(m.plant, axis, xa[slot::v], in.u[axis], tt.disturbance(axis));
-    const AxisTerms a = axis_terms(m, axis, x, tt.desired(axis));
-    controller_rhs_axis(m, axis, in, xa, a, dxa);
+    controller_rhs_axis(m, axis, in, xa, a[axis], dxa);
   }
 }
 
