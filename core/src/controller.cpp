@@ -55,11 +55,36 @@ void controller_rhs_axis(const VehicleModel& m, int axis, const HeldInputs& in, 
 
 }  // namespace
 
+void TimeTermsCache::update_disturbance(const PlantParams& p, double t) noexcept {
+  const DisturbanceSpec& d = p.d;
+  const double w[3] = {d.wx1, d.wx2, d.wy};
+  const double phase[3] = {p.phase, 0.0, p.phase};
+  double s[3];
+  const double dt = t - t_anchor_;
+  const double w_max = std::fmax(std::fabs(w[0]), std::fmax(std::fabs(w[1]), std::fabs(w[2])));
+  if (anchored_ && dt >= 0.0 && w_max * dt <= 0.01) {
+    for (int k = 0; k < 3; ++k) {
+      const double x = w[k] * dt, x2 = x * x;
+      const double sx = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
+      const double cx = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
+      s[k] = anchor_sin_[k] * cx + anchor_cos_[k] * sx;
+    }
+  } else {
+    for (int k = 0; k < 3; ++k) {
+      ::sincos(w[k] * t + phase[k], &anchor_sin_[k], &anchor_cos_[k]);
+      s[k] = anchor_sin_[k];
+    }
+    t_anchor_ = t;
+    anchored_ = true;
+  }
+  disturbance_[0] = d.ax1 * s[0] + d.ax2 * s[1];
+  disturbance_[1] = d.ay * s[2];
+}
+
 void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& ref,
                             const HeldInputs& in, double t) noexcept {
   if (!disturbance_valid_ || t != t_disturbance_) {
-    for (int axis = 0; axis < kAxes; ++axis)
-      disturbance_[axis] = core::disturbance(m.plant, axis, t);
+    update_disturbance(m.plant, t);
     t_disturbance_ = t;
     disturbance_valid_ = true;
   }

@@ -142,10 +142,11 @@ TEST(Plant, ResistanceForces) {
   EXPECT_DOUBLE_EQ(saturate_input(p, 0, -7.0), -3.0);
 }
 
-// The cached time terms give exactly the plain right-hand side, at repeated and new times and
-// after the held packets change (held_changed); without that call the desired trajectory would
-// still be the one of the old packet, which is why integrators call it at every segment start.
-TEST(Controller, TimeTermsCacheIsBitIdenticalToTheDirectRhs) {
+// The cached time terms give the plain right-hand side: q, q̇ exactly (at repeated and new times
+// and after the held packets change, via held_changed; without that call q would still be the
+// old packet's, which is why integrators call it at every segment start), the disturbance to
+// rounding (it is rotated from an anchor time).
+TEST(Controller, TimeTermsCacheMatchesTheDirectRhs) {
   const Scenario s = linear_scenario();
   const PlatoonModel pm = build_platoon(s);
   const VehicleModel& m = pm.vehicles[1];  // AV2 listens to AV1
@@ -153,19 +154,50 @@ TEST(Controller, TimeTermsCacheIsBitIdenticalToTheDirectRhs) {
   const StateVector x = initial_state(pm, s, 1, in);
   ASSERT_FALSE(in.neighbours.empty());
   TimeTermsCache cache;
-  const auto same = [&](double t) {
+  // Largest difference of the cached RHS from the direct one, over all state slots.
+  const auto diff = [&](double t) {
     StateVector direct{}, cached{};
     vehicle_rhs(m, pm.reference, in, t, x.data(), direct.data());
     cache.update(m, pm.reference, in, t);
     vehicle_rhs(m, in, cache, x.data(), cached.data());
-    return std::memcmp(direct.data(), cached.data(), sizeof(double) * m.state_size()) == 0;
+    double d = 0;
+    for (int i = 0; i < m.state_size(); ++i) d = std::fmax(d, std::fabs(direct[i] - cached[i]));
+    return d;
   };
-  EXPECT_TRUE(same(0.3));
-  EXPECT_TRUE(same(0.3));  // served from the cache
-  EXPECT_TRUE(same(0.30025));
+  EXPECT_EQ(diff(0.3), 0.0);  // a new anchor: direct evaluation
+  EXPECT_EQ(diff(0.3), 0.0);  // served from the cache
+  // Rotated disturbance: |d| ≤ 200 N, divided by m = 1900 kg into v̇, so rounding-level
+  // differences are ~1e-17 m/s²; 1e-14 leaves room for a few ulp of every term.
+  EXPECT_LT(diff(0.30025), 1e-14);
+  EXPECT_LT(diff(0.3041), 1e-14);    // near the end of the rotation window
+  EXPECT_LT(diff(0.31), 1e-14);      // beyond it: a new anchor
+  EXPECT_LT(diff(0.2), 1e-14);       // backwards: a new anchor
   in.neighbours[0].p_hat[0] += 1.0;  // a new packet at the same instant
   cache.held_changed();
-  EXPECT_TRUE(same(0.30025));
+  EXPECT_LT(diff(0.2), 1e-14);
   in.neighbours[0].p_hat[0] += 1.0;  // ... and without telling the cache
-  EXPECT_FALSE(same(0.30025));
+  EXPECT_GT(diff(0.2), 1e-3);
+}
+
+// The rotation against sin() directly over a long run of small forward steps, as an integrator
+// makes them, including re-anchoring; also at a frequency high enough that the window shrinks
+// to microseconds.
+TEST(Controller, RotatedDisturbanceMatchesDirectSines) {
+  const Scenario s = linear_scenario();
+  const PlatoonModel pm = build_platoon(s);
+  for (double w : {0.0, 2.1, 900.0}) {
+    VehicleModel m = pm.vehicles[2];
+    m.plant.d.wx2 = w;
+    TimeTermsCache cache;
+    HeldInputs in = initial_held(pm, s, 2);
+    double worst = 0;
+    for (double t = 0.0; t < 60.0; t += 0.000377) {
+      cache.update(m, pm.reference, in, t);
+      for (int axis = 0; axis < 2; ++axis)
+        worst =
+            std::fmax(worst, std::fabs(cache.disturbance(axis) - disturbance(m.plant, axis, t)));
+    }
+    // |d| ≤ 200 N and the angles reach ~|ω|·60 rad, whose own rounding is ~|θ|·1.1e-16.
+    EXPECT_LT(worst, 200.0 * (60.0 * std::fmax(w, 2.1) + 10.0) * 4e-16) << "w = " << w;
+  }
 }

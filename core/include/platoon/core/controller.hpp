@@ -111,7 +111,15 @@ void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const He
 // (three sines, MODEL.md §3) and q_i, q̇_i (the reference and the neighbours' predictions).
 // An integrator evaluates the RHS several times at one t (RK4's two midpoint stages and the
 // last stage of one step with the first of the next; CVODE's corrector iterations), so it keeps
-// these in a cache. Results are bit-identical to vehicle_rhs(m, ref, in, t, x, dx).
+// these in a cache; q and q̇ are bit-identical to desired_trajectory().
+//
+// The sines were the largest libm cost of a run, so they are not re-evaluated at every new t:
+// the cache keeps sin and cos of the three angles θ_k = ω_k t_a + φ at an anchor time t_a and,
+// for t_a ≤ t with ω_k (t − t_a) ≤ 0.01, rotates them, sin(θ_k + x) = sin θ_k cos x + cos θ_k sin
+// x, with x = ω_k (t − t_a) and Taylor polynomials for sin x, cos x whose truncation error is below
+// 10⁻²⁰. The result differs from direct evaluation by rounding only (the direct argument
+// ω_k t + φ already carries an error of ~|θ|ε); tests/core bounds it. Beyond the window (about 5 ms
+// at the default frequencies) or backwards in time, sincos at t sets a new anchor.
 //
 // The disturbance is a function of t alone and stays valid across events; q, q̇ also depend on
 // the held packets, so the owner calls held_changed() whenever `in` may have changed (at the
@@ -126,10 +134,15 @@ class TimeTermsCache {
   const Desired& desired(int axis) const noexcept { return desired_[axis]; }
 
  private:
+  void update_disturbance(const PlantParams& p, double t) noexcept;
   double t_disturbance_ = 0.0, t_desired_ = 0.0;
   bool disturbance_valid_ = false, desired_valid_ = false;
   double disturbance_[2] = {0, 0};
   Desired desired_[2];
+  // sin and cos of the three disturbance angles at t_anchor_ (see update_disturbance)
+  double t_anchor_ = 0.0;
+  bool anchored_ = false;
+  double anchor_sin_[3] = {0, 0, 0}, anchor_cos_[3] = {0, 0, 0};
 };
 
 // dx/dt at the time the cache was last updated to.
