@@ -56,29 +56,27 @@ void controller_rhs_axis(const VehicleModel& m, int axis, const HeldInputs& in, 
 }  // namespace
 
 void TimeTermsCache::update_disturbance(const PlantParams& p, double t) noexcept {
-  const DisturbanceSpec& d = p.d;
-  const double w[3] = {d.wx1, d.wx2, d.wy};
-  const double phase[3] = {p.phase, 0.0, p.phase};
+  const DisturbanceSines d = disturbance_sines(p);
   double s[3];
   const double dt = t - t_anchor_;
-  const double w_max = std::fmax(std::fabs(w[0]), std::fmax(std::fabs(w[1]), std::fabs(w[2])));
+  const double w_max =
+      std::fmax(std::fabs(d.omega[0]), std::fmax(std::fabs(d.omega[1]), std::fabs(d.omega[2])));
   if (anchored_ && dt >= 0.0 && w_max * dt <= 0.01) {
     for (int k = 0; k < 3; ++k) {
-      const double x = w[k] * dt, x2 = x * x;
+      const double x = d.omega[k] * dt, x2 = x * x;
       const double sx = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
       const double cx = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
       s[k] = anchor_sin_[k] * cx + anchor_cos_[k] * sx;
     }
   } else {
     for (int k = 0; k < 3; ++k) {
-      ::sincos(w[k] * t + phase[k], &anchor_sin_[k], &anchor_cos_[k]);
+      ::sincos(d.omega[k] * t + d.phase[k], &anchor_sin_[k], &anchor_cos_[k]);
       s[k] = anchor_sin_[k];
     }
     t_anchor_ = t;
     anchored_ = true;
   }
-  disturbance_[0] = d.ax1 * s[0] + d.ax2 * s[1];
-  disturbance_[1] = d.ay * s[2];
+  for (int axis = 0; axis < kAxes; ++axis) disturbance_[axis] = disturbance_from_sines(d, axis, s);
 }
 
 void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& ref,
@@ -107,8 +105,7 @@ void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCac
     const double* xa = x + axis * stride;
     double* dxa = dx + axis * stride;
     dxa[slot::p] = xa[slot::v];
-    dxa[slot::v] =
-        plant_acceleration_with(m.plant, axis, xa[slot::v], in.u[axis], tt.disturbance(axis));
+    dxa[slot::v] = plant_acceleration(m.plant, axis, xa[slot::v], in.u[axis], tt.disturbance(axis));
     controller_rhs_axis(m, axis, in, xa, a[axis], dxa);
   }
 }

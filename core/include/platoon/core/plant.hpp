@@ -34,20 +34,33 @@ inline double resistance(const PlantParams& p, int axis, double v) noexcept {
   return -p.k_y * v;
 }
 
+// d(t) as three sinusoids, the one definition of the disturbance model (MODEL.md §3):
+//   d_x = A_0 sin θ_0 + A_1 sin θ_1,  d_y = A_2 sin θ_2,  θ_k = ω_k t + φ_k.
+// disturbance() evaluates it directly; core::TimeTermsCache rotates the same angles.
+struct DisturbanceSines {
+  double amplitude[3], omega[3], phase[3];
+};
+inline DisturbanceSines disturbance_sines(const PlantParams& p) noexcept {
+  return {{p.d.ax1, p.d.ax2, p.d.ay}, {p.d.wx1, p.d.wx2, p.d.wy}, {p.phase, 0.0, p.phase}};
+}
+// d_axis from sin θ_0, sin θ_1, sin θ_2.
+inline double disturbance_from_sines(const DisturbanceSines& d, int axis,
+                                     const double sines[3]) noexcept {
+  if (axis == 0) return d.amplitude[0] * sines[0] + d.amplitude[1] * sines[1];
+  return d.amplitude[2] * sines[2];
+}
+
 inline double disturbance(const PlantParams& p, int axis, double t) noexcept {
-  if (axis == 0) return p.d.ax1 * std::sin(p.d.wx1 * t + p.phase) + p.d.ax2 * std::sin(p.d.wx2 * t);
-  return p.d.ay * std::sin(p.d.wy * t + p.phase);
+  const DisturbanceSines d = disturbance_sines(p);
+  double s[3];
+  for (int k = 0; k < 3; ++k) s[k] = std::sin(d.omega[k] * t + d.phase[k]);
+  return disturbance_from_sines(d, axis, s);
 }
 
-// The same with the disturbance d_a(t) already evaluated (integrators cache it per time).
-inline double plant_acceleration_with(const PlantParams& p, int axis, double v, double u,
-                                      double d) noexcept {
-  return (p.mass_actuator * u + resistance(p, axis, v) + d) / p.mass;
-}
-
+// v̇_a with the disturbance d_a(t) already evaluated (integrators cache it per time).
 inline double plant_acceleration(const PlantParams& p, int axis, double v, double u,
-                                 double t) noexcept {
-  return plant_acceleration_with(p, axis, v, u, disturbance(p, axis, t));
+                                 double d) noexcept {
+  return (p.mass_actuator * u + resistance(p, axis, v) + d) / p.mass;
 }
 
 // The lumped uncertainty of the compact model v̇ = u + Δ (paper eq. (5)) with m̂ = m, without
