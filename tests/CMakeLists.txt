@@ -11,9 +11,10 @@ platoon_add_test(test_rt_executor
   LIBS platoon::rt_executor rapidcheck rapidcheck_gtest LABELS rt_executor)
 
 platoon_add_test(test_io
-  SOURCES io/test_scenario_io.cpp
+  SOURCES io/test_scenario_io.cpp io/test_fingerprints.cpp
   LIBS platoon::io LABELS io)
 target_compile_definitions(test_io PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
 
 platoon_add_test(test_cli
   SOURCES cli/test_cli.cpp
