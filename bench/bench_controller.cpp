@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <string>
 #include <vector>
 
 #include "platoon/core/platoon.hpp"
+#include "platoon/core/trigger_policy.hpp"
 
 using namespace platoon;
 
@@ -20,43 +23,52 @@ struct OneVehicle {
   const core::VehicleModel& m() const { return pm.vehicles[1]; }
 };
 
-// ū + u̇̂ + rule, as the executor's trigger handler does (without the broadcast).
-inline double trigger_compute(OneVehicle& v, double t, core::TriggerPolicy policy) {
-  double ub[2], ud[2] = {0, 0};
+// What the executor's trigger handler computes for `policy` (without the broadcast): ū, u̇̂ by
+// the Euler copy when the policy needs it, its next-trigger rule; plus its sample-instant check
+// where it has one.
+inline double trigger_compute(OneVehicle& v, double t, const core::TriggerPolicy& policy) {
+  double ub[2], ud[2] = {NAN, NAN};
   core::ideal_control(v.m(), v.pm.reference, v.held, t, v.x.data(), ub);
   v.held.u[0] = ub[0];
   v.held.u[1] = ub[1];
-  if (policy == core::TriggerPolicy::self || policy == core::TriggerPolicy::self_guard) {
+  if (policy.needs_control_derivative())
     core::control_derivative(v.m(), v.pm.reference, v.held, t, v.x.data(), ub, 1e-4, ud);
-    return core::self_trigger_interval(v.pm.trigger, v.held.u, ud).interval;
-  }
-  if (policy == core::TriggerPolicy::event)
-    return core::hold_error_reached(v.pm.trigger, v.held.u, ub) ? 1.0 : 0.0;
-  return v.pm.trigger.T_p;
+  const core::NextTrigger n = policy.next_trigger({v.pm.trigger, t, v.pm.T, v.held.u, ud});
+  double r = n.scheduled() ? n.interval : 0.0;
+  if (policy.checks_at_samples() && policy.check(v.pm.trigger, v.held.u, ub)) r += 1.0;
+  return r;
 }
 
-void BM_TriggerComputation(benchmark::State& state) {
-  const auto policy = static_cast<core::TriggerPolicy>(state.range(0));
+void BM_TriggerComputation(benchmark::State& state, const core::TriggerPolicy* policy) {
   OneVehicle v;
   double t = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(trigger_compute(v, t, policy));
+    benchmark::DoNotOptimize(trigger_compute(v, t, *policy));
     t += 1e-6;  // keep the compiler from hoisting: a new instant each call
   }
-  state.SetLabel(std::string(core::to_string(policy)));
+  state.SetLabel(std::string(policy->name()));
 }
-BENCHMARK(BM_TriggerComputation)->DenseRange(0, 3)->Unit(benchmark::kNanosecond);
+// One benchmark per registered policy: a policy added to the registry is benchmarked with no
+// bench code of its own.
+const bool kPoliciesRegistered = [] {
+  for (const core::TriggerPolicy* p : core::trigger_policies().all())
+    benchmark::RegisterBenchmark(("BM_TriggerComputation/" + std::string(p->name())).c_str(),
+                                 BM_TriggerComputation, p)
+        ->Unit(benchmark::kNanosecond);
+  return true;
+}();
 
 // Latency distribution over 10^6 individually timed calls (steady_clock; its own ~20 ns cost is
 // included in every sample, so p50 here is an upper bound of BM_TriggerComputation's mean).
 void BM_TriggerLatencyDistribution(benchmark::State& state) {
   OneVehicle v;
+  const core::TriggerPolicy& self = core::trigger_policy("self");
   std::vector<double> ns(1000000);
   for (auto _ : state) {
     double t = 0;
     for (double& d : ns) {
       const auto a = std::chrono::steady_clock::now();
-      benchmark::DoNotOptimize(trigger_compute(v, t, core::TriggerPolicy::self));
+      benchmark::DoNotOptimize(trigger_compute(v, t, self));
       const auto b = std::chrono::steady_clock::now();
       d = std::chrono::duration<double, std::nano>(b - a).count();
       t += 1e-6;

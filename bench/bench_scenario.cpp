@@ -11,7 +11,7 @@ namespace {
 
 void BM_LinearScenario(benchmark::State& state) {
   core::Scenario s = core::linear_scenario();
-  s.integrator.kind = state.range(0) == 0 ? core::IntegratorKind::rk4 : core::IntegratorKind::cvode;
+  s.integrator.kind = state.range(0) == 0 ? "rk4" : "cvode";
   double triggers = 0, wall = 0;
   for (auto _ : state) {
     rt::Executor ex(s);

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "platoon/core/error.hpp"
+#include "platoon/core/trigger_policy.hpp"
 #include "platoon/io/output.hpp"
 #include "platoon/io/plot.hpp"
 #include "platoon/io/report.hpp"
@@ -45,12 +46,8 @@ void ProgressLine::operator()(double t, double duration) {
             << std::flush;
 }
 
-core::TriggerPolicy parse_policy(const std::string& name, const std::string& option) {
-  for (auto p : {core::TriggerPolicy::self, core::TriggerPolicy::periodic,
-                 core::TriggerPolicy::event, core::TriggerPolicy::self_guard})
-    if (core::to_string(p) == name) return p;
-  throw core::InputError(option,
-                         "must be one of self, periodic, event, self+guard, got '" + name + "'");
+std::string parse_policy(const std::string& name, const std::string& option) {
+  return std::string(core::trigger_policies().get(name, option).name());
 }
 
 MetricsRun run_metrics(const core::Scenario& s, const std::string& label) {
@@ -125,9 +122,9 @@ int cmd_run(const RunOptions& o) {
           "`platoon plot " +
           dir.string() + "`)";
     } else {
-      const auto images = io::write_plots(
-          out.path(""), fmt::format("{} ({})", s.name, core::to_string(s.trigger.policy)),
-          static_cast<int>(s.vehicles.size()), s.metrics.min_distance);
+      const auto images =
+          io::write_plots(out.path(""), fmt::format("{} ({})", s.name, s.trigger.policy),
+                          static_cast<int>(s.vehicles.size()), s.metrics.min_distance);
       plot_note = fmt::format("plots: {} images in {}", images.size(), dir.string());
     }
   }
@@ -164,7 +161,7 @@ int cmd_scenarios() {
     const core::Scenario s = core::builtin_scenario(n);
     std::cout << fmt::format("{:<14} {} vehicles, {} s, topology {}, policy {}\n", n,
                              s.vehicles.size(), s.duration, core::to_string(s.topology.kind),
-                             core::to_string(s.trigger.policy));
+                             s.trigger.policy);
   }
   return 0;
 }
@@ -178,9 +175,8 @@ int cmd_plot(const std::string& dir) {
   if (!io::gnuplot_available())
     throw core::InputError("plot", "gnuplot not found (install gnuplot-nox)");
   const core::Scenario s = io::load_scenario((d / "scenario.yaml").string());
-  const auto images =
-      io::write_plots(d, fmt::format("{} ({})", s.name, core::to_string(s.trigger.policy)),
-                      static_cast<int>(s.vehicles.size()), s.metrics.min_distance);
+  const auto images = io::write_plots(d, fmt::format("{} ({})", s.name, s.trigger.policy),
+                                      static_cast<int>(s.vehicles.size()), s.metrics.min_distance);
   for (const auto& i : images) std::cout << (d / i).string() << "\n";
   return 0;
 }

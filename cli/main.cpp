@@ -9,12 +9,27 @@
 
 #include "commands.hpp"
 #include "platoon/core/error.hpp"
+#include "platoon/core/trigger_policy.hpp"
+#include "platoon/proofs_numeric/claim.hpp"
+#include "platoon/rt_executor/integrator.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "platoon: self-triggered NN-adaptive observer-based platoon control - simulate and verify"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Show help for every subcommand");
+  // Names come from the registries, so a newly registered policy, claim or integrator appears
+  // in the help without an edit here.
+  const std::string policies = platoon::core::join_names(platoon::core::trigger_policies().names());
+  const std::string claim_ids = platoon::core::join_names(platoon::proofs::claims().names());
+  std::string policy_help;
+  for (const auto* p : platoon::core::trigger_policies().all())
+    policy_help += fmt::format("\n  {:<11} {}", p->name(), p->summary());
+  std::string integrator_help;
+  for (const auto* i : platoon::rt::integrators().all())
+    integrator_help += fmt::format("\n  {:<11} {}", i->name(), i->summary());
+  app.footer("Trigger policies (trigger.policy, --policy, --compare):" + policy_help +
+             "\nIntegrators (integrator.kind):" + integrator_help + "\nClaims: " + claim_ids);
 
   platoon::cli::RunOptions run;
   auto* run_cmd = app.add_subcommand(
@@ -27,7 +42,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--plot", run.plot, "Also draw Figures 2 and 3 with gnuplot (PNG and SVG)");
   run_cmd
       ->add_option("--compare", run.compare,
-                   "Compare trigger policies, e.g. periodic,event,self,self+guard")
+                   "Compare trigger policies, comma-separated, from: " + policies)
       ->delimiter(',');
   run_cmd
       ->add_option("--realtime", run.realtime_speed,
@@ -50,13 +65,12 @@ int main(int argc, char** argv) {
 
   platoon::cli::VerifyOptions verify;
   auto* verify_cmd = app.add_subcommand(
-      "verify", "Check the paper's claims C1-C6 on a run (exit 3 when a claim fails)");
+      "verify", "Check the claims (" + claim_ids + ") on a run (exit 3 when one fails)");
   verify_cmd->add_option("scenario", verify.scenario, "Built-in scenario name or YAML file")
       ->capture_default_str();
   verify_cmd->add_option("--set", verify.overrides, "Override a field: key.path=value (repeatable)")
       ->allow_extra_args(false);
-  verify_cmd->add_option("--policy", verify.policy,
-                         "Trigger policy: self, periodic, event, self+guard");
+  verify_cmd->add_option("--policy", verify.policy, "Trigger policy: " + policies);
   verify_cmd->add_option("--json", verify.json,
                          "Where to write verify.json (default out/<scenario>/verify.json)");
   verify_cmd->add_option("--random", verify.random,

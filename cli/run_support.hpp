@@ -23,8 +23,9 @@ class ProgressLine {
   int last_decile_ = -1;
 };
 
-// `option` names the flag in the error (--policy, --compare).
-core::TriggerPolicy parse_policy(const std::string& name, const std::string& option = "--policy");
+// A registered trigger policy's name; an unknown one throws InputError naming `option`
+// (--policy, --compare), the known names and the closest one.
+std::string parse_policy(const std::string& name, const std::string& option = "--policy");
 
 struct MetricsRun {
   rt::RunResult result;

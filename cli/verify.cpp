@@ -9,14 +9,16 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <type_traits>
+#include <variant>
 
 #include "commands.hpp"
 #include "platoon/core/error.hpp"
 #include "platoon/io/output.hpp"
 #include "platoon/io/report.hpp"
 #include "platoon/io/scenario_io.hpp"
-#include "platoon/proofs_numeric/claims.hpp"
 #include "platoon/proofs_numeric/random_case.hpp"
+#include "platoon/proofs_numeric/verification.hpp"
 #include "run_support.hpp"
 
 namespace platoon::cli {
@@ -36,11 +38,11 @@ std::string fmt_num(double v) {
 
 std::string verdict_table(const std::vector<proofs::Verdict>& vs) {
   std::string o =
-      fmt::format("  {:<4} {:<7} {:<36} {:>6} {:>12} {:>12} {:>12} {:>10}\n", "id", "vehicle",
+      fmt::format("  {:<8} {:<7} {:<36} {:>6} {:>12} {:>12} {:>12} {:>10}\n", "id", "vehicle",
                   "quantity", "result", "measured", "bound", "margin", "at t [s]");
   for (const auto& v : vs) {
     const std::string result = v.pass ? "pass" : (v.asserted ? "FAIL" : "viol.");
-    o += fmt::format("  {:<4} {:<7} {:<36} {:>6} {:>12} {:>12} {:>12} {:>10}\n", v.claim,
+    o += fmt::format("  {:<8} {:<7} {:<36} {:>6} {:>12} {:>12} {:>12} {:>10}\n", v.claim,
                      who(v.vehicle), v.what, result, fmt_num(v.measured), fmt_num(v.bound),
                      fmt_num(v.margin), fmt_num(v.time));
   }
@@ -61,50 +63,45 @@ json verdict_json(const proofs::Verdict& v) {
           {"detail", v.detail}};
 }
 
+json detail_json(const proofs::DetailRecord& d) {
+  json o = json::object();
+  for (const auto& [key, value] : d.fields)
+    std::visit(
+        [&, k = key](const auto& v) {
+          using V = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<V, double>) {
+            o[k] = io::finite_or_null(v);
+          } else if constexpr (std::is_same_v<V, std::vector<double>>) {
+            json a = json::array();
+            for (double x : v) a.push_back(io::finite_or_null(x));
+            o[k] = a;
+          } else {
+            o[k] = v;
+          }
+        },
+        value);
+  return o;
+}
+
 json report_json(const core::Scenario& s, const proofs::Report& rep) {
   json j;
   j["scenario"] = s.name;
-  j["policy"] = core::to_string(s.trigger.policy);
-  j["timing"] = core::to_string(s.trigger.timing);
+  j["policy"] = s.trigger.policy;
+  j["timing"] = std::string(core::to_string(s.trigger.timing));
   j["fingerprint"] = io::hex64(rep.result.fingerprint);
   j["all_asserted_pass"] = rep.all_asserted_pass();
   json vs = json::array();
   for (const auto& v : rep.verdicts) vs.push_back(verdict_json(v));
   j["verdicts"] = vs;
-  json c1 = json::array();
-  for (std::size_t i = 0; i < rep.c1.size(); ++i)
-    c1.push_back({{"vehicle", fmt::format("AV{}", i + 1)},
-                  {"min_interval", io::finite_or_null(rep.c1[i].measured)},
-                  {"tau_rule", rep.c1[i].tau_rule},
-                  {"tau_proof", io::finite_or_null(rep.c1[i].tau_proof)},
-                  {"max_abs_udot", rep.c1[i].udot_max},
-                  {"upsilon", {rep.c1[i].upsilon[0], rep.c1[i].upsilon[1]}},
-                  {"jump_intervals_excluded", rep.c1[i].jumps}});
-  j["c1"] = c1;
-  j["c4"] = {{"alpha", rep.c4.ab.alpha},
-             {"beta", rep.c4.ab.beta},
-             {"beta_over_alpha", rep.c4.ab.alpha > 0 ? rep.c4.ab.beta / rep.c4.ab.alpha : 0.0},
-             {"alpha_found", rep.c4.ab.found},
-             {"V0", rep.c4.V0},
-             {"V_settle", rep.c4.V_settle},
-             {"rising_outside_fraction", rep.c4.rising_outside_fraction},
-             {"worst_excess", rep.c4.worst_excess},
-             {"worst_excess_time", rep.c4.worst_excess_time},
-             {"jump_intervals_excluded", rep.c4.series.jumps}};
+  json details = json::object();
+  for (const auto& o : rep.claims) {
+    if (o.result.details.empty()) continue;
+    json rows = json::array();
+    for (const auto& d : o.result.details) rows.push_back(detail_json(d));
+    details[std::string(o.claim->name())] = rows;
+  }
+  j["details"] = details;
   return j;
-}
-
-// V(t) and its bound, decimated to ≤ 5000 rows, for plots.
-std::string lyapunov_csv(const proofs::C4Detail& d) {
-  std::string o = "t,V,bound,Vdot,clean\n";
-  const auto& S = d.series;
-  const std::size_t step = std::max<std::size_t>(1, S.t.size() / 5000);
-  const double r = d.ab.alpha > 0 ? d.ab.beta / d.ab.alpha : 0.0;
-  for (std::size_t k = 0; k < S.t.size(); k += step)
-    o += fmt::format("{:.6f},{:.9g},{:.9g},{:.9g},{}\n", S.t[k], S.V[k],
-                     r + (d.V0 - r) * std::exp(-d.ab.alpha * S.t[k]), S.Vdot[k],
-                     static_cast<int>(S.clean[k]));
-  return o;
 }
 
 std::pair<int, int> parse_range(const std::string& s) {
@@ -152,7 +149,7 @@ int verify_random(const VerifyOptions& o) {
       try {
         const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(c);
         core::Scenario s = proofs::random_case(proofs::draw_case(seed, lo, hi, o.duration));
-        if (!o.policy.empty()) s.trigger.policy = parse_policy(o.policy);
+        if (!o.policy.empty()) s.trigger.policy = o.policy;
         outcomes[static_cast<std::size_t>(c)] = {s, proofs::verify_scenario(s).verdicts};
       } catch (...) {
         const std::lock_guard<std::mutex> lock(progress_mutex);
@@ -226,26 +223,23 @@ int cmd_verify(const VerifyOptions& o) {
   ProgressLine progress(s.name + " verify");
   rt::ExecutorOptions opts;
   opts.progress = std::ref(progress);
-  proofs::Report rep = proofs::verify_scenario(s, opts);
-  if (o.trend) {
-    auto t = proofs::check_c3_trend(s);
-    // Keep the trend rows beside the other C3 rows.
-    const auto at = std::find_if(rep.verdicts.begin(), rep.verdicts.end(),
-                                 [](const auto& v) { return v.claim == "C4"; });
-    rep.verdicts.insert(at, t.begin(), t.end());
-  }
+  const proofs::Report rep = proofs::verify_scenario(
+      s, opts, o.trend ? std::vector<std::string>{"C3-trend"} : std::vector<std::string>{});
   std::cout << fmt::format("Claims on {} (policy {}, {} timing, {} s; fingerprint {})\n", s.name,
-                           core::to_string(s.trigger.policy), core::to_string(s.trigger.timing),
-                           s.duration, io::hex64(rep.result.fingerprint))
+                           s.trigger.policy, core::to_string(s.trigger.timing), s.duration,
+                           io::hex64(rep.result.fingerprint))
             << verdict_table(rep.verdicts);
-  for (const auto& v : rep.verdicts)
-    if (!v.pass || v.claim == "C1" || v.claim == "C4" || v.what.rfind("trend", 0) == 0)
-      std::cout << fmt::format("  {} {}: {}\n", v.claim, who(v.vehicle), v.detail);
+  for (const auto& c : rep.claims)
+    for (const auto& v : c.result.verdicts)
+      if (!v.pass || c.claim->explain_always())
+        std::cout << fmt::format("  {} {}: {}\n", v.claim, who(v.vehicle), v.detail);
   const fs::path json_path =
       o.json.empty() ? fs::path("out") / s.name / "verify.json" : fs::path(o.json);
   if (json_path.has_parent_path()) fs::create_directories(json_path.parent_path());
   io::write_file_atomic(json_path, report_json(s, rep).dump(2) + "\n");
-  io::write_file_atomic(json_path.parent_path() / "lyapunov.csv", lyapunov_csv(rep.c4));
+  for (const auto& c : rep.claims)
+    for (const auto& [name, text] : c.result.files)
+      io::write_file_atomic(json_path.parent_path() / name, text);
   const bool ok = rep.all_asserted_pass();
   std::cout << fmt::format("{}: wrote {}\n",
                            ok ? "all asserted claims hold" : "SOME ASSERTED CLAIMS FAIL",

@@ -21,11 +21,13 @@ function(platoon_add_library name)
   platoon_warnings(platoon_${name})
 endfunction()
 
-# platoon_add_test(name source... LIBS ...): one GoogleTest executable registered with ctest.
+# platoon_add_test(name SOURCES ... LIBS ... [LABELS ...] [ENV VAR=value ...]): one GoogleTest
+# executable registered with ctest; ENV is set for every test in it (e.g. RC_PARAMS).
 function(platoon_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   platoon_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}"
+                       ENVIRONMENT "${ARG_ENV}")
 endfunction()

@@ -1,3 +1,5 @@
 platoon_add_library(core
-  SOURCES src/reference.cpp src/controller.cpp src/trigger.cpp src/topology.cpp src/scenario.cpp src/platoon.cpp
+  SOURCES src/names.cpp src/reference.cpp src/controller.cpp src/trigger.cpp src/trigger_registry.cpp
+          src/trigger_policies/self.cpp src/trigger_policies/periodic.cpp src/trigger_policies/event.cpp
+          src/trigger_policies/self_guard.cpp src/topology.cpp src/scenario.cpp src/platoon.cpp
   DEPS Eigen3::Eigen Boost::graph)

@@ -8,7 +8,9 @@ platoon_add_test(test_core
 platoon_add_test(test_rt_executor
   SOURCES rt_executor/test_event_queue.cpp rt_executor/test_channel.cpp rt_executor/test_executor.cpp
           rt_executor/test_fast_nvector.cpp
-  LIBS platoon::rt_executor rapidcheck rapidcheck_gtest LABELS rt_executor)
+  LIBS platoon::rt_executor rapidcheck rapidcheck_gtest LABELS rt_executor
+  # rapidcheck: an explicit case count per property (not the library default).
+  ENV "RC_PARAMS=max_success=100")
 
 platoon_add_test(test_io
   SOURCES io/test_scenario_io.cpp io/test_fingerprints.cpp
@@ -30,3 +32,11 @@ add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 300)
+
+# The worked example policy of docs/extending.md, linked in as a user would link theirs.
+platoon_add_test(test_examples
+  SOURCES examples/test_relative_threshold.cpp ${PROJECT_SOURCE_DIR}/examples/policies/relative_threshold.cpp
+  LIBS platoon::proofs_numeric platoon::io LABELS examples)
+target_compile_definitions(test_examples PRIVATE PLATOON_BINARY="$<TARGET_FILE:platoon>"
+                           PLATOON_EXAMPLES_BINARY="$<TARGET_FILE:platoon_examples>")
+add_dependencies(test_examples platoon platoon_examples)

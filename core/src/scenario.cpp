@@ -1,4 +1,5 @@
 #include "platoon/core/scenario.hpp"
+#include "platoon/core/trigger_policy.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -145,9 +146,21 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   check_reference(c, "reference.x", s.reference_x);
   check_reference(c, "reference.y", s.reference_y);
 
-  if (s.vehicles.empty() || s.vehicles.size() > 100000)
-    c.errors.push_back("vehicles: must list between 1 and 100000 vehicles, got " +
-                       std::to_string(s.vehicles.size()));
+  if (s.vehicles.empty() || s.vehicles.size() > kMaxVehicles)
+    c.errors.push_back("vehicles: must list between 1 and " + std::to_string(kMaxVehicles) +
+                       " vehicles, got " + std::to_string(s.vehicles.size()));
+  // The event queue packs a 42-bit insertion counter into its keys (kMaxScheduledEvents). The
+  // sample grid alone schedules (duration/T)·(N + 2) events (the sample, its record-phase
+  // observation and, for checking policies, one check per vehicle); refuse runs whose grid
+  // would use more than half of that budget, leaving the rest for triggers and packets.
+  if (std::isfinite(s.duration) && std::isfinite(s.measurement.T) && s.measurement.T > 0) {
+    const double grid = s.duration / s.measurement.T * (static_cast<double>(s.vehicles.size()) + 2);
+    if (grid > 0.5 * static_cast<double>(kMaxScheduledEvents))
+      c.errors.push_back("duration: duration/measurement.T x (vehicles + 2) = " + num(grid) +
+                         " sample-grid events, more than the event queue allows (" +
+                         num(0.5 * static_cast<double>(kMaxScheduledEvents)) +
+                         "): shorten the run or lengthen measurement.T");
+  }
   for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
     const VehicleSpec& v = s.vehicles[i];
     const std::string f = "vehicles[" + std::to_string(i) + "]";
@@ -167,7 +180,7 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.nonneg("topology.random.pin_probability", rt.pin_probability, 1.0);
   if (s.topology.kind != TopologyKind::explicit_edges && !s.topology.edges.empty())
     c.errors.push_back("topology.edges: only allowed with kind: explicit (kind is " +
-                       to_string(s.topology.kind) + ")");
+                       std::string(to_string(s.topology.kind)) + ")");
 
   c.positive("plant.g", s.plant.g, 100, "m/s^2");
   c.nonneg("plant.rho", s.plant.rho, 100, "kg/m^3");
@@ -208,6 +221,8 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.positive("controller.rbf.width", k.rbf.width, 1e4, "m/s");
 
   const TriggerParams& t = s.trigger;
+  if (!trigger_policies().find(t.policy))
+    c.errors.push_back("trigger.policy: " + one_of_message(t.policy, trigger_policies().names()));
   c.range("trigger.s_sigma", t.s_sigma, 0, B::open, 1, B::open);
   c.positive("trigger.s_D", t.s_D, 1e4, "m/s^2");
   c.positive("trigger.s_Lambda", t.s_Lambda, 1e9, "m/s^3");
@@ -240,7 +255,7 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.nonneg("metrics.min_distance", m.min_distance, 1e6, "m");
 
   // Topology last: its constructor checks edge ranges, then admissibility (MODEL.md §1).
-  if (!s.vehicles.empty() && s.vehicles.size() <= 100000) {
+  if (!s.vehicles.empty() && s.vehicles.size() <= kMaxVehicles) {
     try {
       Topology t = Topology::build(s.topology, static_cast<int>(s.vehicles.size()));
       t.require_admissible();

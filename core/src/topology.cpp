@@ -10,22 +10,6 @@
 
 namespace platoon::core {
 
-std::string to_string(TopologyKind k) {
-  switch (k) {
-    case TopologyKind::predecessor:
-      return "predecessor";
-    case TopologyKind::leader_predecessor:
-      return "leader-predecessor";
-    case TopologyKind::bidirectional:
-      return "bidirectional";
-    case TopologyKind::explicit_edges:
-      return "explicit";
-    case TopologyKind::random:
-      return "random";
-  }
-  return "?";
-}
-
 namespace {
 
 std::vector<Edge> random_edges(const RandomTopologySpec& r, int n) {

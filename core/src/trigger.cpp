@@ -4,42 +4,6 @@
 
 namespace platoon::core {
 
-std::string_view to_string(TriggerPolicy p) noexcept {
-  switch (p) {
-    case TriggerPolicy::self:
-      return "self";
-    case TriggerPolicy::periodic:
-      return "periodic";
-    case TriggerPolicy::event:
-      return "event";
-    case TriggerPolicy::self_guard:
-      return "self+guard";
-  }
-  return "?";
-}
-std::string_view to_string(TriggerTiming t) noexcept {
-  return t == TriggerTiming::continuous ? "continuous" : "sampled";
-}
-std::string_view to_string(TriggerTerm t) noexcept {
-  switch (t) {
-    case TriggerTerm::rule:
-      return "rule";
-    case TriggerTerm::s_lambda_floor:
-      return "s_lambda_floor";
-    case TriggerTerm::t_max_cap:
-      return "t_max_cap";
-    case TriggerTerm::guard:
-      return "guard";
-    case TriggerTerm::periodic:
-      return "periodic";
-    case TriggerTerm::event:
-      return "event";
-    case TriggerTerm::start:
-      return "start";
-  }
-  return "?";
-}
-
 TriggerDecision self_trigger_interval(const TriggerParams& p, const double u[2],
                                       const double u_dot[2]) noexcept {
   TriggerDecision best{p.T_max, TriggerTerm::t_max_cap, 0};

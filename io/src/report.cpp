@@ -19,9 +19,9 @@ json finite_or_null(double v) {
 }
 
 std::string format_table1(const core::Scenario& s, const rt::RunResult& r) {
-  std::string o = fmt::format("Table 1 ({}, policy {}, {} timing; N_total = duration/T = {})\n",
-                              s.name, core::to_string(s.trigger.policy),
-                              core::to_string(s.trigger.timing), r.total_samples);
+  std::string o =
+      fmt::format("Table 1 ({}, policy {}, {} timing; N_total = duration/T = {})\n", s.name,
+                  s.trigger.policy, core::to_string(s.trigger.timing), r.total_samples);
   o += fmt::format("  {:<8} {:>22} {:>20} {:>22} {:>14}\n", "Vehicle", "Self-triggered updates",
                    "Continuous updates", "Triggering ratio %", "Reduction %");
   o += fmt::format("  {:<8} {:>22} {:>20} {:>22} {:>14}\n", "", "(N_trigger)", "(N_total)",
@@ -84,9 +84,9 @@ json summary_json(const core::Scenario& s, const std::string& scenario_yaml, con
   j["scenario"] = s.name;
   j["scenario_yaml"] = scenario_yaml;
   j["fingerprint"] = hex64(r.fingerprint);
-  j["policy"] = core::to_string(s.trigger.policy);
-  j["timing"] = core::to_string(s.trigger.timing);
-  j["integrator"] = s.integrator.kind == core::IntegratorKind::rk4 ? "rk4" : "cvode";
+  j["policy"] = s.trigger.policy;
+  j["timing"] = std::string(core::to_string(s.trigger.timing));
+  j["integrator"] = s.integrator.kind;
   j["duration"] = s.duration;
   j["N_total"] = r.total_samples;
   j["events"] = r.events;
@@ -187,7 +187,7 @@ std::string format_compare(const core::Scenario& s, const std::vector<CompareRow
 json compare_json(const core::Scenario& s, const std::vector<CompareRow>& rows) {
   json j;
   j["scenario"] = s.name;
-  j["timing"] = core::to_string(s.trigger.timing);
+  j["timing"] = std::string(core::to_string(s.trigger.timing));
   json arr = json::array();
   for (const auto& row : rows) {
     const CompareStats c = stats_of(row.result, row.metrics);

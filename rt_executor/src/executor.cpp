@@ -1,7 +1,5 @@
 #include "platoon/rt_executor/executor.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cassert>
 #include <chrono>
@@ -24,36 +22,11 @@ std::size_t total_links(const core::PlatoonModel& pm) {
   return n;
 }
 
-std::int64_t monotonic_ns() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
-
-void sleep_until_ns(std::int64_t deadline) {
-  timespec ts{static_cast<time_t>(deadline / 1000000000LL),
-              static_cast<long>(deadline % 1000000000LL)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
-  }
-}
-
-LatencySummary summarise(std::vector<double>& v) {
-  LatencySummary s;
-  s.count = v.size();
-  if (v.empty()) return s;
-  auto pct = [&](double q) {
-    const std::size_t k = std::min(
-        v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-    return v[k];
-  };
-  s.p50 = pct(0.5);
-  s.p99 = pct(0.99);
-  s.max = *std::max_element(v.begin(), v.end());
-  return s;
-}
-
 }  // namespace
+
+const Executor::Handler Executor::kHandlers[Executor::kKinds] = {
+    &Executor::handle_sample, &Executor::handle_trigger, &Executor::handle_check,
+    &Executor::handle_packet, &Executor::handle_record,  &Executor::handle_observe};
 
 Executor::Executor(const core::Scenario& s, ExecutorOptions o)
     : scenario_(s),
@@ -61,12 +34,12 @@ Executor::Executor(const core::Scenario& s, ExecutorOptions o)
       model_(core::build_platoon(s)),
       queue_(make_queue(options_.queue)),
       channel_(s.channel, s.seed, total_links(model_)),
+      policy_(*model_.policy),
       T_ticks_(to_ticks(s.measurement.T)),
-      Tp_ticks_(to_ticks(s.trigger.T_p)),
       duration_ticks_(to_ticks(s.duration)),
       record_ticks_(to_ticks(s.metrics.record_interval)) {
   const std::size_t n = model_.vehicles.size();
-  vehicles_.resize(n);  // never resized again: CVODE wraps each x in place
+  vehicles_.resize(n);  // never resized again: an integrator may wrap each x in place
   for (std::size_t i = 0; i < n; ++i) {
     vehicles_[i].held = core::initial_held(model_, s, static_cast<int>(i));
     vehicles_[i].x = core::initial_state(model_, s, static_cast<int>(i), vehicles_[i].held);
@@ -85,10 +58,7 @@ Executor::Executor(const core::Scenario& s, ExecutorOptions o)
     }
   }
   link_offset_[n] = static_cast<std::uint32_t>(links_.size());
-  if (s.integrator.kind == core::IntegratorKind::cvode)
-    integrator_ = make_cvode(model_, vehicles_, s.integrator, s.integrator.h_max);
-  else
-    integrator_ = make_rk4(model_.reference, s.integrator.h_max, vehicles_.size());
+  integrator_ = make_integrator(model_, vehicles_, s.integrator);
   queue_->reserve(4 * n + 4 * links_.size() + 16);
   packets_.reserve(links_.size() + 16);
 }
@@ -103,10 +73,10 @@ void Executor::advance(std::size_t i, std::int64_t tick) {
   v.tick = tick;
 }
 
-void Executor::on_sample(std::int64_t tick) {
+void Executor::handle_sample(const Event& e, Sink&) {
+  const std::int64_t tick = e.key.tick;
   const std::int64_t k = tick / T_ticks_;
-  const bool checks = model_.trigger.policy == core::TriggerPolicy::event ||
-                      model_.trigger.policy == core::TriggerPolicy::self_guard;
+  const bool checks = policy_.checks_at_samples();
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     advance(i, tick);
     VehicleRuntime& v = vehicles_[i];
@@ -115,7 +85,7 @@ void Executor::on_sample(std::int64_t tick) {
       v.held.p_meas[a] =
           v.x[static_cast<std::size_t>(a * stride + core::slot::p)] +
           core::measurement_noise(scenario_.seed, model_.vehicles[i].id, a, k, model_.zeta_bar);
-    v.dirty = true;
+    integrator_->held_changed(i);
     if (checks) queue_->insert(tick, Phase::trigger, static_cast<std::uint32_t>(i + 1), kCheck, 0);
   }
   // Observers see the sample instant after its packets and triggers (the record phase), so
@@ -125,8 +95,13 @@ void Executor::on_sample(std::int64_t tick) {
     queue_->insert(tick + T_ticks_, Phase::sample, 0, kSample, 0);
 }
 
-void Executor::on_trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended_by,
-                          Sink& sink) {
+void Executor::handle_trigger(const Event& e, Sink& sink) {
+  const std::size_t i = e.key.vehicle - 1;
+  trigger(i, e.key.tick, e.key.tick == 0 ? core::TriggerTerm::start : vehicles_[i].pending_term,
+          sink);
+}
+
+void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended_by, Sink& sink) {
   advance(i, tick);
   const core::VehicleModel& m = model_.vehicles[i];
   VehicleRuntime& v = vehicles_[i];
@@ -143,32 +118,19 @@ void Executor::on_trigger(std::size_t i, std::int64_t tick, core::TriggerTerm en
   core::ideal_control(m, model_.reference, v.held, t, v.x.data(), terms);
   for (int a = 0; a < core::kAxes; ++a)
     v.held.u[a] = rec.u[a] = core::saturate_input(m.plant, a, terms[a].u_bar);
-  v.dirty = true;
+  integrator_->held_changed(i);
 
-  std::int64_t next = -1;
-  switch (tp.policy) {
-    case core::TriggerPolicy::self:
-    case core::TriggerPolicy::self_guard: {
-      core::control_derivative(m, model_.reference, v.held, t, v.x.data(), terms, model_.udot_step,
-                               rec.u_dot);
-      const core::TriggerDecision d = core::self_trigger_interval(tp, v.held.u, rec.u_dot);
-      rec.next_term = d.term;
-      next =
-          tp.timing == core::TriggerTiming::sampled
-              ? tick + core::sampled_steps(d.interval, model_.T) * T_ticks_
-              : tick + std::max<std::int64_t>(1, to_ticks(d.interval));  // real time, ns resolution
-      break;
-    }
-    case core::TriggerPolicy::periodic:
-      rec.next_term = core::TriggerTerm::periodic;
-      next = tick + Tp_ticks_;
-      break;
-    case core::TriggerPolicy::event:
-      rec.next_term = core::TriggerTerm::event;
-      break;
-  }
+  if (policy_.needs_control_derivative())
+    core::control_derivative(m, model_.reference, v.held, t, v.x.data(), terms, model_.udot_step,
+                             rec.u_dot);
+  const core::NextTrigger n = policy_.next_trigger({tp, t, model_.T, v.held.u, rec.u_dot});
+  rec.next_term = n.term;
   v.next_trigger = {};
-  if (next >= 0) {
+  if (n.scheduled()) {
+    const std::int64_t next =
+        n.follows_timing && tp.timing == core::TriggerTiming::sampled
+            ? tick + core::sampled_steps(n.interval, model_.T) * T_ticks_
+            : tick + std::max<std::int64_t>(1, to_ticks(n.interval));  // ns resolution
     rec.next_interval = seconds(next - tick);
     v.pending_term = rec.next_term;
     if (next < duration_ticks_)
@@ -178,7 +140,7 @@ void Executor::on_trigger(std::size_t i, std::int64_t tick, core::TriggerTerm en
   v.last_trigger_tick = tick;
   ++v.triggers;
 
-  // Broadcast (t_s, p̂, v̂, u) to every out-neighbour (MODEL.md §5).
+  // Broadcast (t_s, p̂, v̂, u) to every out-neighbour (docs/model.md §5).
   core::Packet pk;
   pk.t_s = t;
   pk.seq = ++v.packets_sent;
@@ -216,7 +178,7 @@ void Executor::deliver(std::uint32_t link, const core::Packet& pk, std::int64_t 
   core::Packet& held = vehicles_[l.receiver].held.neighbours[l.slot];
   if (pk.seq > held.seq) {
     held = pk;
-    vehicles_[l.receiver].dirty = true;
+    integrator_->held_changed(l.receiver);
     channel_.count_delivered();
     sink.on_packet(static_cast<int>(l.receiver + 1), pk, seconds(tick), true);
   } else {
@@ -225,16 +187,61 @@ void Executor::deliver(std::uint32_t link, const core::Packet& pk, std::int64_t 
   }
 }
 
-void Executor::on_check(std::size_t i, std::int64_t tick, Sink& sink) {
+void Executor::handle_check(const Event& e, Sink& sink) {
+  const std::size_t i = e.key.vehicle - 1;
+  const std::int64_t tick = e.key.tick;
   advance(i, tick);
   VehicleRuntime& v = vehicles_[i];
   double u_bar[2];
   core::ideal_control(model_.vehicles[i], model_.reference, v.held, seconds(tick), v.x.data(),
                       u_bar);
-  if (!core::hold_error_reached(model_.trigger, v.held.u, u_bar)) return;
-  const bool guard = model_.trigger.policy == core::TriggerPolicy::self_guard;
-  if (guard) queue_->cancel(v.next_trigger);
-  on_trigger(i, tick, guard ? core::TriggerTerm::guard : core::TriggerTerm::event, sink);
+  const std::optional<core::TriggerTerm> term = policy_.check(model_.trigger, v.held.u, u_bar);
+  if (!term) return;
+  if (v.next_trigger.valid()) queue_->cancel(v.next_trigger);
+  trigger(i, tick, *term, sink);
+}
+
+void Executor::handle_packet(const Event& e, Sink& sink) {
+  const PendingPacket pp = packets_[e.payload];
+  free_packets_.push_back(e.payload);
+  deliver(pp.link, pp.packet, e.key.tick, sink);
+}
+
+void Executor::handle_observe(const Event& e, Sink& sink) {
+  sink.on_sample(view(e.key.tick));
+}
+
+void Executor::handle_record(const Event& e, Sink& sink) {
+  const std::int64_t tick = e.key.tick;
+  for (std::size_t i = 0; i < vehicles_.size(); ++i) advance(i, tick);
+  sink.on_record(view(tick));
+  if (tick + record_ticks_ < duration_ticks_)
+    queue_->insert(tick + record_ticks_, Phase::record, 0, kRecord, 0);
+}
+
+template <class Pacer>
+void Executor::loop(Pacer& pacer, Sink& sink, RunResult& res, Fingerprint& fp) {
+  const std::int64_t progress_every = to_ticks(1.0);
+  std::int64_t next_progress = progress_every;
+  while (!queue_->empty()) {
+    const Event e = queue_->pop();
+    if (e.key.tick >= duration_ticks_) break;  // events at exactly t = duration are not run
+    // Kept in release builds: one compare per event, and a broken queue must not go unnoticed.
+    if (e.key.tick < now_) throw std::logic_error("event queue returned an event in the past");
+    now_ = e.key.tick;
+    if (e.key.phase != Phase::record) {  // records observe; they do not change the simulation
+      fp.add(static_cast<std::uint64_t>(e.key.tick));
+      fp.add((static_cast<std::uint64_t>(e.key.phase) << 32) | e.key.vehicle);
+      ++res.events;
+    }
+    pacer.before(now_);
+    (this->*kHandlers[e.kind])(e, sink);
+    pacer.after(now_, e.kind == kTrigger || e.kind == kCheck);
+    if (options_.progress && now_ >= next_progress) {
+      options_.progress(seconds(now_), scenario_.duration);
+      next_progress += progress_every;
+    }
+  }
 }
 
 RunResult Executor::run(Sink& sink) {
@@ -251,82 +258,17 @@ RunResult Executor::run(Sink& sink) {
     vehicles_[i].next_trigger =
         queue_->insert(0, Phase::trigger, static_cast<std::uint32_t>(i + 1), kTrigger, 0);
   observe_samples_ = sink.wants_samples();
-  const bool records = sink.wants_records();
-  if (records) queue_->insert(0, Phase::record, 0, kRecord, 0);
+  if (sink.wants_records()) queue_->insert(0, Phase::record, 0, kRecord, 0);
   sink.on_start(view(0));
 
-  const bool rt = options_.realtime_speed > 0.0;
-  std::vector<double> lateness, compute;
-  if (rt) {
-    res.realtime.enabled = true;
-    res.realtime.speed = options_.realtime_speed;
-  }
-  const std::int64_t wall0 = rt ? monotonic_ns() : 0;
-  const std::int64_t progress_every = to_ticks(1.0);
-  std::int64_t next_progress = progress_every;
-
   Fingerprint fp;
-  while (!queue_->empty()) {
-    const Event e = queue_->pop();
-    if (e.key.tick >= duration_ticks_) break;  // events at exactly t = duration are not run
-    // Kept in release builds: one compare per event, and a broken queue must not go unnoticed.
-    if (e.key.tick < now_) throw std::logic_error("event queue returned an event in the past");
-    now_ = e.key.tick;
-    if (e.key.phase != Phase::record) {  // records observe; they do not change the simulation
-      fp.add(static_cast<std::uint64_t>(e.key.tick));
-      fp.add((static_cast<std::uint64_t>(e.key.phase) << 32) | e.key.vehicle);
-      ++res.events;
-    }
-
-    std::int64_t started = 0, deadline = 0;
-    if (rt) {
-      deadline =
-          wall0 + static_cast<std::int64_t>(static_cast<double>(now_) / options_.realtime_speed);
-      if (monotonic_ns() < deadline) sleep_until_ns(deadline);
-      started = monotonic_ns();
-      lateness.push_back(static_cast<double>(started - deadline));
-    }
-    switch (e.kind) {
-      case kSample:
-        on_sample(now_);
-        break;
-      case kTrigger: {
-        const std::size_t i = e.key.vehicle - 1;
-        on_trigger(i, now_, now_ == 0 ? core::TriggerTerm::start : vehicles_[i].pending_term, sink);
-        break;
-      }
-      case kCheck:
-        on_check(e.key.vehicle - 1, now_, sink);
-        break;
-      case kPacket: {
-        const PendingPacket pp = packets_[e.payload];
-        free_packets_.push_back(e.payload);
-        deliver(pp.link, pp.packet, now_, sink);
-        break;
-      }
-      case kObserve:
-        sink.on_sample(view(now_));
-        break;
-      case kRecord:
-        for (std::size_t i = 0; i < n; ++i) advance(i, now_);
-        sink.on_record(view(now_));
-        if (now_ + record_ticks_ < duration_ticks_)
-          queue_->insert(now_ + record_ticks_, Phase::record, 0, kRecord, 0);
-        break;
-    }
-    if (rt) {
-      const std::int64_t finished = monotonic_ns();
-      if (e.kind == kTrigger || e.kind == kCheck)
-        compute.push_back(static_cast<double>(finished - started));
-      const std::int64_t next_sample = (now_ / T_ticks_ + 1) * T_ticks_;
-      if (finished > wall0 + static_cast<std::int64_t>(static_cast<double>(next_sample) /
-                                                       options_.realtime_speed))
-        ++res.realtime.deadline_misses;
-    }
-    if (options_.progress && now_ >= next_progress) {
-      options_.progress(seconds(now_), scenario_.duration);
-      next_progress += progress_every;
-    }
+  if (options_.realtime_speed > 0.0) {
+    RealtimePacer pacer(options_.realtime_speed, T_ticks_);
+    loop(pacer, sink, res, fp);
+    res.realtime = pacer.report();
+  } else {
+    NoPacer pacer;
+    loop(pacer, sink, res, fp);
   }
 
   for (std::size_t i = 0; i < n; ++i) advance(i, duration_ticks_);
@@ -339,10 +281,6 @@ RunResult Executor::run(Sink& sink) {
   res.fingerprint = fp.value();
   res.channel = channel_.counters();
   res.integrator = integrator_->stats();
-  if (rt) {
-    res.realtime.lateness_ns = summarise(lateness);
-    res.realtime.compute_ns = summarise(compute);
-  }
   sink.on_finish(view(duration_ticks_));
   res.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

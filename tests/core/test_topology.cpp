@@ -56,6 +56,7 @@ TEST(Topology, BadEdges) {
   EXPECT_THROW(Topology(3, {{0, 4}}), InputError);
   try {
     Topology(3, {{0, 1}, {5, 2}});
+    FAIL() << "an edge from node 5 of 3 was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "topology.edges[1].from");
   }

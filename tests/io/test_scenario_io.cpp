@@ -78,7 +78,7 @@ TEST(ScenarioIo, SetOverrides) {
   EXPECT_EQ(s.trigger.s_sigma, 0.2);
   EXPECT_EQ(s.vehicles[1].mass, 2000.0);
   EXPECT_EQ(s.vehicles[2].delta[0], -25.0);
-  EXPECT_EQ(s.trigger.policy, core::TriggerPolicy::self_guard);
+  EXPECT_EQ(s.trigger.policy, "self+guard");
   EXPECT_THROW(io::load_scenario("linear", {"trigger.s_sigma=1.5"}), core::InputError);
   EXPECT_THROW(io::load_scenario("linear", {"vehicles[9].mass=1"}), core::InputError);
   EXPECT_THROW(io::load_scenario("linear", {"nonsense"}), core::InputError);
@@ -95,7 +95,7 @@ TEST(ScenarioIo, MissingFileIsInputError) {
 }
 
 TEST(ScenarioIo, EditDistance) {
-  EXPECT_EQ(io::edit_distance("kitten", "sitting"), 3u);
-  EXPECT_EQ(io::edit_distance("", "abc"), 3u);
-  EXPECT_EQ(io::edit_distance("same", "same"), 0u);
+  EXPECT_EQ(core::edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(core::edit_distance("", "abc"), 3u);
+  EXPECT_EQ(core::edit_distance("same", "same"), 0u);
 }

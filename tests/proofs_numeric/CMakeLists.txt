@@ -1,5 +1,7 @@
 platoon_add_test(test_proofs_numeric
   SOURCES test_numerics.cpp test_claims.cpp test_random_topologies.cpp
-  LIBS platoon::proofs_numeric platoon::io rapidcheck rapidcheck_gtest LABELS proofs_numeric)
+  LIBS platoon::proofs_numeric platoon::io rapidcheck rapidcheck_gtest LABELS proofs_numeric
+  # rapidcheck: an explicit case count per property (not the library default).
+  ENV "RC_PARAMS=max_success=100")
 target_compile_definitions(test_proofs_numeric PRIVATE PLATOON_BINARY="$<TARGET_FILE:platoon>")
 add_dependencies(test_proofs_numeric platoon)

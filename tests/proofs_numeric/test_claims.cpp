@@ -1,3 +1,6 @@
+// Every claim checker is code under test: for each registered claim, a synthetic recording that
+// must fail it and one that must pass it (docs/claims.md, "Checkers are tested to fail"). Each
+// test says why its expected answer is obvious.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -6,28 +9,71 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "platoon/io/scenario_io.hpp"
-#include "platoon/proofs_numeric/claims.hpp"
 #include "platoon/proofs_numeric/random_case.hpp"
+#include "platoon/proofs_numeric/verification.hpp"
 
 using namespace platoon;
 namespace fs = std::filesystem;
 
 namespace {
 
+// A recording of AV1 alone on `linear`'s model, filled in by each test.
 struct Trace {
   core::Scenario s = core::linear_scenario();
   core::PlatoonModel pm = core::build_platoon(s);
+  core::Topology topology = core::Topology::build(s.topology, 4);
   rt::Recording rec;
   rt::PlatoonMetrics metrics;
   Trace() {
     rec.samples.resize(1);
     rec.triggers.resize(1);
     rec.arrivals.resize(1);
+    metrics.vehicles.resize(1);
+    metrics.min_pairwise_distance = 9.0;
   }
-  proofs::RunRecord record() const { return {s, pm, rec, metrics}; }
+  proofs::RunRecord record() const { return {s, pm, topology, rec, metrics}; }
+  std::vector<proofs::Verdict> check(const char* id) const {
+    return proofs::claim(id).check(record()).verdicts;
+  }
+  // Triggers of AV1 with the given gaps (the first at t = 0), each ended by `term`.
+  void triggers(std::initializer_list<double> gaps, core::TriggerTerm term, double udot) {
+    double t = 0;
+    rt::TriggerRecord first;
+    first.u[0] = 1.0;
+    first.u_dot[0] = udot;
+    first.u_dot[1] = 0.0;
+    rec.triggers[0].push_back(first);
+    for (double gap : gaps) {
+      rt::TriggerRecord r = first;
+      t += gap;
+      r.t = t;
+      r.since_last = gap;
+      r.ended_by = term;
+      rec.triggers[0].push_back(r);
+    }
+  }
+  // Sample rows of AV1 from 0 to 20 s every 10 ms: on the reference in both axes, plus `e(t)` on
+  // the longitudinal position, with exact estimates and z1 = z(t).
+  template <class E, class Z>
+  void samples(E e, Z z) {
+    const int st = pm.vehicles[0].axis_stride();
+    for (int k = 0; k <= 2000; ++k) {
+      rt::SampleRow r;
+      r.t = 0.01 * k;
+      r.x[core::slot::p] = pm.reference.at(r.t, 0).p + pm.vehicles[0].delta[0] + e(r.t);
+      r.x[static_cast<std::size_t>(st + core::slot::p)] =
+          pm.reference.at(r.t, 1).p + pm.vehicles[0].delta[1];
+      for (int a = 0; a < 2; ++a)  // perfect estimates: no observer-error term in V
+        r.x[static_cast<std::size_t>(a * st + core::slot::p_hat)] =
+            r.x[static_cast<std::size_t>(a * st + core::slot::p)];
+      r.z1[0] = z(r.t);
+      rec.samples[0].push_back(r);
+    }
+  }
 };
 
 int run_binary(const std::string& args, std::string& out) {
@@ -40,70 +86,172 @@ int run_binary(const std::string& args, std::string& out) {
 
 }  // namespace
 
+// Every registered claim has its must-fail and must-pass cases in this file: registering a
+// claim without adding them makes this test fail.
+TEST(Claims, EveryRegisteredClaimIsTestedToFail) {
+  const std::set<std::string> tested = {"C1", "C2", "C3", "C3-trend", "C4", "C5", "C6"};
+  std::set<std::string> registered;
+  for (const auto* c : proofs::claims().all()) registered.emplace(c->name());
+  EXPECT_EQ(registered, tested);
+}
+
+// The verdict helper owns the margin's sign and pass/fail: a ≤ claim at its bound passes with
+// margin 0, a NaN never passes, `above` is strict.
+TEST(Claims, VerdictHelper) {
+  using proofs::Sense;
+  auto v = proofs::make_verdict("X", "q", 1, 2.0, Sense::at_most, 3.0);
+  EXPECT_TRUE(v.pass);
+  EXPECT_DOUBLE_EQ(v.margin, 1.0);
+  v = proofs::make_verdict("X", "q", 1, 3.0, Sense::at_most, 3.0);
+  EXPECT_TRUE(v.pass);
+  v = proofs::make_verdict("X", "q", 1, 2.0, Sense::at_least, 3.0);
+  EXPECT_FALSE(v.pass);
+  EXPECT_DOUBLE_EQ(v.margin, -1.0);
+  EXPECT_TRUE(proofs::make_verdict("X", "q", 1, 2.0, Sense::at_least, 3.0, 1.5).pass);
+  EXPECT_FALSE(proofs::make_verdict("X", "q", 1, 0.0, Sense::above, 0.0).pass);
+  for (auto s : {Sense::at_most, Sense::at_least, Sense::above})
+    EXPECT_FALSE(proofs::make_verdict("X", "q", 1, NAN, s, 0.0, 1.0).pass);
+  EXPECT_FALSE(proofs::make_verdict("X", "q", 1, 2.0, Sense::at_most, 3.0).require(false).pass);
+}
+
 // Intervals 1, 2, 3 ms: the minimum is 1 ms. With |u̇̂| = 100, τ_rule = 0.05/100 = 0.5 ms ≤ 1 ms:
 // pass. With u̇̂ = 0 the rule's floor is s_D/s_Λ = 50 ms, which 1 ms violates: fail.
 TEST(C1, MinIntervalAgainstTauRule) {
   Trace tr;
-  double t = 0;
-  for (double gap : {std::nan(""), 0.001, 0.002, 0.003}) {
-    rt::TriggerRecord r;
-    if (!std::isnan(gap)) t += gap;
-    r.t = t;
-    r.since_last = gap;
-    r.u[0] = 1.0;
-    r.u_dot[0] = 100.0;
-    r.u_dot[1] = 0.0;
-    tr.rec.triggers[0].push_back(r);
-  }
-  auto v = proofs::check_c1(tr.record());
+  tr.triggers({0.001, 0.002, 0.003}, core::TriggerTerm::rule, 100.0);
+  auto v = tr.check("C1");
   ASSERT_EQ(v.size(), 1u);
   EXPECT_DOUBLE_EQ(v[0].measured, 0.001);
   EXPECT_DOUBLE_EQ(v[0].time, 0.001);
   EXPECT_NEAR(v[0].bound, 0.0005, 1e-15);
   EXPECT_TRUE(v[0].pass);
   for (auto& r : tr.rec.triggers[0]) r.u_dot[0] = 0.0;
-  v = proofs::check_c1(tr.record());
+  v = tr.check("C1");
   EXPECT_NEAR(v[0].bound, 0.05, 1e-15);
   EXPECT_FALSE(v[0].pass);
 }
 
-// u = 1 gives the threshold 0.1·1 + 0.05 = 0.15; ū = 1 − 0.225 makes ρ = 0.225/0.15 = 1.5, which
-// fails C2 where it is asserted (event) and is only reported under self.
+// periodic is held to T_p = 1 ms: a 0.5 ms interval fails it, 1 ms intervals pass.
+TEST(C1, PeriodicHeldToItsPeriod) {
+  Trace tr;
+  tr.s.trigger.policy = "periodic";
+  tr.triggers({0.001, 0.001}, core::TriggerTerm::periodic, NAN);
+  EXPECT_TRUE(tr.check("C1")[0].pass);
+  tr.triggers({0.0005}, core::TriggerTerm::periodic, NAN);
+  EXPECT_FALSE(tr.check("C1")[0].pass);
+}
+
+// self+guard holds only rule-set intervals to τ_rule: a 10 µs guard-ended interval is reported
+// beside the bound, a 10 µs rule-ended one fails (τ_rule = 0.05/100 = 0.5 ms).
+TEST(C1, SelfGuardBoundsOnlyRuleSetIntervals) {
+  Trace tr;
+  tr.s.trigger.policy = "self+guard";
+  tr.triggers({0.001, 0.00001, 0.002}, core::TriggerTerm::rule, 100.0);
+  tr.rec.triggers[0][2].ended_by = core::TriggerTerm::guard;
+  auto v = tr.check("C1");
+  EXPECT_TRUE(v[0].pass) << v[0].detail;
+  EXPECT_DOUBLE_EQ(v[0].measured, 0.001);
+  EXPECT_NE(v[0].detail.find("1 intervals ended by guard"), std::string::npos) << v[0].detail;
+  tr.rec.triggers[0][2].ended_by = core::TriggerTerm::rule;
+  EXPECT_FALSE(tr.check("C1")[0].pass);
+}
+
+// u = 1 gives the threshold 0.1·1 + 0.05 = 0.15; ū = 1 − 0.075 makes ρ = 0.5 everywhere (pass),
+// and ū = 1 − 0.225 at t = 7 ms makes ρ = 1.5 there, which fails C2 where it is asserted (event)
+// and is only reported under self.
 TEST(C2, HoldErrorRatio) {
   Trace tr;
   for (int k = 0; k < 10; ++k) {
     rt::SampleRow r;
     r.t = 0.001 * k;
     r.u[0] = 1.0;
-    r.u_bar[0] = k == 7 ? 1.0 - 0.225 : 1.0 - 0.075;
+    r.u_bar[0] = 1.0 - 0.075;
     tr.rec.samples[0].push_back(r);
   }
-  tr.s.trigger.policy = core::TriggerPolicy::event;
-  auto v = proofs::check_c2(tr.record());
+  tr.s.trigger.policy = "event";
+  auto v = tr.check("C2");
+  EXPECT_NEAR(v[0].measured, 0.5, 1e-12);
+  EXPECT_TRUE(v[0].pass);
+  tr.rec.samples[0][7].u_bar[0] = 1.0 - 0.225;
+  v = tr.check("C2");
   EXPECT_NEAR(v[0].measured, 1.5, 1e-12);
   EXPECT_DOUBLE_EQ(v[0].time, 0.007);
   EXPECT_FALSE(v[0].pass);
   EXPECT_TRUE(v[0].asserted);
-  tr.s.trigger.policy = core::TriggerPolicy::self;
-  v = proofs::check_c2(tr.record());
+  tr.s.trigger.policy = "self";
+  v = tr.check("C2");
   EXPECT_FALSE(v[0].asserted);
 }
 
+// AV1 10 cm off the reference after t_settle = 15 s: within spacing_uub = 0.5 m (pass). 70 cm
+// off at t ∈ [16, 17): outside (fail, at t = 16). A NaN in the state fails even with no error.
+TEST(C3, UltimateBound) {
+  Trace tr;
+  tr.samples([](double) { return 0.1; }, [](double) { return 0.0; });
+  auto v = tr.check("C3");
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_NEAR(v[0].measured, 0.1, 1e-6);
+  EXPECT_TRUE(v[0].pass);
+  EXPECT_TRUE(v[1].pass);
+  Trace off;
+  off.samples([](double t) { return t >= 16 && t < 17 ? 0.7 : 0.1; }, [](double) { return 0.0; });
+  v = off.check("C3");
+  EXPECT_FALSE(v[0].pass);
+  EXPECT_NEAR(v[0].time, 16.0, 1e-9);
+  Trace nan;
+  nan.samples([](double) { return 0.0; }, [](double) { return 0.0; });
+  nan.rec.samples[0][1800].x[core::slot::v_hat] = NAN;
+  v = nan.check("C3");
+  EXPECT_FALSE(v[0].pass);
+  EXPECT_FALSE(v[1].pass);
+}
+
+// V = ½ z1² + (a constant weight-error part). z1 = 10 e^{−t} decays exponentially onto the
+// constant: the envelope fits (pass). z1 = t grows, so V(20) > V(15) ≥ β/α and no envelope
+// through V(0) can cover it (fail).
+TEST(C4, LyapunovEnvelope) {
+  Trace decay;
+  decay.samples([](double) { return 0.0; }, [](double t) { return 10.0 * std::exp(-t); });
+  auto v = decay.check("C4");
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_TRUE(v[0].pass) << v[0].detail;
+  EXPECT_TRUE(v[0].asserted);
+  EXPECT_FALSE(v[1].asserted);
+  Trace grow;
+  grow.samples([](double) { return 0.0; }, [](double t) { return t; });
+  v = grow.check("C4");
+  EXPECT_FALSE(v[0].pass) << v[0].detail;
+  EXPECT_GT(v[0].measured, 0.0);
+}
+
 // AV3 isolated: no spanning tree and an eigenvalue 0 of H: C5 fails, and both sides agree.
+// The predecessor chain is admissible with every eigenvalue 1: pass.
 TEST(C5, IsolatedVehicleFails) {
-  const core::Topology t(4, {{0, 1}, {1, 2}, {2, 4}});
-  const auto v = proofs::check_c5(t);
+  Trace tr;
+  tr.topology = core::Topology(4, {{0, 1}, {1, 2}, {2, 4}});
+  const auto v = tr.check("C5");
   EXPECT_FALSE(v[0].pass);
   EXPECT_EQ(v[0].detail.find("BUG"), std::string::npos) << v[0].detail;
-  EXPECT_TRUE(
-      proofs::check_c5(core::Topology::build({core::TopologyKind::predecessor, {}, {}}, 4))[0]
-          .pass);
+  Trace chain;
+  EXPECT_TRUE(chain.check("C5")[0].pass);
+  EXPECT_NEAR(chain.check("C5")[0].measured, 1.0, 1e-12);
+}
+
+// min_distance 5 m: 9 m passes, 4 m fails, and a reversed spacing fails at any distance.
+TEST(C6, Safety) {
+  Trace tr;
+  EXPECT_TRUE(tr.check("C6")[0].pass);
+  tr.metrics.min_pairwise_distance = 4.0;
+  EXPECT_FALSE(tr.check("C6")[0].pass);
+  tr.metrics.min_pairwise_distance = 9.0;
+  tr.metrics.spacing_reversed = true;
+  EXPECT_FALSE(tr.check("C6")[0].pass);
 }
 
 // The whole pipeline on `linear` under self+guard: C1, C3, C5, C6 and the asserted C2 hold.
 TEST(Verify, LinearSelfGuard) {
   core::Scenario s = core::linear_scenario();
-  s.trigger.policy = core::TriggerPolicy::self_guard;
+  s.trigger.policy = "self+guard";
   const proofs::Report rep = proofs::verify_scenario(s);
   for (const auto& v : rep.verdicts)
     if (v.claim != "C4") {
@@ -123,59 +271,36 @@ TEST(Verify, ExitCodeMatchesTable) {
   const auto j =
       nlohmann::json::parse(std::ifstream(fs::path(testing::TempDir()) / "v1" / "verify.json"));
   EXPECT_EQ(j["all_asserted_pass"].get<bool>(), !failed);
+  EXPECT_EQ(j["details"]["C1"].size(), 4u);
+  EXPECT_TRUE(fs::exists(fs::path(testing::TempDir()) / "v1" / "lyapunov.csv"));
 }
 
-// A failing random case written as YAML reproduces its failure through `platoon verify FILE`.
+// A failing case written as YAML reproduces its failure through `platoon verify FILE`. C4 fails
+// on every random case (docs/verification.md finding 2), so seed 1 is such a case; the test
+// fails, rather than skipping, if it is not.
 TEST(Verify, CounterexampleYamlReproduces) {
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const core::Scenario s = proofs::random_case(proofs::draw_case(seed, 2, 6, 5.0));
-    const proofs::Report rep = proofs::verify_scenario(s);
-    const auto bad = std::find_if(rep.verdicts.begin(), rep.verdicts.end(),
-                                  [](const auto& v) { return v.asserted && !v.pass; });
-    if (bad == rep.verdicts.end()) continue;
-    const fs::path dir = fs::path(testing::TempDir()) / "repro";
-    fs::create_directories(dir);
-    std::ofstream(dir / "case.yaml") << io::to_yaml_string(s);
-    std::string out;
-    EXPECT_EQ(run_binary("verify " + (dir / "case.yaml").string() + " --json " +
-                             (dir / "verify.json").string(),
-                         out),
-              3);
-    const auto j = nlohmann::json::parse(std::ifstream(dir / "verify.json"));
-    bool same = false;
-    for (const auto& v : j["verdicts"])
-      same = same ||
-             (v["claim"] == bad->claim && !v["pass"].get<bool>() &&
-              v["vehicle"] == (bad->vehicle ? nlohmann::json("AV" + std::to_string(bad->vehicle))
-                                            : nlohmann::json("all")));
-    EXPECT_TRUE(same) << bad->claim << " did not fail again";
-    EXPECT_EQ(j["fingerprint"].get<std::string>().size(), 16u);
-    return;
-  }
-  GTEST_SKIP() << "no failing case among seeds 1..20: nothing to reproduce";
-}
-
-// The trend check runs three values per constant and passes exactly when b never grows along
-// the shrinking sequence; its verdict must agree with the numbers it reports.
-TEST(C3, TrendVerdictMatchesItsPoints) {
-  core::Scenario s = core::linear_scenario();
-  s.duration = 5.0;
-  s.metrics.t_settle = 2.0;
-  std::vector<proofs::TrendPoint> pts;
-  const auto v = proofs::check_c3_trend(s, &pts);
-  ASSERT_EQ(v.size(), 2u);
-  ASSERT_EQ(pts.size(), 6u);
-  EXPECT_DOUBLE_EQ(pts[0].s_sigma, 0.2);
-  EXPECT_DOUBLE_EQ(pts[2].s_sigma, 0.05);
-  EXPECT_DOUBLE_EQ(pts[5].s_D, 0.025);
-  for (int c = 0; c < 2; ++c) {
-    const auto* p = &pts[static_cast<std::size_t>(3 * c)];
-    const double growth = std::max(p[1].bound - p[0].bound, p[2].bound - p[1].bound);
-    EXPECT_DOUBLE_EQ(v[static_cast<std::size_t>(c)].measured, growth);
-    EXPECT_EQ(v[static_cast<std::size_t>(c)].pass, growth <= 0.0);
-    // Smaller thresholds trigger more often: the ratio must rise along the sequence.
-    EXPECT_LT(p[0].triggers_ratio, p[2].triggers_ratio);
-  }
+  const core::Scenario s = proofs::random_case(proofs::draw_case(1, 2, 6, 5.0));
+  const proofs::Report rep = proofs::verify_scenario(s);
+  const auto bad = std::find_if(rep.verdicts.begin(), rep.verdicts.end(),
+                                [](const auto& v) { return v.asserted && !v.pass; });
+  ASSERT_NE(bad, rep.verdicts.end()) << "seed 1 no longer fails any asserted claim";
+  const fs::path dir = fs::path(testing::TempDir()) / "repro";
+  fs::create_directories(dir);
+  std::ofstream(dir / "case.yaml") << io::to_yaml_string(s);
+  std::string out;
+  EXPECT_EQ(run_binary("verify " + (dir / "case.yaml").string() + " --json " +
+                           (dir / "verify.json").string(),
+                       out),
+            3);
+  const auto j = nlohmann::json::parse(std::ifstream(dir / "verify.json"));
+  bool same = false;
+  for (const auto& v : j["verdicts"])
+    same =
+        same || (v["claim"] == bad->claim && !v["pass"].get<bool>() &&
+                 v["vehicle"] == (bad->vehicle ? nlohmann::json("AV" + std::to_string(bad->vehicle))
+                                               : nlohmann::json("all")));
+  EXPECT_TRUE(same) << bad->claim << " did not fail again";
+  EXPECT_EQ(j["fingerprint"].get<std::string>().size(), 16u);
 }
 
 // verify --random: the output files are byte-identical whatever the thread count.
@@ -198,4 +323,73 @@ TEST(Verify, RandomSweepIndependentOfJobs) {
   const std::string ja = slurp(a / "verify-random.json");
   EXPECT_GT(ja.size(), 100u);
   EXPECT_EQ(ja, slurp(b / "verify-random.json"));
+}
+
+namespace {
+core::Scenario trend_case(const std::string& policy, double delay) {
+  core::Scenario s = core::linear_scenario();
+  s.duration = 10.0;
+  s.metrics.t_settle = 5.0;
+  s.trigger.policy = policy;
+  s.channel.delay = delay;
+  return s;
+}
+// The trend claim on a scenario, with its verdicts and its points (details).
+proofs::ClaimResult trend(const core::Scenario& s) {
+  rt::Executor ex(s);
+  rt::Recorder rec;
+  rt::MetricsSink metrics;
+  rt::SinkList sinks;
+  sinks.add(rec);
+  sinks.add(metrics);
+  ex.run(sinks);
+  const core::Topology topology = core::Topology::build(s.topology, 4);
+  return proofs::claim("C3-trend")
+      .check({s, ex.model(), topology, rec.recording(), metrics.metrics()});
+}
+}  // namespace
+
+// Under `periodic` s_sigma and s_D play no part: the three runs are identical, b does not
+// change, the growth is exactly 0 and the trend passes.
+TEST(C3Trend, PassesWhereTheConstantsDoNothing) {
+  const auto r = trend(trend_case("periodic", 0.0));
+  ASSERT_EQ(r.verdicts.size(), 2u);
+  for (const auto& v : r.verdicts) {
+    EXPECT_EQ(v.measured, 0.0) << v.detail;
+    EXPECT_TRUE(v.pass);
+  }
+}
+
+// A measured counterexample, not an obvious one: with a 50 ms channel delay under `event`, b
+// grows along both shrinking sequences (19.70, 20.01, 20.10 mm over s_sigma; 19.67, 20.01,
+// 20.19 mm over s_D, at 6156beb): the trend must fail. Event decisions fall on the sample grid,
+// so rounding-level changes of the model do not move these numbers; if a deliberate model
+// change does, find a new counterexample rather than loosen this one.
+TEST(C3Trend, FailsWhereTheBoundGrows) {
+  const auto r = trend(trend_case("event", 0.05));
+  ASSERT_EQ(r.verdicts.size(), 2u);
+  for (const auto& v : r.verdicts) {
+    EXPECT_GT(v.measured, 1e-4) << v.detail;
+    EXPECT_FALSE(v.pass) << v.detail;
+  }
+}
+
+// The verdict agrees with the points it reports: measured is the largest step-to-step growth of
+// b, and smaller thresholds trigger more often.
+TEST(C3Trend, VerdictMatchesItsPoints) {
+  const auto r = trend(trend_case("self", 0.0));
+  ASSERT_EQ(r.details.size(), 2u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    const auto& f = r.details[c].fields;
+    const auto& values = std::get<std::vector<double>>(f[1].second);
+    const auto& b = std::get<std::vector<double>>(f[2].second);
+    const auto& ratio = std::get<std::vector<double>>(f[3].second);
+    ASSERT_EQ(b.size(), 3u);
+    EXPECT_DOUBLE_EQ(values[0], c == 0 ? 0.2 : 0.1);
+    EXPECT_DOUBLE_EQ(values[2], c == 0 ? 0.05 : 0.025);
+    const double growth = std::max(b[1] - b[0], b[2] - b[1]);
+    EXPECT_DOUBLE_EQ(r.verdicts[c].measured, growth);
+    EXPECT_EQ(r.verdicts[c].pass, growth <= 0.0);
+    EXPECT_LT(ratio[0], ratio[2]);
+  }
 }

@@ -9,8 +9,8 @@
 #include <numeric>
 
 #include "platoon/io/scenario_io.hpp"
-#include "platoon/proofs_numeric/claims.hpp"
 #include "platoon/proofs_numeric/random_case.hpp"
+#include "platoon/proofs_numeric/verification.hpp"
 
 using namespace platoon;
 using R = proofs::RandomRanges;
@@ -89,35 +89,35 @@ void save_failure(const core::Scenario& s, const std::string& what) {
            << p.string() << ")\n";
 }
 
-void check_case(const proofs::RandomCase& c, core::TriggerPolicy policy) {
+// Iterates the claim registry: every asserted verdict of a claim that is expected to hold on
+// random cases (Claim::expected_on_random_cases) must pass; the others are classified, so the
+// run reports how often each documented finding shows up.
+void check_case(const proofs::RandomCase& c, const std::string& policy) {
   core::Scenario s = proofs::random_case(c);
   s.trigger.policy = policy;
   const proofs::Report rep = proofs::verify_scenario(s);
-  // The guard's check at a sample instant sees only the packets of that instant sent by
-  // vehicles before it (AV1 first, MODEL.md §9). With an edge from a higher- to a lower-numbered
-  // vehicle, a later guard trigger's zero-delay packet lands after the check and ū jumps: ρ > 1
-  // until the next sample. That is a found counterexample class (docs/verification.md), so C2 is
-  // asserted for self+guard only where every edge points forward.
-  const bool forward_only = std::all_of(c.edges.begin(), c.edges.end(),
-                                        [](const core::Edge& e) { return e.from < e.to; });
-  RC_CLASSIFY(forward_only, "forward-only edges");
-  bool c4_fails = false, c2_fails = false;
-  for (const auto& v : rep.verdicts) {
-    c4_fails = c4_fails || (v.claim == "C4" && !v.pass);
-    c2_fails = c2_fails || (v.claim == "C2" && !v.pass);
-    // C4 is reported, not asserted, in the property test: it fails already on `linear` (the
-    // weight-error term of V does not decay; docs/verification.md), so asserting it here would
-    // only re-find that one counterexample.
-    const bool must =
-        v.claim == "C1" || v.claim == "C5" || v.claim == "C3" || v.claim == "C6" ||
-        (v.claim == "C2" && policy == core::TriggerPolicy::self_guard && forward_only);
-    if (must && !v.pass) {
-      save_failure(s, v.claim + " failed for AV" + std::to_string(v.vehicle) + ": " + v.detail);
-      RC_FAIL(v.claim + " failed");
+  const core::Topology topology =
+      core::Topology::build(s.topology, static_cast<int>(c.vehicles.size()));
+  // The claims read the recording only through their verdicts here; the RunRecord tells a
+  // claim's expectation the scenario and topology.
+  const rt::Recording none;
+  const rt::PlatoonMetrics no_metrics;
+  const core::PlatoonModel pm = core::build_platoon(s);
+  const proofs::RunRecord rr{s, pm, topology, none, no_metrics};
+  for (const auto& o : rep.claims) {
+    const bool expected = o.claim->expected_on_random_cases(rr);
+    bool failed = false;
+    for (const auto& v : o.result.verdicts) {
+      if (!v.asserted || v.pass) continue;
+      failed = true;
+      if (expected) {
+        save_failure(s, v.claim + " failed for AV" + std::to_string(v.vehicle) + ": " + v.detail);
+        RC_FAIL(v.claim + " failed");
+      }
     }
+    RC_CLASSIFY(!expected, std::string(o.claim->name()) + " not expected here");
+    RC_CLASSIFY(failed, std::string(o.claim->name()) + " fails");
   }
-  RC_CLASSIFY(c4_fails, "C4 fails");
-  RC_CLASSIFY(c2_fails, "C2 fails");
 }
 
 }  // namespace
@@ -126,22 +126,25 @@ void check_case(const proofs::RandomCase& c, core::TriggerPolicy policy) {
 RC_GTEST_PROP(RandomTopology, SpanningTreeIffHurwitzH, ()) {
   const auto [n, edges] = *any_digraph();
   const core::Topology t(n, edges);
-  const auto v = proofs::check_c5(t);
+  const core::Scenario s = core::linear_scenario();
+  const core::PlatoonModel pm = core::build_platoon(s);
+  const rt::Recording rec;
+  const rt::PlatoonMetrics metrics;
+  const auto v = proofs::claim("C5").check({s, pm, t, rec, metrics}).verdicts;
+  RC_CLASSIFY(t.admissible(), "admissible");
   RC_ASSERT(v[0].detail.find("BUG") == std::string::npos);
   RC_ASSERT(v[0].pass == t.admissible());
 }
 
 // C1, C3, C5, C6 on random admissible platoons of 2..12 vehicles under the paper's `self`.
 TEST(RandomTopology, ClaimsHoldUnderSelf) {
-  const auto r = rc::check("claims under self",
-                           [] { check_case(*admissible_case(6.0), core::TriggerPolicy::self); });
+  const auto r = rc::check("claims under self", [] { check_case(*admissible_case(6.0), "self"); });
   EXPECT_TRUE(r);
 }
 
 // ... and under self+guard, where the hold-error bound C2 is asserted at sample instants.
 TEST(RandomTopology, ClaimsHoldUnderSelfGuard) {
-  const auto r = rc::check("claims under self+guard", [] {
-    check_case(*admissible_case(6.0), core::TriggerPolicy::self_guard);
-  });
+  const auto r =
+      rc::check("claims under self+guard", [] { check_case(*admissible_case(6.0), "self+guard"); });
   EXPECT_TRUE(r);
 }

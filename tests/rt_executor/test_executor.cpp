@@ -64,7 +64,7 @@ TEST(Executor, FingerprintIndependentOfQueueAndSinks) {
 // with T_p = T triggers exactly duration/T times per vehicle.
 TEST(Executor, PeriodicTriggersDurationOverT) {
   core::Scenario s = short_linear(5.0);
-  s.trigger.policy = core::TriggerPolicy::periodic;
+  s.trigger.policy = "periodic";
   rt::Sink none;
   rt::Executor ex(s);
   const auto r = ex.run(none);
@@ -76,7 +76,7 @@ TEST(Executor, PeriodicTriggersDurationOverT) {
 // the same t (periodic: both trigger at every sample, AV1 first).
 TEST(Executor, ZeroDelayPacketSeenAtSameTick) {
   core::Scenario s = short_linear(0.05);
-  s.trigger.policy = core::TriggerPolicy::periodic;
+  s.trigger.policy = "periodic";
   struct Check final : rt::Sink {
     int checked = 0;
     void on_trigger(const rt::TriggerRecord& r, const rt::RunView& v) override {
@@ -111,7 +111,7 @@ TEST(Executor, DelayedPacketArrivesAtExactlyTPlusD) {
 // Jitter larger than the trigger interval reorders packets; the older ones must be discarded.
 TEST(Executor, StalePacketsDiscarded) {
   core::Scenario s = short_linear(2.0);
-  s.trigger.policy = core::TriggerPolicy::periodic;
+  s.trigger.policy = "periodic";
   s.channel.jitter = 0.005;
   rt::Sink none;
   rt::Executor ex(s);
@@ -126,12 +126,12 @@ TEST(Executor, StalePacketsDiscarded) {
 TEST(Executor, Rk4AndCvodeAgreeUnderPeriodicTriggering) {
   core::Scenario s = core::linear_scenario();
   s.measurement.zeta_bar = 0.0;
-  s.trigger.policy = core::TriggerPolicy::periodic;
+  s.trigger.policy = "periodic";
   s.metrics.record_interval = 0.1;
   PositionSink a, b;
   rt::Executor rk(s);
   rk.run(a);
-  s.integrator.kind = core::IntegratorKind::cvode;
+  s.integrator.kind = "cvode";
   rt::Executor cv(s);
   cv.run(b);
   ASSERT_EQ(a.p.size(), b.p.size());

@@ -6,6 +6,7 @@
 
 #include "platoon/core/controller.hpp"
 #include "platoon/core/scenario.hpp"
+#include "platoon/core/trigger_policy.hpp"
 
 namespace platoon::core {
 
@@ -14,6 +15,7 @@ struct PlatoonModel {
   std::vector<VehicleModel> vehicles;  // index i-1 is AV<i>
   std::vector<std::vector<int>> out;   // out[i-1]: receivers of AV<i>'s packets (node ids)
   TriggerParams trigger;
+  const TriggerPolicy* policy = nullptr;  // the registered policy trigger.policy names
   double T = 0.001;
   double zeta_bar = 0.0;
   double udot_step = 1e-4;

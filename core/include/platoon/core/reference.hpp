@@ -4,6 +4,8 @@
 #include <array>
 #include <vector>
 
+#include "platoon/core/names.hpp"
+
 namespace platoon::core {
 
 struct SpeedSegment {
@@ -12,6 +14,11 @@ struct SpeedSegment {
   double duration = 0.0;  // s
   double v_end = 0.0;     // m/s; the speed at the end of a quintic ramp (ignored for hold)
   bool operator==(const SpeedSegment&) const = default;
+};
+template <>
+struct EnumNames<SpeedSegment::Kind> {
+  static constexpr std::pair<SpeedSegment::Kind, std::string_view> values[] = {
+      {SpeedSegment::Kind::hold, "hold"}, {SpeedSegment::Kind::quintic, "quintic"}};
 };
 
 // One axis: initial position and speed, then segments; after the last segment the speed holds.

@@ -15,6 +15,11 @@ namespace platoon::core {
 
 using Vec2 = std::array<double, 2>;
 
+// Limits that come from the event queue's packed keys (rt_executor/event_queue.hpp: vehicle
+// 20 bits, insertion counter 42 bits), checked by validation so that no run can overflow them.
+inline constexpr std::size_t kMaxVehicles = 100000;  // < 2^20 − 1 (node ids 0..N)
+inline constexpr std::uint64_t kMaxScheduledEvents = 1ULL << 42;
+
 struct VehicleSpec {
   double mass = 1800.0;
   double mass_actuator = 1800.0;  // m̂_i
@@ -59,6 +64,13 @@ struct ControllerSpec {
 };
 
 enum class LossModel : std::uint8_t { none, bernoulli, gilbert_elliott };
+template <>
+struct EnumNames<LossModel> {
+  static constexpr std::pair<LossModel, std::string_view> values[] = {
+      {LossModel::none, "none"},
+      {LossModel::bernoulli, "bernoulli"},
+      {LossModel::gilbert_elliott, "gilbert-elliott"}};
+};
 struct ChannelSpec {
   double delay = 0.0;   // constant delay [s]
   double jitter = 0.0;  // + uniform [0, jitter] [s]
@@ -69,10 +81,17 @@ struct ChannelSpec {
   bool operator==(const ChannelSpec&) const = default;
 };
 
-enum class IntegratorKind : std::uint8_t { rk4, cvode };
 enum class CvodeMethod : std::uint8_t { adams, bdf };
+template <>
+struct EnumNames<CvodeMethod> {
+  static constexpr std::pair<CvodeMethod, std::string_view> values[] = {
+      {CvodeMethod::adams, "adams"}, {CvodeMethod::bdf, "bdf"}};
+};
 struct IntegratorSpec {
-  IntegratorKind kind = IntegratorKind::rk4;
+  // A name in rt_executor's integrator registry (rt_executor/integrator.hpp); core cannot see
+  // that registry, so io checks the name when it reads a scenario and the executor when it
+  // builds one.
+  std::string kind = "rk4";
   double h_max = 0.001;                     // rk4 step cap [s] (≤ T)
   CvodeMethod method = CvodeMethod::adams;  // non-stiff here: no Jacobian needed
   double rtol = 1e-8, atol = 1e-10;

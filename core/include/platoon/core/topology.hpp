@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "platoon/core/names.hpp"
+
 namespace platoon::core {
 
 struct Edge {
@@ -19,6 +21,15 @@ enum class TopologyKind : std::uint8_t {
   bidirectional,
   explicit_edges,
   random
+};
+template <>
+struct EnumNames<TopologyKind> {
+  static constexpr std::pair<TopologyKind, std::string_view> values[] = {
+      {TopologyKind::predecessor, "predecessor"},
+      {TopologyKind::leader_predecessor, "leader-predecessor"},
+      {TopologyKind::bidirectional, "bidirectional"},
+      {TopologyKind::explicit_edges, "explicit"},
+      {TopologyKind::random, "random"}};
 };
 
 // `random`: a random spanning tree rooted at node 0 (admissible by construction) plus extra
@@ -36,8 +47,6 @@ struct TopologySpec {
   RandomTopologySpec random;
   bool operator==(const TopologySpec&) const = default;
 };
-
-std::string to_string(TopologyKind k);
 
 // The edge list a kind describes for n vehicles (validated by the Topology constructor).
 std::vector<Edge> topology_edges(const TopologySpec& spec, int n);

@@ -1,13 +1,22 @@
 #pragma once
-// Trigger policies (MODEL.md §9). All share the hold law u(t) = u(t_k) on [t_k, t_{k+1})
-// (paper eq. (3)); they differ in how t_{k+1} is chosen.
+// The shared parts of every trigger policy (docs/model.md §9): the constants, the hold
+// threshold, the self-trigger rule (paper eq. (4)) and `sampled` rounding. All policies share
+// the hold law u(t) = u(t_k) on [t_k, t_{k+1}) (paper eq. (3)); they differ in how t_{k+1} is
+// chosen, which each states in its own file under core/src/trigger_policies/ (trigger_policy.hpp).
 #include <cstdint>
+#include <string>
 #include <string_view>
+
+#include "platoon/core/names.hpp"
 
 namespace platoon::core {
 
-enum class TriggerPolicy : std::uint8_t { self, periodic, event, self_guard };
 enum class TriggerTiming : std::uint8_t { continuous, sampled };
+template <>
+struct EnumNames<TriggerTiming> {
+  static constexpr std::pair<TriggerTiming, std::string_view> values[] = {
+      {TriggerTiming::continuous, "continuous"}, {TriggerTiming::sampled, "sampled"}};
+};
 
 // Which term set an interval; reported per trigger in events.csv.
 enum class TriggerTerm : std::uint8_t {
@@ -19,13 +28,17 @@ enum class TriggerTerm : std::uint8_t {
   event,           // event-triggered: the hold error reached the threshold
   start,           // the trigger every vehicle makes at t = 0
 };
-
-std::string_view to_string(TriggerPolicy p) noexcept;
-std::string_view to_string(TriggerTiming t) noexcept;
-std::string_view to_string(TriggerTerm t) noexcept;
+template <>
+struct EnumNames<TriggerTerm> {
+  static constexpr std::pair<TriggerTerm, std::string_view> values[] = {
+      {TriggerTerm::rule, "rule"},           {TriggerTerm::s_lambda_floor, "s_lambda_floor"},
+      {TriggerTerm::t_max_cap, "t_max_cap"}, {TriggerTerm::guard, "guard"},
+      {TriggerTerm::periodic, "periodic"},   {TriggerTerm::event, "event"},
+      {TriggerTerm::start, "start"}};
+};
 
 struct TriggerParams {
-  TriggerPolicy policy = TriggerPolicy::self;
+  std::string policy = "self";  // a name in the trigger-policy registry (trigger_policy.hpp)
   TriggerTiming timing = TriggerTiming::continuous;
   double s_sigma = 0.1;   // ∈ (0, 1)
   double s_D = 0.05;      // m/s²

@@ -1,6 +1,6 @@
 #pragma once
 // Scenario files (YAML) ⇄ core::Scenario. The schema is written once (a visitor over the
-// struct, scenario_io.cpp), so reading, writing, unknown-key suggestions and `--set` paths
+// struct, src/yaml_schema.hpp), so reading, writing, unknown-key suggestions and `--set` paths
 // can never drift apart. docs/scenario-format.md documents every field.
 #include <string>
 #include <vector>
@@ -21,8 +21,5 @@ std::string to_yaml_string(const core::Scenario& s);
 // defaults the file overrides (default `linear`); lists replace the base's lists.
 core::Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
                               const std::vector<std::string>& overrides = {});
-
-// Levenshtein distance, for "did you mean".
-std::size_t edit_distance(const std::string& a, const std::string& b);
 
 }  // namespace platoon::io

@@ -22,6 +22,8 @@
 #include <string_view>
 #include <vector>
 
+#include "platoon/core/scenario.hpp"
+
 namespace platoon::rt {
 
 enum class Phase : std::uint8_t { sample = 0, packet = 1, trigger = 2, record = 3 };
@@ -50,6 +52,9 @@ struct Event {
 // (cmp + sbb): hi = tick with its sign bit flipped (unsigned order = signed order), lo = phase
 // (2 bits) | vehicle (20 bits) | seq (42 bits). Limits: vehicle < 2^20 (scenarios allow
 // 100,000), seq < 2^42 ≈ 4.4·10^12 inserts per run.
+// Validation (core/scenario.hpp) keeps every run inside these limits.
+static_assert(core::kMaxVehicles + 1 < (1U << 20), "vehicle ids must fit the key's 20 bits");
+static_assert(core::kMaxScheduledEvents <= (1ULL << 42), "insertions must fit the key's 42 bits");
 struct PackedKey {
   std::uint64_t lo;
   std::uint64_t hi;

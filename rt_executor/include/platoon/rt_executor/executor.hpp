@@ -11,25 +11,28 @@
 //     assert e.tick ≥ now; now ← e.tick           (time never goes back)
 //     fingerprint ← hash(fingerprint, tick, phase, vehicle)   (record events excluded: they
 //                                                              only observe)
-//     [real-time mode: sleep until wall0 + tick/speed, measure lateness]
-//     switch e.kind:
+//     pacer.before(now)                           (real-time mode: sleep until the deadline)
+//     handler[e.kind](e):
 //       sample:  for every vehicle i: advance_i(now); p̃_i ← p_i + ζ(seed, i, axis, k)
-//                (event, self+guard: schedule check_i(now) in the trigger phase)
+//                (if the policy checks at samples: schedule check_i(now) in the trigger phase)
 //                schedule observe(now) in the record phase; schedule sample(now + T)
 //       packet:  advance_receiver(now); keep the packet if newer than the one held, else stale
-//       trigger: advance_i(now); u_i ← sat(ū_i(now)); u̇̂_i by the Euler copy (self policies)
-//                schedule trigger_i(now + Δ) by the policy's rule (if < duration)
-//                broadcast: per out-link the channel drops it, delivers it now (zero delay:
-//                advance the receiver to now and update its table, so later triggers at the
-//                same tick see it), or schedules packet(now + delay)
-//       check:   ū_i(now); if |u_i − ū_i| ≥ s_σ|u_i| + s_D: cancel trigger_i, trigger now
+//       trigger: advance_i(now); u_i ← sat(ū_i(now)); u̇̂_i by the Euler copy (if the policy
+//                needs it); the policy's next_trigger → schedule trigger_i(now + Δ) (if <
+//                duration; `sampled` timing rounds Δ down to the grid where the policy follows
+//                timing); broadcast: per out-link the channel drops it, delivers it now (zero
+//                delay: advance the receiver to now and update its table, so later triggers at
+//                the same tick see it), or schedules packet(now + delay)
+//       check:   ū_i(now); if the policy's check fires: cancel trigger_i, trigger now
 //       observe: sinks.on_sample (after this instant's packets and triggers)
 //       record:  advance every vehicle to now; sinks.on_record; schedule record(now + Δ_rec)
+//     pacer.after(now)
 //   advance every vehicle to duration; fingerprint the final state; sinks.on_finish
 //
-//   advance_i(t): integrate vehicle i alone from its own time to t (RK4 or CVODE) with its held
-//   measurement, held input and neighbour packets. Vehicles are advanced lazily and
-//   independently, so the cost grows with the number of events, not with N × events.
+//   advance_i(t): integrate vehicle i alone from its own time to t with its held measurement,
+//   held input and neighbour packets. Vehicles are advanced lazily and independently, so the
+//   cost grows with the number of events, not with N × events. Every write to a vehicle's held
+//   values is followed by integrator.held_changed(i) (its right-hand side jumps there).
 //
 // Simultaneous events: sample < packet < trigger < record; AV1 before AV2; then FIFO.
 // Failures: an integrator failure throws std::runtime_error naming the SUNDIALS function;
@@ -44,6 +47,7 @@
 #include "platoon/rt_executor/event_queue.hpp"
 #include "platoon/rt_executor/fingerprint.hpp"
 #include "platoon/rt_executor/integrator.hpp"
+#include "platoon/rt_executor/pacer.hpp"
 #include "platoon/rt_executor/sink.hpp"
 
 namespace platoon::rt {
@@ -53,19 +57,6 @@ struct ExecutorOptions {
   double realtime_speed = 0.0;  // 0: as fast as possible; 1: paced to the wall clock
   // Called about once per simulated second with (t, duration).
   std::function<void(double, double)> progress;
-};
-
-struct LatencySummary {
-  double p50 = 0, p99 = 0, max = 0;  // ns
-  std::uint64_t count = 0;
-};
-
-struct RealtimeReport {
-  bool enabled = false;
-  double speed = 0;
-  LatencySummary lateness_ns;         // handler start − deadline, every event
-  LatencySummary compute_ns;          // trigger handler duration
-  std::uint64_t deadline_misses = 0;  // handler finished after the next sample instant
 };
 
 struct RunResult {
@@ -93,7 +84,11 @@ class Executor {
   const std::vector<VehicleRuntime>& vehicles() const noexcept { return vehicles_; }
 
  private:
-  enum Kind : std::uint32_t { kSample, kTrigger, kCheck, kPacket, kRecord, kObserve };
+  // The event kinds; kHandlers (executor.cpp) holds one handler per kind, in this order.
+  enum Kind : std::uint32_t { kSample, kTrigger, kCheck, kPacket, kRecord, kObserve, kKinds };
+  using Handler = void (Executor::*)(const Event&, Sink&);
+  static const Handler kHandlers[kKinds];
+
   struct Link {
     std::uint32_t receiver;  // index
     std::uint32_t slot;      // index into the receiver's neighbour table
@@ -107,10 +102,16 @@ class Executor {
   RunView view(std::int64_t tick) const noexcept {
     return RunView{seconds(tick), model_, vehicles_, scenario_};
   }
+  template <class Pacer>
+  void loop(Pacer& pacer, Sink& sink, RunResult& res, Fingerprint& fp);
   void advance(std::size_t i, std::int64_t tick);
-  void on_sample(std::int64_t tick);
-  void on_trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended_by, Sink& sink);
-  void on_check(std::size_t i, std::int64_t tick, Sink& sink);
+  void handle_sample(const Event& e, Sink& sink);
+  void handle_trigger(const Event& e, Sink& sink);
+  void handle_check(const Event& e, Sink& sink);
+  void handle_packet(const Event& e, Sink& sink);
+  void handle_record(const Event& e, Sink& sink);
+  void handle_observe(const Event& e, Sink& sink);
+  void trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended_by, Sink& sink);
   void deliver(std::uint32_t link, const core::Packet& pk, std::int64_t tick, Sink& sink);
 
   core::Scenario scenario_;
@@ -124,7 +125,8 @@ class Executor {
   std::vector<Link> links_;
   std::vector<PendingPacket> packets_;
   std::vector<std::uint32_t> free_packets_;
-  std::int64_t T_ticks_, Tp_ticks_, duration_ticks_, record_ticks_;
+  const core::TriggerPolicy& policy_;
+  std::int64_t T_ticks_, duration_ticks_, record_ticks_;
   std::int64_t now_ = 0;
   bool ran_ = false;
   bool observe_samples_ = false;

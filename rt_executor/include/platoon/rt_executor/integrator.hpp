@@ -1,12 +1,25 @@
 #pragma once
-// Integrators of one vehicle's ODE between its events (MODEL.md §11). The right-hand side is
-// smooth between events; the executor calls advance() up to exactly each event time.
+// Integrators of one vehicle's ODE between its events (docs/model.md §11). The right-hand side
+// is smooth between a vehicle's events and jumps at them; the executor calls advance() up to
+// exactly each event time and held_changed() after every event that changed the vehicle's
+// held values.
+//
+// Drake's IntegratorBase style (non-virtual interface): the base owns the per-segment
+// invariants — the time-terms cache is invalidated at every segment start, every right-hand
+// side evaluation goes through rhs() and is counted — and an implementation supplies the
+// integration of one segment (do_advance), or, for a fixed-step method, one step
+// (FixedStepIntegrator: the base also owns the loop of ⌈Δ/h_max⌉ even steps). Integrators are
+// registered by name (`integrator.kind`); docs/extending.md shows how to add one.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <memory>
-#include <string>
+#include <string_view>
 #include <vector>
 
 #include "platoon/core/platoon.hpp"
-#include "platoon/rt_executor/sink.hpp"
+#include "platoon/core/registry.hpp"
+#include "platoon/rt_executor/vehicle_runtime.hpp"
 
 namespace platoon::rt {
 
@@ -16,21 +29,100 @@ struct IntegratorStats {
 
 class Integrator {
  public:
+  Integrator(const core::PlatoonModel& pm, std::size_t vehicles)
+      : ref_(pm.reference), cache_(vehicles) {}
   virtual ~Integrator() = default;
-  // Advances vehicle index i from v.tick to t1 (seconds t0 → t1, t1 > t0).
-  virtual void advance(std::size_t i, const core::VehicleModel& m, VehicleRuntime& v, double t0,
-                       double t1) = 0;
-  virtual const IntegratorStats& stats() const noexcept = 0;
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
+
+  // Advances vehicle index i from t0 to t1 (seconds, t1 > t0; v.tick is t0) with its held
+  // values. @throws std::runtime_error naming the failing solver call.
+  void advance(std::size_t i, const core::VehicleModel& m, VehicleRuntime& v, double t0,
+               double t1) {
+    // A segment starts at an event, where the held packets may have changed: q and q̇ must be
+    // recomputed (the disturbance, a function of t alone, stays valid).
+    cache_[i].held_changed();
+    do_advance(i, m, v, t0, t1);
+  }
+  // The held values of vehicle i changed at its current time (a sample, a trigger, a packet):
+  // its solution is not smooth there. Multistep methods restart; one-step methods need not.
+  virtual void held_changed(std::size_t /*i*/) noexcept {}
+  const IntegratorStats& stats() const noexcept { return stats_; }
+
+ protected:
+  virtual void do_advance(std::size_t i, const core::VehicleModel& m, VehicleRuntime& v, double t0,
+                          double t1) = 0;
+  // dx/dt of vehicle i at t (docs/model.md §3, §6, §8), through its time-terms cache, so that
+  // repeated evaluations at one t (RK4's midpoint stages, CVODE's corrector) share the sines
+  // and the neighbour predictions.
+  void rhs(std::size_t i, const core::VehicleModel& m, const core::HeldInputs& held, double t,
+           const double* x, double* dx) {
+    core::TimeTermsCache& tt = cache_[i];
+    tt.update(m, ref_, held, t);
+    core::vehicle_rhs(m, held, tt, x, dx);
+    ++stats_.rhs_evals;
+  }
+  IntegratorStats stats_;
+
+ private:
+  const core::ReferenceTrajectory& ref_;
+  std::vector<core::TimeTermsCache> cache_;  // per vehicle
 };
 
-// Classic RK4 with a fixed step ≤ h_max: a segment of length Δ takes n = ⌈Δ/h_max⌉ even steps.
-std::unique_ptr<Integrator> make_rk4(const core::ReferenceTrajectory& ref, double h_max,
-                                     std::size_t vehicles);
+// A fixed-step method: a segment of length Δ takes n = ⌈Δ/h_max⌉ even steps of Δ/n. Derived
+// supplies `void step(i, m, held, t, h, x)` (CRTP, so the step inlines into the loop).
+template <class Derived>
+class FixedStepIntegrator : public Integrator {
+ public:
+  FixedStepIntegrator(const core::PlatoonModel& pm, std::size_t vehicles, double h_max)
+      : Integrator(pm, vehicles), h_max_(h_max) {}
 
-// SUNDIALS CVODE, one instance per vehicle, CVodeSetStopTime at the vehicle's next event and
-// CVodeReInit after every event that changed its right-hand side (SUNDIALS cvDisc example).
-std::unique_ptr<Integrator> make_cvode(const core::PlatoonModel& pm,
-                                       std::vector<VehicleRuntime>& vehicles,
-                                       const core::IntegratorSpec& spec, double h_max);
+ private:
+  void do_advance(std::size_t i, const core::VehicleModel& m, VehicleRuntime& v, double t0,
+                  double t1) final {
+    const double span = t1 - t0;
+    // The 1e-9 keeps an exact multiple of h_max from gaining a step to rounding.
+    const long n = std::max(1L, static_cast<long>(std::ceil(span / h_max_ - 1e-9)));
+    const double h = span / static_cast<double>(n);
+    for (long s = 0; s < n; ++s)
+      static_cast<Derived*>(this)->step(i, m, v.held, t0 + h * static_cast<double>(s), h,
+                                        v.x.data());
+    stats_.steps += static_cast<std::uint64_t>(n);
+  }
+  double h_max_;
+};
+
+// A registered integrator: its name, a line for help and docs, and a factory.
+class IntegratorType {
+ public:
+  virtual ~IntegratorType() = default;
+  virtual std::string_view name() const noexcept = 0;
+  virtual std::string_view summary() const noexcept = 0;
+  // `vehicles` is never resized while the integrator lives (an implementation may wrap each
+  // vehicle's x in place).
+  virtual std::unique_ptr<Integrator> make(const core::PlatoonModel& pm,
+                                           std::vector<VehicleRuntime>& vehicles,
+                                           const core::IntegratorSpec& spec) const = 0;
+};
+
+// The registry; the built-ins (rk4, cvode) are in it from the start.
+core::Registry<IntegratorType>& integrators();
+
+// The integrator a scenario names. @throws InputError("integrator.kind", ...).
+inline const IntegratorType& integrator_type(std::string_view name) {
+  return integrators().get(name, "integrator.kind");
+}
+
+inline std::unique_ptr<Integrator> make_integrator(const core::PlatoonModel& pm,
+                                                   std::vector<VehicleRuntime>& vehicles,
+                                                   const core::IntegratorSpec& spec) {
+  return integrator_type(spec.kind).make(pm, vehicles, spec);
+}
+
+// Registers an integrator defined outside rt_executor from its own file:
+//   PLATOON_REGISTER_INTEGRATOR(MyIntegratorType);
+#define PLATOON_REGISTER_INTEGRATOR(Type)                                            \
+  static const ::platoon::rt::IntegratorType& platoon_registered_integrator_##Type = \
+      ::platoon::rt::integrators().add(std::make_unique<Type>())
 
 }  // namespace platoon::rt

@@ -5,22 +5,9 @@
 #include <vector>
 
 #include "platoon/core/platoon.hpp"
-#include "platoon/rt_executor/event_queue.hpp"
+#include "platoon/rt_executor/vehicle_runtime.hpp"
 
 namespace platoon::rt {
-
-// The mutable state of one vehicle; only the executor writes it.
-struct VehicleRuntime {
-  core::StateVector x{};     // truth, observer, filters, weights at time `tick`
-  core::HeldInputs held;     // ZOH measurement, applied input, neighbour packets
-  std::int64_t tick = 0;     // ns; the time x is at
-  bool dirty = true;         // the right-hand side changed since the integrator last ran
-  EventHandle next_trigger;  // pending scheduled trigger (self, periodic)
-  core::TriggerTerm pending_term = core::TriggerTerm::start;  // what set that trigger's time
-  std::int64_t last_trigger_tick = -1;
-  std::uint64_t triggers = 0;
-  std::uint64_t packets_sent = 0;
-};
 
 // One trigger t_k of one vehicle.
 struct TriggerRecord {

@@ -1,0 +1,17 @@
+#pragma once
+// Internal to io: building the effective YAML tree: a file merged onto its base, and
+// `--set key.path=value` overrides applied to the tree before it is read.
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace platoon::io {
+
+// Maps merge key by key; anything else (scalars, lists) replaces.
+YAML::Node merge(const YAML::Node& base, const YAML::Node& over);
+
+// `a.b[2].c=value` or `a.b.2.c=value`: sets one node in the tree. Unknown keys are left for the
+// strict reader, which names them with suggestions. @throws InputError("--set", ...).
+void apply_override(YAML::Node& root, const std::string& assignment);
+
+}  // namespace platoon::io

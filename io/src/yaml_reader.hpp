@@ -1,0 +1,140 @@
+#pragma once
+// Internal to io: a YAML tree into a Scenario, driven by the schema (yaml_schema.hpp):
+// strict (every unknown key is an error with a did-you-mean hint), and every message names the
+// field's path.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "platoon/core/error.hpp"
+#include "platoon/core/scenario.hpp"
+
+namespace platoon::io {
+
+using core::InputError;
+
+struct Reader {
+  static constexpr bool writing = false;
+  struct Frame {
+    YAML::Node node;
+    std::string path;
+    std::vector<std::string> known;
+  };
+  std::vector<Frame> stack;
+
+  explicit Reader(const YAML::Node& root) { stack.push_back({root, "", {}}); }
+  Frame& top() { return stack.back(); }
+  std::string path_of(const std::string& key) const {
+    return stack.back().path.empty() ? key : stack.back().path + "." + key;
+  }
+
+  static std::string shown(const YAML::Node& n) {
+    if (n.IsScalar()) return "'" + n.Scalar() + "'";
+    if (n.IsSequence()) return "a list";
+    if (n.IsMap()) return "a mapping";
+    return "nothing";
+  }
+
+  template <class T>
+  void convert(const YAML::Node& n, const std::string& path, T& out) {
+    if constexpr (core::NamedEnum<T>) {
+      if (n.IsScalar())
+        if (const auto e = core::from_string<T>(n.Scalar())) {
+          out = *e;
+          return;
+        }
+      if (n.IsScalar())
+        throw InputError(path, core::one_of_message(n.Scalar(), core::names_of<T>()));
+      throw InputError(
+          path, "must be one of " + core::join_names(core::names_of<T>()) + ", got " + shown(n));
+    } else if constexpr (std::is_same_v<T, core::Vec2>) {
+      if (!n.IsSequence() || n.size() != 2)
+        throw InputError(path, "expected a list of 2 numbers [x, y], got " + shown(n));
+      convert(n[0], path + "[0]", out[0]);
+      convert(n[1], path + "[1]", out[1]);
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (!n.IsScalar()) throw InputError(path, "expected a string, got " + shown(n));
+      out = n.Scalar();
+    } else if constexpr (std::is_same_v<T, bool>) {
+      bool b;
+      if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b))
+        throw InputError(path, "expected true or false, got " + shown(n));
+      out = b;
+    } else if constexpr (std::is_integral_v<T>) {
+      T v{};
+      if (!n.IsScalar() || !YAML::convert<T>::decode(n, v))
+        throw InputError(path, std::string("expected ") +
+                                   (std::is_signed_v<T> ? "an integer" : "a non-negative integer") +
+                                   ", got " + shown(n));
+      out = v;
+    } else {
+      double v;
+      if (!n.IsScalar() || !YAML::convert<double>::decode(n, v))
+        throw InputError(path, "expected a number, got " + shown(n));
+      out = v;
+    }
+  }
+
+  YAML::Node lookup(const char* key, bool required) {
+    top().known.emplace_back(key);
+    if (!top().node.IsMap())
+      throw InputError(top().path, "expected a mapping, got " + shown(top().node));
+    YAML::Node n = top().node[key];
+    if (!n && required) throw InputError(path_of(key), "missing field");
+    return n;
+  }
+  template <class T>
+  void field(const char* key, T& value) {
+    convert(lookup(key, true), path_of(key), value);
+  }
+  template <class T>
+  void optional(const char* key, T& value, const T& fallback) {
+    YAML::Node n = lookup(key, false);
+    if (n)
+      convert(n, path_of(key), value);
+    else
+      value = fallback;
+  }
+  void finish_frame() {
+    const Frame& f = top();
+    if (!f.node.IsMap()) return;
+    for (auto it = f.node.begin(); it != f.node.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      if (std::find(f.known.begin(), f.known.end(), k) != f.known.end()) continue;
+      const std::vector<std::string_view> known(f.known.begin(), f.known.end());
+      const std::string best = core::closest_name(k, known);
+      const std::string hint = best.empty() ? "" : " (did you mean '" + best + "'?)";
+      std::string all;
+      for (const auto& c : f.known) all += (all.empty() ? "" : ", ") + c;
+      throw InputError(f.path.empty() ? k : f.path + "." + k,
+                       "unknown field" + hint + "; known fields here: " + all);
+    }
+  }
+  template <class F>
+  void group(const char* key, F&& fn) {
+    YAML::Node n = lookup(key, true);
+    if (!n.IsMap()) throw InputError(path_of(key), "expected a mapping, got " + shown(n));
+    stack.push_back({n, path_of(key), {}});
+    fn();
+    finish_frame();
+    stack.pop_back();
+  }
+  template <class T, class F>
+  void list(const char* key, std::vector<T>& items, F&& fn) {
+    YAML::Node n = lookup(key, true);
+    if (!n.IsSequence()) throw InputError(path_of(key), "expected a list, got " + shown(n));
+    items.assign(n.size(), T{});
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      stack.push_back({n[i], path_of(key) + "[" + std::to_string(i) + "]", {}});
+      if (!n[i].IsMap()) throw InputError(top().path, "expected a mapping, got " + shown(n[i]));
+      fn(items[i]);
+      finish_frame();
+      stack.pop_back();
+    }
+  }
+};
+
+}  // namespace platoon::io

@@ -1,0 +1,137 @@
+#pragma once
+// Internal to io: the scenario schema, written once. V is the Writer (yaml_writer.hpp) or
+// the Reader (yaml_reader.hpp); each offers field(key, ref), group(key, fn), list(key, vector,
+// fn) and optional(key, ref, default), so reading, writing, unknown-key suggestions and `--set`
+// paths cannot drift apart. docs/scenario-format.md documents every field.
+#include "platoon/core/scenario.hpp"
+
+namespace platoon::io {
+
+template <class V>
+void visit_reference(V& v, core::ReferenceAxisSpec& r) {
+  v.field("p0", r.p0);
+  v.field("v0", r.v0);
+  v.list("segments", r.segments, [&](core::SpeedSegment& s) {
+    v.field("kind", s.kind);
+    v.field("duration", s.duration);
+    if (s.kind == core::SpeedSegment::Kind::quintic || V::writing == false)
+      v.optional("v_end", s.v_end, s.v_end);
+  });
+}
+
+template <class V>
+void visit_scenario(V& v, core::Scenario& s) {
+  v.field("name", s.name);
+  v.field("duration", s.duration);
+  v.field("seed", s.seed);
+  v.group("reference", [&] {
+    v.group("x", [&] { visit_reference(v, s.reference_x); });
+    v.group("y", [&] { visit_reference(v, s.reference_y); });
+  });
+  v.list("vehicles", s.vehicles, [&](core::VehicleSpec& x) {
+    v.field("mass", x.mass);
+    v.optional("mass_actuator", x.mass_actuator, x.mass);
+    v.field("c_r", x.c_r);
+    v.field("cda", x.cda);
+    v.field("p0", x.p0);
+    v.field("v0", x.v0);
+    v.field("p_hat0", x.p_hat0);
+    v.field("v_hat0", x.v_hat0);
+    v.field("delta", x.delta);
+  });
+  v.group("topology", [&] {
+    v.field("kind", s.topology.kind);
+    v.list("edges", s.topology.edges, [&](core::Edge& e) {
+      v.field("from", e.from);
+      v.field("to", e.to);
+    });
+    v.group("random", [&] {
+      v.field("extra_edge_probability", s.topology.random.extra_edge_probability);
+      v.field("pin_probability", s.topology.random.pin_probability);
+      v.field("seed", s.topology.random.seed);
+    });
+  });
+  v.group("plant", [&] {
+    v.field("g", s.plant.g);
+    v.field("rho", s.plant.rho);
+    v.field("k_y", s.plant.k_y);
+    v.group("disturbance", [&] {
+      auto& d = s.plant.disturbance;
+      v.field("ax1", d.ax1);
+      v.field("wx1", d.wx1);
+      v.field("ax2", d.ax2);
+      v.field("wx2", d.wx2);
+      v.field("ay", d.ay);
+      v.field("wy", d.wy);
+      v.field("phase_step", d.phase_step);
+    });
+    v.field("saturate", s.plant.saturate);
+    v.field("u_max", s.plant.u_max);
+  });
+  v.group("measurement", [&] {
+    v.field("T", s.measurement.T);
+    v.field("zeta_bar", s.measurement.zeta_bar);
+  });
+  v.group("observer", [&] {
+    v.field("L1", s.observer.L1);
+    v.field("L2", s.observer.L2);
+  });
+  v.group("controller", [&] {
+    auto& c = s.controller;
+    v.field("K1", c.K1);
+    v.field("K2", c.K2);
+    v.field("C1", c.C1);
+    v.field("C2", c.C2);
+    v.field("Gamma", c.Gamma);
+    v.field("sigma_W", c.sigma_W);
+    v.field("gamma_Theta", c.gamma_Theta);
+    v.field("sigma_Theta", c.sigma_Theta);
+    v.field("epsilon", c.epsilon);
+    v.field("udot_step", c.udot_step);
+    v.group("rbf", [&] {
+      v.field("count", c.rbf.count);
+      v.field("lo", c.rbf.lo);
+      v.field("hi", c.rbf.hi);
+      v.field("width", c.rbf.width);
+    });
+  });
+  v.group("trigger", [&] {
+    auto& t = s.trigger;
+    v.field("policy", t.policy);
+    v.field("timing", t.timing);
+    v.field("s_sigma", t.s_sigma);
+    v.field("s_D", t.s_D);
+    v.field("s_Lambda", t.s_Lambda);
+    v.field("T_max", t.T_max);
+    v.field("T_p", t.T_p);
+  });
+  v.group("channel", [&] {
+    auto& c = s.channel;
+    v.field("delay", c.delay);
+    v.field("jitter", c.jitter);
+    v.field("loss", c.loss);
+    v.field("loss_probability", c.loss_probability);
+    v.field("p_good_to_bad", c.p_good_to_bad);
+    v.field("p_bad_to_good", c.p_bad_to_good);
+    v.field("loss_good", c.loss_good);
+    v.field("loss_bad", c.loss_bad);
+  });
+  v.group("integrator", [&] {
+    auto& i = s.integrator;
+    v.field("kind", i.kind);
+    v.field("h_max", i.h_max);
+    v.field("method", i.method);
+    v.field("rtol", i.rtol);
+    v.field("atol", i.atol);
+  });
+  v.group("metrics", [&] {
+    auto& m = s.metrics;
+    v.field("t_settle", m.t_settle);
+    v.field("record_interval", m.record_interval);
+    v.field("spacing_uub", m.spacing_uub);
+    v.field("lateral_uub", m.lateral_uub);
+    v.field("min_distance", m.min_distance);
+  });
+}
+
+}  // namespace platoon::io

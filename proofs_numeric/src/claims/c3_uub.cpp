@@ -1,0 +1,94 @@
+// C3 uniform ultimate boundedness (docs/claims.md C3): after t_settle every signal is finite and
+// the formation errors stay within the scenario's uub radii (spacing, lateral).
+#include "builtin.hpp"
+
+namespace platoon::proofs {
+
+namespace {
+
+using core::slot::p;
+using core::slot::p_hat;
+using core::slot::theta;
+using core::slot::v;
+using core::slot::v_hat;
+using core::slot::w;
+
+class C3Uub final : public Claim {
+ public:
+  std::string_view name() const noexcept override { return "C3"; }
+  std::string_view title() const noexcept override { return "uniform ultimate boundedness"; }
+  std::string_view scope() const noexcept override {
+    return "asserted: every signal finite and the formation errors within spacing_uub and "
+           "lateral_uub after t_settle; the other signals' ultimate bounds reported";
+  }
+
+  ClaimResult check(const RunRecord& r) const override {
+    const auto& ms = r.scenario.metrics;
+    ClaimResult out;
+    const std::size_t n = r.rec.samples.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const core::VehicleModel& m = r.model.vehicles[i];
+      const int st = m.axis_stride();
+      double b_long = 0, b_lat = 0, b_z1 = 0, b_z2 = 0, b_ep = 0, b_ev = 0, b_w = 0, b_th = 0;
+      double t_long = NAN, t_lat = NAN, settle_long = 0;
+      bool finite = true;
+      for (std::size_t k = 0; k < r.rec.samples[i].size(); ++k) {
+        const rt::SampleRow& s = r.rec.samples[i][k];
+        for (int j = 0; j < m.state_size(); ++j)
+          finite = finite && std::isfinite(s.x[static_cast<std::size_t>(j)]);
+        const double rx = r.model.reference.at(s.t, 0).p, ry = r.model.reference.at(s.t, 1).p;
+        const double prev_x = i > 0 ? r.rec.samples[i - 1][k].x[p] : 0.0;
+        const double e_long = core::longitudinal_error(r.model, i, s.x[p], prev_x, rx);
+        const double e_lat =
+            core::lateral_error(r.model, i, s.x[static_cast<std::size_t>(st + p)], ry);
+        if (std::fabs(e_long) > ms.spacing_uub) settle_long = s.t;
+        if (s.t < ms.t_settle) continue;
+        if (std::fabs(e_long) > b_long) b_long = std::fabs(e_long), t_long = s.t;
+        if (std::fabs(e_lat) > b_lat) b_lat = std::fabs(e_lat), t_lat = s.t;
+        double wn = 0;
+        for (int a = 0; a < 2; ++a) {
+          const double* x = s.x.data() + a * st;
+          b_z1 = std::max(b_z1, std::fabs(s.z1[a]));
+          b_z2 = std::max(b_z2, std::fabs(s.z2[a]));
+          b_ep = std::max(b_ep, std::fabs(x[p] - x[p_hat]));
+          b_ev = std::max(b_ev, std::fabs(x[v] - x[v_hat]));
+          b_th = std::max(b_th, std::fabs(x[theta]));
+          for (int k2 = 0; k2 < m.rbf.count; ++k2) wn += x[w + k2] * x[w + k2];
+        }
+        b_w = std::max(b_w, std::sqrt(wn));
+      }
+      const std::string others = fmt::format(
+          "ultimate bounds after t_settle: |z1| {:.3g}, |z2| {:.3g}, |p-p^| {:.3g}, "
+          "|v-v^| {:.3g}, |W^| {:.3g}, Theta^ {:.3g}; all finite: {}",
+          b_z1, b_z2, b_ep, b_ev, b_w, b_th, finite ? "yes" : "NO");
+      const int av = static_cast<int>(i + 1);
+      Verdict lg = make_verdict(name(), "ultimate |longitudinal error| [m]", av, b_long,
+                                Sense::at_most, ms.spacing_uub);
+      lg.require(finite);
+      lg.axis = 0;
+      lg.time = t_long;
+      lg.detail = fmt::format("settles (stays within {} m) from t = {:.3f} s; {}", ms.spacing_uub,
+                              settle_long, others);
+      Verdict lt = make_verdict(name(), "ultimate |lateral error| [m]", av, b_lat, Sense::at_most,
+                                ms.lateral_uub);
+      lt.require(finite);
+      lt.axis = 1;
+      lt.time = t_lat;
+      const auto& vm = r.metrics.vehicles[i];
+      lt.detail = vm.lateral_settled ? fmt::format("settles (stays within {} m) from t = {:.3f} s",
+                                                   ms.lateral_uub, vm.lateral_settling_time)
+                                     : "never settles";
+      out.verdicts.push_back(std::move(lg));
+      out.verdicts.push_back(std::move(lt));
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Claim> make_c3_claim() {
+  return std::make_unique<C3Uub>();
+}
+
+}  // namespace platoon::proofs

@@ -1,0 +1,49 @@
+// `rk4`: the classic fourth-order Runge–Kutta method with a fixed step ≤ h_max (docs/model.md
+// §11); the segment loop is FixedStepIntegrator's.
+#include "builtin.hpp"
+
+namespace platoon::rt {
+
+namespace {
+
+class Rk4 final : public FixedStepIntegrator<Rk4> {
+ public:
+  using FixedStepIntegrator::FixedStepIntegrator;
+
+  // One step from t; stages 2 and 3 share t + h/2, so their time-only terms come from the
+  // cache, as do stage 4's and the next step's stage 1 when their times agree exactly.
+  void step(std::size_t i, const core::VehicleModel& m, const core::HeldInputs& held, double t,
+            double h, double* x) {
+    const int size = m.state_size();
+    core::StateVector k1, k2, k3, k4, y;
+    rhs(i, m, held, t, x, k1.data());
+    for (int j = 0; j < size; ++j) y[j] = x[j] + 0.5 * h * k1[j];
+    rhs(i, m, held, t + 0.5 * h, y.data(), k2.data());
+    for (int j = 0; j < size; ++j) y[j] = x[j] + 0.5 * h * k2[j];
+    rhs(i, m, held, t + 0.5 * h, y.data(), k3.data());
+    for (int j = 0; j < size; ++j) y[j] = x[j] + h * k3[j];
+    rhs(i, m, held, t + h, y.data(), k4.data());
+    for (int j = 0; j < size; ++j) x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+  }
+};
+
+class Rk4Type final : public IntegratorType {
+ public:
+  std::string_view name() const noexcept override { return "rk4"; }
+  std::string_view summary() const noexcept override {
+    return "classic Runge-Kutta 4, fixed step <= h_max, each segment split evenly";
+  }
+  std::unique_ptr<Integrator> make(const core::PlatoonModel& pm,
+                                   std::vector<VehicleRuntime>& vehicles,
+                                   const core::IntegratorSpec& spec) const override {
+    return std::make_unique<Rk4>(pm, vehicles.size(), spec.h_max);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<IntegratorType> make_rk4_integrator_type() {
+  return std::make_unique<Rk4Type>();
+}
+
+}  // namespace platoon::rt
