@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("--json", verify.json,
                          "Where to write verify.json (default out/<scenario>/verify.json)");
   verify_cmd->add_option("--random", verify.random,
-                         "Instead: N random admissible topologies (CLAIMS.md generators)");
+                         "Instead: N random admissible topologies (docs/claims.md generators)");
   verify_cmd->add_option("--vehicles", verify.vehicles,
                          "Vehicle-count range for --random, A..B (default 2..12)");
   verify_cmd->add_option("--seed", verify.seed, "Seed of the random cases");

@@ -31,7 +31,7 @@ AxisTerms axis_terms(const VehicleModel& m, int axis, const double* x, Desired d
   a.z2 = xa[slot::v_hat] - xa[slot::phi] - xa[slot::varphi];
   a.nn = m.rbf.evaluate(xa[slot::v_hat], xa + slot::w, a.psi.data());
   a.tanh_z2 = std::tanh(a.z2 / g.epsilon);
-  // ū = −z1 − K2 z2 + C1(q̇ − φ) + C2(α − ϕ) − Ŵᵀ Ψ(v̂) − Θ̂ tanh(z2/ε)  (MODEL.md §8)
+  // ū = −z1 − K2 z2 + C1(q̇ − φ) + C2(α − ϕ) − Ŵᵀ Ψ(v̂) − Θ̂ tanh(z2/ε)  (docs/model.md §8)
   a.u_bar = -a.z1 - g.K2[axis] * a.z2 + g.C1 * (d.qdot - xa[slot::phi]) +
             g.C2 * (a.alpha - xa[slot::varphi]) - a.nn - xa[slot::theta] * a.tanh_z2;
   return a;

@@ -11,7 +11,7 @@ namespace platoon::core {
 
 namespace {
 
-// MODEL.md §3 and §10: the four vehicles shared by both built-in scenarios.
+// docs/model.md §3 and §10: the four vehicles shared by both built-in scenarios.
 std::vector<VehicleSpec> paper_vehicles(bool queue) {
   const double mass[4] = {1800, 1900, 1850, 1760};
   const double cda[4] = {0.68, 0.72, 0.70, 0.66};
@@ -254,7 +254,7 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.positive("metrics.lateral_uub", m.lateral_uub, 1e6, "m");
   c.nonneg("metrics.min_distance", m.min_distance, 1e6, "m");
 
-  // Topology last: its constructor checks edge ranges, then admissibility (MODEL.md §1).
+  // Topology last: its constructor checks edge ranges, then admissibility (docs/model.md §1).
   if (!s.vehicles.empty() && s.vehicles.size() <= kMaxVehicles) {
     try {
       Topology t = Topology::build(s.topology, static_cast<int>(s.vehicles.size()));

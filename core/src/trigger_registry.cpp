@@ -3,20 +3,13 @@
 
 namespace platoon::core {
 
-namespace {
-struct WithBuiltins {
-  Registry<TriggerPolicy> registry{"trigger policy"};
-  WithBuiltins() {
-#define PLATOON_ADD_TRIGGER_POLICY(n) registry.add(make_##n##_trigger_policy());
-    PLATOON_BUILTIN_TRIGGER_POLICIES(PLATOON_ADD_TRIGGER_POLICY)
-#undef PLATOON_ADD_TRIGGER_POLICY
-  }
-};
-}  // namespace
-
 Registry<TriggerPolicy>& trigger_policies() {
-  static WithBuiltins r;  // first use, also from another file's static registrar
-  return r.registry;
+#define PLATOON_ADD_TRIGGER_POLICY(n) r.add(make_##n##_trigger_policy());
+  static Registry<TriggerPolicy> registry("trigger policy", [](Registry<TriggerPolicy>& r) {
+    PLATOON_BUILTIN_TRIGGER_POLICIES(PLATOON_ADD_TRIGGER_POLICY)
+  });
+#undef PLATOON_ADD_TRIGGER_POLICY
+  return registry;
 }
 
 }  // namespace platoon::core

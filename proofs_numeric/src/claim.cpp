@@ -29,20 +29,12 @@ Verdict make_verdict(std::string_view claim, std::string what, int vehicle, doub
   return v;  // every comparison with NaN is false: a NaN never passes
 }
 
-namespace {
-struct WithBuiltins {
-  core::Registry<Claim> registry{"claim"};
-  WithBuiltins() {
-#define PLATOON_ADD_CLAIM(n) registry.add(make_##n##_claim());
-    PLATOON_BUILTIN_CLAIMS(PLATOON_ADD_CLAIM)
-#undef PLATOON_ADD_CLAIM
-  }
-};
-}  // namespace
-
 core::Registry<Claim>& claims() {
-  static WithBuiltins r;  // first use, also from another file's static registrar
-  return r.registry;
+#define PLATOON_ADD_CLAIM(n) r.add(make_##n##_claim());
+  static core::Registry<Claim> registry(
+      "claim", [](core::Registry<Claim>& r) { PLATOON_BUILTIN_CLAIMS(PLATOON_ADD_CLAIM) });
+#undef PLATOON_ADD_CLAIM
+  return registry;
 }
 
 }  // namespace platoon::proofs

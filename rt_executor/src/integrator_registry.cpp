@@ -3,20 +3,14 @@
 
 namespace platoon::rt {
 
-namespace {
-struct WithBuiltins {
-  core::Registry<IntegratorType> registry{"integrator"};
-  WithBuiltins() {
-#define PLATOON_ADD_INTEGRATOR(n) registry.add(make_##n##_integrator_type());
-    PLATOON_BUILTIN_INTEGRATORS(PLATOON_ADD_INTEGRATOR)
-#undef PLATOON_ADD_INTEGRATOR
-  }
-};
-}  // namespace
-
 core::Registry<IntegratorType>& integrators() {
-  static WithBuiltins r;  // first use, also from another file's static registrar
-  return r.registry;
+#define PLATOON_ADD_INTEGRATOR(n) r.add(make_##n##_integrator_type());
+  static core::Registry<IntegratorType> registry(
+      "integrator", [](core::Registry<IntegratorType>& r) {
+        PLATOON_BUILTIN_INTEGRATORS(PLATOON_ADD_INTEGRATOR)
+      });
+#undef PLATOON_ADD_INTEGRATOR
+  return registry;
 }
 
 }  // namespace platoon::rt

@@ -81,7 +81,7 @@ TEST(Cli, RunLinearWritesOutputs) {
   EXPECT_NE(r.out.find("Reduction %"), std::string::npos);
 }
 
-// MODEL.md §10: the linear-queue followers reach the reference lane y = 5.4 (within 0.1 m) by
+// docs/model.md §10: the linear-queue followers reach the reference lane y = 5.4 (within 0.1 m) by
 // t = 15 s, and the spacing stays above 5 m.
 TEST(Cli, LinearQueueReachesLaneBy15s) {
   const fs::path out = scratch("queue");

@@ -63,7 +63,7 @@ TEST(Observer, ErrorDecaysLikeDoublePoleAtMinusTen) {
 }
 
 // One neighbour and no pinning: q = δ_i + (p̂_{j|i} − δ_j), q̇ = v̂_{j|i}, with the prediction
-// p̂_j + v̂_j s + ½ u_j s² (MODEL.md §5, §8).
+// p̂_j + v̂_j s + ½ u_j s² (docs/model.md §5, §8).
 TEST(Controller, DesiredTrajectoryFromOneNeighbour) {
   VehicleModel m = lone_vehicle();
   m.b = 0.0;

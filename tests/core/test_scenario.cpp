@@ -25,7 +25,7 @@ TEST(Scenario, BuiltinsAreValid) {
   EXPECT_THROW(builtin_scenario("nope"), InputError);
 }
 
-// MODEL.md §10's table, spot-checked.
+// docs/model.md §10's table, spot-checked.
 TEST(Scenario, PaperConstants) {
   const Scenario l = linear_scenario(), q = linear_queue_scenario();
   EXPECT_EQ(l.vehicles.size(), 4u);
@@ -94,4 +94,31 @@ TEST(Scenario, SampleGridAndDuration) {
   s = linear_scenario();
   s.metrics.t_settle = 60;
   EXPECT_TRUE(has(only_error(s), "metrics.t_settle"));
+}
+
+// An unknown policy names the field, the registered names and the closest one.
+TEST(Scenario, UnknownPolicySuggestsClosest) {
+  Scenario s = linear_scenario();
+  s.trigger.policy = "self+gaurd";
+  const std::string e = only_error(s);
+  EXPECT_TRUE(has(e, "trigger.policy")) << e;
+  EXPECT_TRUE(has(e, "self, periodic, event, self+guard")) << e;
+  EXPECT_TRUE(has(e, "did you mean 'self+guard'")) << e;
+}
+
+// The event queue's packed keys (20-bit vehicle, 42-bit insertion counter) are limits of the
+// scenario: 1e6 s at T = 1 µs puts 6e12 events on the sample grid of 4 vehicles, more than half
+// of 2^42 (2.2e12); 100,001 vehicles are one more than the 20 bits are allowed to carry.
+TEST(Scenario, EventQueueKeyLimits) {
+  Scenario s = linear_scenario();
+  s.duration = 1e6;
+  s.measurement.T = 1e-6;
+  s.integrator.h_max = 1e-6;
+  s.controller.udot_step = 1e-7;
+  EXPECT_TRUE(has(only_error(s), "duration: duration/measurement.T x (vehicles + 2)"));
+  s = linear_scenario();
+  s.vehicles.resize(kMaxVehicles + 1, s.vehicles.back());
+  const auto e = validation_errors(s);
+  ASSERT_FALSE(e.empty());
+  EXPECT_TRUE(has(e.front(), "vehicles: must list between 1 and 100000")) << e.front();
 }

@@ -99,3 +99,18 @@ TEST(ScenarioIo, EditDistance) {
   EXPECT_EQ(core::edit_distance("", "abc"), 3u);
   EXPECT_EQ(core::edit_distance("same", "same"), 0u);
 }
+
+// Integrators are registered in rt_executor: reading a scenario checks the name there, with a
+// suggestion, so `--set integrator.kind=cvod` is bad input (exit 2), not an internal error.
+TEST(ScenarioIo, UnknownIntegratorSuggestsClosest) {
+  try {
+    io::load_scenario("linear", {"integrator.kind=cvod"});
+    FAIL() << "an unknown integrator was accepted";
+  } catch (const core::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(e.field(), "integrator.kind");
+    EXPECT_NE(m.find("must be one of rk4, cvode, got 'cvod' (did you mean 'cvode'?)"),
+              std::string::npos)
+        << m;
+  }
+}

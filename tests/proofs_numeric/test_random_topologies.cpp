@@ -1,5 +1,5 @@
-// Random-topology property tests (CLAIMS.md "Property-based tests"). Case counts are bounded so
-// the suite stays within a few minutes; `platoon verify --random N` runs larger sweeps.
+// Random-topology property tests (docs/claims.md "Property-based tests"). Case counts are bounded
+// so the suite stays within a few minutes; `platoon verify --random N` runs larger sweeps.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 

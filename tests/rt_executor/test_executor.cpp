@@ -60,7 +60,7 @@ TEST(Executor, FingerprintIndependentOfQueueAndSinks) {
   EXPECT_EQ(a.run(none).fingerprint, b.run(pos).fingerprint);
 }
 
-// MODEL.md §9 conventions: triggers at t = 0, k T, ..., and none at t = duration, so periodic
+// docs/model.md §9 conventions: triggers at t = 0, k T, ..., and none at t = duration, so periodic
 // with T_p = T triggers exactly duration/T times per vehicle.
 TEST(Executor, PeriodicTriggersDurationOverT) {
   core::Scenario s = short_linear(5.0);
@@ -120,7 +120,7 @@ TEST(Executor, StalePacketsDiscarded) {
   EXPECT_LE(r.channel.delivered + r.channel.stale + r.channel.dropped, r.channel.sent);
 }
 
-// MODEL.md §11: with ζ̄ = 0 and a `periodic` schedule nothing is chaotic, so RK4 (h = T) and
+// docs/model.md §11: with ζ̄ = 0 and a `periodic` schedule nothing is chaotic, so RK4 (h = T) and
 // CVODE (rtol 1e-8) must agree on every position to 1e-4 m over the whole 50 s scenario.
 // (Under `sampled` timing they do not at the default CVODE tolerances: see docs/reproduction.md.)
 TEST(Executor, Rk4AndCvodeAgreeUnderPeriodicTriggering) {

@@ -1,6 +1,6 @@
 #pragma once
-// Per-vehicle observer (MODEL.md §6), backstepping controller with command filters and
-// adaptive laws (MODEL.md §8), as pure functions of a const VehicleModel, the vehicle's held
+// Per-vehicle observer (docs/model.md §6), backstepping controller with command filters and
+// adaptive laws (docs/model.md §8), as pure functions of a const VehicleModel, the vehicle's held
 // values (HeldInputs) and its continuous state x. Nothing here allocates.
 //
 // State layout per axis a (offset a·axis_size): the truth (p, v), the observer (p̂, v̂), the
@@ -57,7 +57,7 @@ struct VehicleModel {
   int state_size() const noexcept { return kAxes * axis_stride(); }
 };
 
-// A broadcast (t_s, p̂_j, v̂_j, u_j) (MODEL.md §5).
+// A broadcast (t_s, p̂_j, v̂_j, u_j) (docs/model.md §5).
 struct Packet {
   double t_s = 0.0;
   double p_hat[2] = {0, 0};
@@ -74,7 +74,7 @@ struct HeldInputs {
   std::vector<Packet> neighbours;
 };
 
-// Receiver-side prediction of neighbour j with its input held (MODEL.md §5).
+// Receiver-side prediction of neighbour j with its input held (docs/model.md §5).
 inline void predict_neighbour(const Packet& pk, int axis, double t, double& p, double& v) noexcept {
   const double s = t - pk.t_s;
   p = pk.p_hat[axis] + pk.v_hat[axis] * s + 0.5 * pk.u[axis] * s * s;
@@ -85,7 +85,7 @@ struct Desired {
   double q = 0.0, qdot = 0.0;
 };
 
-// q_i, q̇_i (MODEL.md §8): the consensus of the neighbours' predictions and the reference.
+// q_i, q̇_i (docs/model.md §8): the consensus of the neighbours' predictions and the reference.
 Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref,
                            const HeldInputs& in, double t, int axis) noexcept;
 
@@ -108,7 +108,7 @@ void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const He
                  double t, const double* x, double* dx) noexcept;
 
 // The parts of the right-hand side that depend on t but not on x: the disturbance d_a(t)
-// (three sines, MODEL.md §3) and q_i, q̇_i (the reference and the neighbours' predictions).
+// (three sines, docs/model.md §3) and q_i, q̇_i (the reference and the neighbours' predictions).
 // An integrator evaluates the RHS several times at one t (RK4's two midpoint stages and the
 // last stage of one step with the first of the next; CVODE's corrector iterations), so it keeps
 // these in a cache; q and q̇ are bit-identical to desired_trajectory().
@@ -149,7 +149,7 @@ class TimeTermsCache {
 void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCache& tt,
                  const double* x, double* dx) noexcept;
 
-// ū(t) on both axes (MODEL.md §8); the second form also returns the shared terms, which
+// ū(t) on both axes (docs/model.md §8); the second form also returns the shared terms, which
 // control_derivative can reuse (one evaluation fewer per trigger).
 void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                    double t, const double* x, AxisTerms terms[2]) noexcept;
@@ -158,7 +158,7 @@ void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const 
 
 // u̇̂(t_k): the derivative of ū along the closed-loop flow with the held values in `in` (whose
 // u must already be the new one), by one explicit Euler step of the controller state of size
-// h and a difference of ū (MODEL.md §9 conventions). u_bar is ū(t) from the caller.
+// h and a difference of ū (docs/model.md §9 conventions). u_bar is ū(t) from the caller.
 void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                         double t, const double* x, const double u_bar[2], double h,
                         double u_dot[2]) noexcept;

@@ -1,5 +1,5 @@
 #pragma once
-// Counter-based random numbers (MODEL.md §4, §5): every draw is a pure function of what it
+// Counter-based random numbers (docs/model.md §4, §5): every draw is a pure function of what it
 // describes (seed, vehicle, axis, sample index; or seed, link, packet sequence), so the noise
 // never depends on event order, thread count or which other draws happened.
 #include <cstdint>
@@ -30,7 +30,7 @@ constexpr double unit_uniform(std::uint64_t h) noexcept {
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
-// ζ uniform in [−ζ̄, ζ̄] for (vehicle, axis, sample k): MODEL.md §4.
+// ζ uniform in [−ζ̄, ζ̄] for (vehicle, axis, sample k): docs/model.md §4.
 constexpr double measurement_noise(std::uint64_t seed, int vehicle, int axis, std::int64_t k,
                                    double zeta_bar) noexcept {
   const double u =

@@ -1,5 +1,5 @@
 #pragma once
-// Vehicle plant, the truth the controller never reads (MODEL.md §3):
+// Vehicle plant, the truth the controller never reads (docs/model.md §3):
 //   ṗ_a = v_a,  v̇_a = (m̂ u_a + f_a(v_a) + d_a(t)) / m.
 #include <cmath>
 #include <numbers>
@@ -27,14 +27,15 @@ struct PlantParams {
   double u_max[2] = {1e9, 1e9};  // |u_a| ≤ u_max,a when saturate [m/s²]
 };
 
-// f_a(v): resistance force [N] (MODEL.md §3). tanh(v/0.1) smooths the sign of rolling resistance.
+// f_a(v): resistance force [N] (docs/model.md §3). tanh(v/0.1) smooths the sign of rolling
+// resistance.
 inline double resistance(const PlantParams& p, int axis, double v) noexcept {
   if (axis == 0)
     return -(p.mass * p.g * p.c_r * std::tanh(v / 0.1) + 0.5 * p.rho * p.cda * v * std::fabs(v));
   return -p.k_y * v;
 }
 
-// d(t) as three sinusoids, the one definition of the disturbance model (MODEL.md §3):
+// d(t) as three sinusoids, the one definition of the disturbance model (docs/model.md §3):
 //   d_x = A_0 sin θ_0 + A_1 sin θ_1,  d_y = A_2 sin θ_2,  θ_k = ω_k t + φ_k.
 // disturbance() evaluates it directly; core::TimeTermsCache rotates the same angles.
 struct DisturbanceSines {

@@ -1,6 +1,6 @@
 #pragma once
-// The const model of a whole platoon built from a validated scenario (ARCHITECTURE.md, point 2):
-// per vehicle a VehicleModel, plus the reference, topology and trigger policy. The mutable
+// The const model of a whole platoon built from a validated scenario (docs/architecture.md, point
+// 2): per vehicle a VehicleModel, plus the reference, topology and trigger policy. The mutable
 // state lives in the executor.
 #include <vector>
 
@@ -39,7 +39,7 @@ inline double lateral_error(const PlatoonModel& pm, std::size_t i, double p_y,
 PlatoonModel build_platoon(const Scenario& s);
 
 // x(0) of vehicle i (index into s.vehicles): truth, estimates, φ(0) = q̇_i(0), ϕ(0) = α(0),
-// Ŵ(0) = 0, Θ̂(0) = 0 (MODEL.md §8), with neighbours' initial estimates and u_j = 0 (§5).
+// Ŵ(0) = 0, Θ̂(0) = 0 (docs/model.md §8), with neighbours' initial estimates and u_j = 0 (§5).
 StateVector initial_state(const PlatoonModel& pm, const Scenario& s, int index,
                           const HeldInputs& held);
 // The initial held values: measurement p(0) + ζ(0), u = 0 and neighbour packets at t = 0.

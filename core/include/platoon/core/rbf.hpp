@@ -1,5 +1,5 @@
 #pragma once
-// Gaussian RBF network (MODEL.md §7): ψ_k(z) = exp(−(z − μ_k)²/η²), Δ̂ = Ŵᵀ Ψ(z).
+// Gaussian RBF network (docs/model.md §7): ψ_k(z) = exp(−(z − μ_k)²/η²), Δ̂ = Ŵᵀ Ψ(z).
 #include <array>
 #include <cmath>
 
@@ -12,7 +12,7 @@ struct RbfNetwork {
   std::array<double, kMaxBasis> centres{};
   double width = 2.5;  // η
 
-  // ℓ centres evenly spaced on [lo, hi] (MODEL.md §7).
+  // ℓ centres evenly spaced on [lo, hi] (docs/model.md §7).
   static RbfNetwork evenly_spaced(int count, double lo, double hi, double width) noexcept {
     RbfNetwork n;
     n.count = count;

@@ -1,5 +1,5 @@
 #pragma once
-// Reference trajectory of node 0 (MODEL.md §2): per axis a speed profile made of segments,
+// Reference trajectory of node 0 (docs/model.md §2): per axis a speed profile made of segments,
 // integrated in closed form so that r, ṙ and r̈ are exact (no numerical quadrature).
 #include <array>
 #include <vector>
@@ -60,7 +60,7 @@ class ReferenceTrajectory {
   std::array<ReferenceAxis, 2> axes_;
 };
 
-// Quintic S-curve s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ (MODEL.md §2) and its integral and derivative.
+// Quintic S-curve s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ (docs/model.md §2) and its integral and derivative.
 constexpr double quintic_s(double tau) {
   return tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
 }

@@ -22,6 +22,12 @@ template <class T>
 class Registry {
  public:
   explicit Registry(std::string what) : what_(std::move(what)) {}
+  // With the built-ins added by `builtins(*this)`, for a function-local static that is filled
+  // on first use (also when that use is another file's static registrar).
+  template <class AddBuiltins>
+  Registry(std::string what, AddBuiltins builtins) : what_(std::move(what)) {
+    builtins(*this);
+  }
   Registry(const Registry&) = delete;
   Registry& operator=(const Registry&) = delete;
 

@@ -1,6 +1,6 @@
 #pragma once
-// A scenario: plain structs with every constant of MODEL.md, the built-in `linear` and
-// `linear-queue` defaults of MODEL.md §10, and validation that names the bad field.
+// A scenario: plain structs with every constant of docs/model.md, the built-in `linear` and
+// `linear-queue` defaults of docs/model.md §10, and validation that names the bad field.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -125,7 +125,7 @@ struct Scenario {
   bool operator==(const Scenario&) const = default;
 };
 
-// MODEL.md §10.
+// docs/model.md §10.
 Scenario linear_scenario();
 Scenario linear_queue_scenario();
 std::vector<std::string> builtin_scenario_names();

@@ -1,5 +1,5 @@
 #pragma once
-// Communication digraph (MODEL.md §1). Node 0 is the reference; vehicles are nodes 1..N.
+// Communication digraph (docs/model.md §1). Node 0 is the reference; vehicles are nodes 1..N.
 // An edge {from j, to i} means i receives j's packets (a_ij = 1); from = 0 is pinning (b_i = 1).
 #include <Eigen/Dense>
 #include <cstdint>

@@ -67,7 +67,7 @@ TriggerDecision self_trigger_interval(const TriggerParams& p, const double u[2],
 bool hold_error_reached(const TriggerParams& p, const double u[2], const double u_bar[2]) noexcept;
 
 // `sampled` timing: the number of sample periods to the next trigger,
-// max(1, floor(Δ/T + 1e-9)) (MODEL.md §9 conventions).
+// max(1, floor(Δ/T + 1e-9)) (docs/model.md §9 conventions).
 std::int64_t sampled_steps(double interval, double T) noexcept;
 
 }  // namespace platoon::core

@@ -1,5 +1,5 @@
 #pragma once
-// The numerical pieces the claim checkers need (CLAIMS.md), each small and separately tested.
+// The numerical pieces the claim checkers need (docs/claims.md), each small and separately tested.
 #include <Eigen/Dense>
 #include <vector>
 
@@ -18,7 +18,7 @@ Eigen::Matrix2d observer_lyapunov(double L1, double L2);
 
 // W* = argmin Σ (Δ(v) − Wᵀ Ψ(v))² over a grid of the visited velocity range, with
 // Δ(v) = f(v)/m the true lumped resistance (the disturbance is not a function of v); Θ* is the
-// largest residual |Δ − W*ᵀ Ψ| on the grid (CLAIMS.md C4).
+// largest residual |Δ − W*ᵀ Ψ| on the grid (docs/claims.md C4).
 struct IdealWeights {
   std::vector<double> w;
   double theta = 0.0;
@@ -28,7 +28,7 @@ IdealWeights fit_ideal_weights(const core::RbfNetwork& rbf, const core::PlantPar
                                double v_min, double v_max, int grid = 401);
 using AxisWeights = std::array<IdealWeights, 2>;
 
-// One vehicle's Lyapunov term V_i at one sample (CLAIMS.md C4). Without the weights it is the
+// One vehicle's Lyapunov term V_i at one sample (docs/claims.md C4). Without the weights it is the
 // tracking and observer part ½z1² + ½z2² + ½e_oᵀP_o e_o only (a diagnostic of C4).
 double lyapunov_term(const core::VehicleModel& m, const rt::SampleRow& row,
                      const Eigen::Matrix2d& P_o, const AxisWeights& ideal,

@@ -1,5 +1,5 @@
 #pragma once
-// Random verification cases (CLAIMS.md "Property-based tests"): admissible digraphs (a random
+// Random verification cases (docs/claims.md "Property-based tests"): admissible digraphs (a random
 // spanning tree rooted at node 0 plus random extra edges and pinning), initial states near the
 // formation, trigger constants in documented ranges, random seeds. A RandomCase is plain data,
 // so a property-test framework can generate and shrink it; draw_case() draws one from a seed for

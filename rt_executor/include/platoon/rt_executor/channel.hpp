@@ -1,5 +1,5 @@
 #pragma once
-// Per-link channel (MODEL.md §5): delay (constant + uniform jitter) and loss (Bernoulli or
+// Per-link channel (docs/model.md §5): delay (constant + uniform jitter) and loss (Bernoulli or
 // Gilbert–Elliott bursts). Every draw is keyed by (seed, link, packet sequence), so a link's
 // fate never depends on other links or on event order. Gilbert–Elliott keeps one state per
 // link, advanced once per packet on that link (packets on a link are sent in time order).

@@ -3,7 +3,7 @@
 //
 // Key: (tick, phase, vehicle, seq), compared lexicographically. Ticks are integer nanoseconds
 // so simultaneous events tie exactly; phase orders what happens at one instant
-// (sample < packet < trigger < record, MODEL.md §9); vehicle orders triggers AV1 first; seq is
+// (sample < packet < trigger < record, docs/model.md §9); vehicle orders triggers AV1 first; seq is
 // a counter bumped on every insert, so equal (tick, phase, vehicle) run FIFO and every run is
 // repeatable.
 //

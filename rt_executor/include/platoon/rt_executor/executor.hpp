@@ -1,5 +1,5 @@
 #pragma once
-// The deterministic discrete-event executor (ARCHITECTURE.md "The data's way through").
+// The deterministic discrete-event executor (docs/architecture.md "The data's way through").
 //
 // Step algorithm (Drake-simulator style):
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Streaming metric accumulators (ARCHITECTURE.md, point 4): everything `platoon run` reports,
+// Streaming metric accumulators (docs/architecture.md, point 4): everything `platoon run` reports,
 // computed on the fly at sample instants and triggers, with no trajectory stored. Memory is
 // O(N + triggers) (the inter-event intervals are kept for their median).
 //
@@ -7,7 +7,7 @@
 //   longitudinal error e_i: AV1: p_1x − (r_x + δ_1x); AVi (i ≥ 2): spacing error
 //                           (p_{i−1,x} − p_{i,x}) − (δ_{i−1,x} − δ_{i,x})
 //   lateral error:          p_iy − (r_y + δ_iy)
-//   hold-error ratio ρ:     max_a |u_a(t_k) − ū_a(t)| / (s_σ|u_a(t_k)| + s_D)  (CLAIMS.md C2)
+//   hold-error ratio ρ:     max_a |u_a(t_k) − ū_a(t)| / (s_σ|u_a(t_k)| + s_D)  (docs/claims.md C2)
 //   min pairwise distance:  all pairs when N ≤ 64, else consecutive vehicles only (O(N))
 #include <cstdint>
 #include <limits>

@@ -1,5 +1,5 @@
 #pragma once
-// Everything observable leaves the executor through a Sink (ARCHITECTURE.md, point 4).
+// Everything observable leaves the executor through a Sink (docs/architecture.md, point 4).
 #include <cmath>
 #include <cstdint>
 #include <vector>
