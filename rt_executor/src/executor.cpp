@@ -35,6 +35,8 @@ Executor::Executor(const core::Scenario& s, ExecutorOptions o)
       queue_(make_queue(options_.queue)),
       channel_(s.channel, s.seed, total_links(model_)),
       policy_(*model_.policy),
+      policy_needs_udot_(policy_.needs_control_derivative()),
+      policy_checks_(policy_.checks_at_samples()),
       T_ticks_(to_ticks(s.measurement.T)),
       duration_ticks_(to_ticks(s.duration)),
       record_ticks_(to_ticks(s.metrics.record_interval)) {
@@ -76,7 +78,7 @@ void Executor::advance(std::size_t i, std::int64_t tick) {
 void Executor::handle_sample(const Event& e, Sink&) {
   const std::int64_t tick = e.key.tick;
   const std::int64_t k = tick / T_ticks_;
-  const bool checks = policy_.checks_at_samples();
+  const bool checks = policy_checks_;
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     advance(i, tick);
     VehicleRuntime& v = vehicles_[i];
@@ -120,7 +122,7 @@ void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended
     v.held.u[a] = rec.u[a] = core::saturate_input(m.plant, a, terms[a].u_bar);
   integrator_->held_changed(i);
 
-  if (policy_.needs_control_derivative())
+  if (policy_needs_udot_)
     core::control_derivative(m, model_.reference, v.held, t, v.x.data(), terms, model_.udot_step,
                              rec.u_dot);
   const core::NextTrigger n = policy_.next_trigger({tp, t, model_.T, v.held.u, rec.u_dot});
