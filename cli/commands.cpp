@@ -16,6 +16,7 @@
 #include "platoon/io/scenario_io.hpp"
 #include "platoon/rt_executor/csv_sink.hpp"
 #include "platoon/rt_executor/executor.hpp"
+#include "platoon/rt_executor/interrupt.hpp"
 #include "platoon/rt_executor/metrics.hpp"
 #include "run_support.hpp"
 
@@ -73,12 +74,20 @@ int run_compare(const RunOptions& o, const core::Scenario& base) {
     rows.push_back({name, r.result, r.metrics});
   }
   const fs::path dir = o.out.empty() ? fs::path("out") / (base.name + "-compare") : fs::path(o.out);
-  io::OutputDir out(dir);
+  io::OutputDir out(dir, "compare.json");
   out.write_file("compare.json", io::compare_json(base, rows).dump(2) + "\n");
+  rt::throw_if_interrupted();  // a signal during the writing: do not commit
   out.commit();
   if (!o.quiet) std::cout << io::format_compare(base, rows);
   std::cout << "wrote " << (dir / "compare.json").string() << "\n";
-  return 0;
+  int code = 0;
+  for (const auto& row : rows)
+    if (row.result.divergence) {
+      std::cerr << fmt::format("platoon: {} DIVERGED and was stopped: {}\n", row.policy,
+                               row.result.divergence->message());
+      code = 3;
+    }
+  return code;
 }
 
 }  // namespace
@@ -89,7 +98,7 @@ int cmd_run(const RunOptions& o) {
   const std::string yaml = io::to_yaml_string(s);
   const fs::path dir = o.out.empty() ? fs::path("out") / s.name : fs::path(o.out);
 
-  io::OutputDir out(dir);
+  io::OutputDir out(dir, "summary.json");
   std::ofstream traj(out.path("trajectories.csv"), std::ios::binary),
       events(out.path("events.csv"), std::ios::binary),
       formation(out.path("formation.csv"), std::ios::binary);
@@ -109,7 +118,7 @@ int cmd_run(const RunOptions& o) {
   const rt::RunResult r = ex.run(sinks);
   for (std::ofstream* f : {&traj, &events, &formation}) {
     f->close();
-    if (!*f) throw std::runtime_error("cannot write the CSV outputs in " + out.path("").string());
+    if (!*f) throw std::runtime_error("cannot write the CSV outputs in " + out.dir().string());
   }
   out.write_file("summary.json", io::summary_json(s, yaml, r, metrics.metrics()).dump(2) + "\n");
   out.write_file("scenario.yaml", yaml);
@@ -123,11 +132,12 @@ int cmd_run(const RunOptions& o) {
           dir.string() + "`)";
     } else {
       const auto images =
-          io::write_plots(out.path(""), fmt::format("{} ({})", s.name, s.trigger.policy),
+          io::write_plots(out.dir(), fmt::format("{} ({})", s.name, s.trigger.policy),
                           static_cast<int>(s.vehicles.size()), s.metrics.min_distance);
       plot_note = fmt::format("plots: {} images in {}", images.size(), dir.string());
     }
   }
+  rt::throw_if_interrupted();  // a signal during the writing: do not commit
   out.commit();
 
   if (!o.quiet) {
@@ -148,6 +158,13 @@ int cmd_run(const RunOptions& o) {
   if (!plot_note.empty()) std::cerr << plot_note << "\n";
   std::cout << "wrote " << dir.string()
             << "/{trajectories.csv, events.csv, formation.csv, summary.json, scenario.yaml}\n";
+  if (r.divergence) {
+    std::cerr << fmt::format(
+        "platoon: the run DIVERGED and was stopped: {}\n  the outputs in {} cover t = 0 to {} s "
+        "only (summary.json: \"status\": \"diverged\")\n",
+        r.divergence->message(), dir.string(), r.end_time);
+    return 3;
+  }
   return 0;
 }
 

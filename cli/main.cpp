@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <signal.h>
+
 #include <algorithm>
 #include <iostream>
 #include <thread>
@@ -12,8 +14,26 @@
 #include "platoon/core/trigger_policy.hpp"
 #include "platoon/proofs_numeric/claim.hpp"
 #include "platoon/rt_executor/integrator.hpp"
+#include "platoon/rt_executor/interrupt.hpp"
+
+namespace {
+// SIGINT/SIGTERM ask every run to stop (it unwinds, removing its temporary output folder);
+// SA_RESETHAND makes a second signal end the process at once.
+extern "C" void request_stop(int signal) {
+  platoon::rt::interrupt_request().store(signal, std::memory_order_relaxed);
+}
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = request_stop;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+}  // namespace
 
 int main(int argc, char** argv) {
+  install_stop_handlers();
   CLI::App app{
       "platoon: self-triggered NN-adaptive observer-based platoon control - simulate and verify"};
   app.require_subcommand(1);
@@ -73,8 +93,10 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("--policy", verify.policy, "Trigger policy: " + policies);
   verify_cmd->add_option("--json", verify.json,
                          "Where to write verify.json (default out/<scenario>/verify.json)");
-  verify_cmd->add_option("--random", verify.random,
-                         "Instead: N random admissible topologies (docs/claims.md generators)");
+  verify_cmd
+      ->add_option("--random", verify.random,
+                   "Instead: N random admissible topologies (docs/claims.md generators)")
+      ->check(CLI::Range(1, 100000));
   verify_cmd->add_option("--vehicles", verify.vehicles,
                          "Vehicle-count range for --random, A..B (default 2..12)");
   verify_cmd->add_option("--seed", verify.seed, "Seed of the random cases");
@@ -103,6 +125,11 @@ int main(int argc, char** argv) {
     if (*list_cmd) return platoon::cli::cmd_scenarios();
     if (*plot_cmd) return platoon::cli::cmd_plot(plot_dir);
     if (*verify_cmd) return platoon::cli::cmd_verify(verify);
+  } catch (const platoon::rt::Interrupted& e) {
+    std::cerr << "\nplatoon: stopped by " << (e.signal() == SIGINT ? "SIGINT" : "SIGTERM")
+              << ": the run was abandoned and its temporary output folder removed; nothing was "
+                 "written\n";
+    return 128 + e.signal();
   } catch (const platoon::core::InputError& e) {
     std::cerr << "platoon: error: " << e.what() << "\n";
     return 2;

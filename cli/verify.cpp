@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -19,6 +20,7 @@
 #include "platoon/io/scenario_io.hpp"
 #include "platoon/proofs_numeric/random_case.hpp"
 #include "platoon/proofs_numeric/verification.hpp"
+#include "platoon/rt_executor/interrupt.hpp"
 #include "run_support.hpp"
 
 namespace platoon::cli {
@@ -104,17 +106,19 @@ json report_json(const core::Scenario& s, const proofs::Report& rep) {
   return j;
 }
 
+// "A..B" or "N", digits only (`2abc` and `2..` are refused).
 std::pair<int, int> parse_range(const std::string& s) {
+  auto whole = [&](std::string_view t, int& out) {
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
+    return !t.empty() && r.ec == std::errc() && r.ptr == t.data() + t.size();
+  };
   const auto dots = s.find("..");
-  try {
-    if (dots == std::string::npos) {
-      const int n = std::stoi(s);
-      return {n, n};
-    }
-    return {std::stoi(s.substr(0, dots)), std::stoi(s.substr(dots + 2))};
-  } catch (...) {
-    throw core::InputError("--vehicles", "expected A..B (e.g. 2..12), got '" + s + "'");
-  }
+  int lo = 0, hi = 0;
+  const bool ok = dots == std::string::npos ? whole(s, lo) && (hi = lo, true)
+                                            : whole(std::string_view(s).substr(0, dots), lo) &&
+                                                  whole(std::string_view(s).substr(dots + 2), hi);
+  if (!ok) throw core::InputError("--vehicles", "expected A..B (e.g. 2..12), got '" + s + "'");
+  return {lo, hi};
 }
 
 int verify_random(const VerifyOptions& o) {
@@ -126,8 +130,21 @@ int verify_random(const VerifyOptions& o) {
     throw core::InputError("--random", "must be in [1, 100000]");
   if (!(o.duration >= 1.0 && o.duration <= 1000.0))
     throw core::InputError("--duration", "must be in [1, 1000] s");
+  {
+    // Every thread holds one recording at a time: the largest case times the thread count must
+    // fit, or the sweep would run out of memory part-way.
+    const core::Scenario largest =
+        proofs::random_case(proofs::draw_case(o.seed, hi, hi, o.duration));
+    const double bytes = proofs::recording_bytes(largest) * std::clamp(o.jobs, 1, 256);
+    if (bytes > proofs::kMaxRecordingBytes)
+      throw core::InputError(
+          "--vehicles", fmt::format("{} threads of {}-vehicle cases of {} s would record {:.1f} "
+                                    "GiB at once, more than 4 GiB: fewer vehicles, a shorter "
+                                    "--duration or fewer --jobs",
+                                    std::clamp(o.jobs, 1, 256), hi, o.duration, bytes / (1 << 30)));
+  }
   const fs::path dir = o.out.empty() ? fs::path("out") / "verify-random" : fs::path(o.out);
-  io::OutputDir out(dir);
+  io::OutputDir out(dir, "verify-random.json");
   std::map<std::string, std::pair<int, int>> tally;  // claim → (asserted passes, asserted cases)
   std::map<std::string, proofs::Verdict> worst;
   json cases = json::array();
@@ -205,6 +222,7 @@ int verify_random(const VerifyOptions& o) {
     summary[claim] = {{"passed", t.first}, {"cases", t.second}, {"worst", verdict_json(wv)}};
   }
   out.write_file("verify-random.json", json{{"claims", summary}, {"cases", cases}}.dump(2) + "\n");
+  rt::throw_if_interrupted();
   out.commit();
   std::cout << fmt::format("wrote {}/verify-random.json{}\n", dir.string(),
                            failing ? fmt::format(" and {} failing-case-*.yaml (reproduce with "
@@ -235,7 +253,13 @@ int cmd_verify(const VerifyOptions& o) {
         std::cout << fmt::format("  {} {}: {}\n", v.claim, who(v.vehicle), v.detail);
   const fs::path json_path =
       o.json.empty() ? fs::path("out") / s.name / "verify.json" : fs::path(o.json);
-  if (json_path.has_parent_path()) fs::create_directories(json_path.parent_path());
+  std::error_code ec;
+  if (json_path.has_parent_path()) fs::create_directories(json_path.parent_path(), ec);
+  if (ec)
+    throw core::InputError(
+        "--json", "cannot create '" + json_path.parent_path().string() + "': " + ec.message());
+  if (!io::is_plain_file_name(json_path.filename().string()))
+    throw core::InputError("--json", "'" + json_path.string() + "' does not name a file");
   io::write_file_atomic(json_path, report_json(s, rep).dump(2) + "\n");
   for (const auto& c : rep.claims)
     for (const auto& [name, text] : c.result.files)

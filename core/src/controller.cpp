@@ -4,6 +4,14 @@
 
 namespace platoon::core {
 
+std::string state_name(int j, int stride) {
+  static const char* const names[] = {"p", "v", "p_hat", "v_hat", "phi", "varphi", "Theta_hat"};
+  const int a = j / stride, k = j % stride;
+  const std::string axis = a == 0 ? "x" : "y";
+  if (k < slot::w) return std::string(names[k]) + "_" + axis;
+  return "W_hat_" + axis + "[" + std::to_string(k - slot::w) + "]";
+}
+
 Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref,
                            const HeldInputs& in, double t, int axis) noexcept {
   double sp = 0.0, sv = 0.0;

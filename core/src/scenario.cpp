@@ -135,7 +135,18 @@ void check_reference(Checker& c, const std::string& f, const ReferenceAxisSpec& 
 std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topology>* topology) {
   Checker c;
   using B = Checker::Bound;
-  if (s.name.empty()) c.errors.push_back("name: must not be empty");
+  // The name becomes the output folder out/<name>: a plain file-name component, so no scenario
+  // can make the program write outside out/ (docs/scenario-format.md).
+  const bool plain_name =
+      !s.name.empty() && s.name.size() <= 100 && s.name != "." && s.name != ".." &&
+      s.name.find_first_not_of(
+          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._+-") ==
+          std::string::npos;
+  if (!plain_name)
+    c.errors.push_back(
+        "name: must be 1 to 100 of the characters A-Z a-z 0-9 . _ + - (it names the output "
+        "folder out/<name>), and not '.' or '..', got '" +
+        s.name + "'");
   c.range("measurement.T", s.measurement.T, 1e-6, B::closed, 1.0, B::closed, "s");
   c.whole_ns("measurement.T", s.measurement.T);
   const double T = std::isfinite(s.measurement.T) && s.measurement.T > 0 ? s.measurement.T : 1e-3;
@@ -178,6 +189,12 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   const auto& rt = s.topology.random;
   c.nonneg("topology.random.extra_edge_probability", rt.extra_edge_probability, 1.0);
   c.nonneg("topology.random.pin_probability", rt.pin_probability, 1.0);
+  // A random topology draws every ordered pair: O(N²). 10,000 vehicles are 10^8 draws (~1 s).
+  if (s.topology.kind == TopologyKind::random && s.vehicles.size() > 10000)
+    c.errors.push_back(
+        "topology.kind: random draws every pair of vehicles; at most 10000 "
+        "vehicles, got " +
+        std::to_string(s.vehicles.size()));
   if (s.topology.kind != TopologyKind::explicit_edges && !s.topology.edges.empty())
     c.errors.push_back("topology.edges: only allowed with kind: explicit (kind is " +
                        std::string(to_string(s.topology.kind)) + ")");
@@ -226,8 +243,9 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.range("trigger.s_sigma", t.s_sigma, 0, B::open, 1, B::open);
   c.positive("trigger.s_D", t.s_D, 1e4, "m/s^2");
   c.positive("trigger.s_Lambda", t.s_Lambda, 1e9, "m/s^3");
-  c.positive("trigger.T_max", t.T_max, 1e6, "s");
-  c.range("trigger.T_p", t.T_p, 1e-9, B::closed, dur, B::closed, "s");
+  c.range("trigger.T_max", t.T_max, 1e-6, B::closed, 1e6, B::closed, "s");
+  // Below 1 µs no ECU triggers, and a run of 50 s would take 5·10^7 triggers per vehicle.
+  c.range("trigger.T_p", t.T_p, 1e-6, B::closed, dur, B::closed, "s");
   c.whole_ns("trigger.T_p", t.T_p);
 
   const ChannelSpec& ch = s.channel;
@@ -241,9 +259,11 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.nonneg("channel.loss_bad", ch.loss_bad, 1);
 
   const IntegratorSpec& in = s.integrator;
-  c.range("integrator.h_max", in.h_max, 1e-9, B::closed, T, B::closed, "s (at most T)");
-  c.range("integrator.rtol", in.rtol, 0, B::open, 1e-2, B::closed);
-  c.range("integrator.atol", in.atol, 0, B::open, 1e-2, B::closed);
+  // Below T/1000 a step count of 1000 per sample period makes a 50 s run take minutes with rk4
+  // and exceeds CVODE's step budget per segment; CVODE fails to converge for atol below 1e-20.
+  c.range("integrator.h_max", in.h_max, T / 1000, B::closed, T, B::closed, "s (T/1000 to T)");
+  c.range("integrator.rtol", in.rtol, 1e-15, B::closed, 1e-2, B::closed);
+  c.range("integrator.atol", in.atol, 1e-20, B::closed, 1e-2, B::closed);
 
   const MetricsSpec& m = s.metrics;
   c.range("metrics.t_settle", m.t_settle, 0, B::closed, dur, B::open, "s (less than the duration)");
@@ -253,6 +273,7 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.positive("metrics.spacing_uub", m.spacing_uub, 1e6, "m");
   c.positive("metrics.lateral_uub", m.lateral_uub, 1e6, "m");
   c.nonneg("metrics.min_distance", m.min_distance, 1e6, "m");
+  c.positive("metrics.divergence_bound", m.divergence_bound, 1e9, "m");
 
   // Topology last: its constructor checks edge ranges, then admissibility (docs/model.md §1).
   if (!s.vehicles.empty() && s.vehicles.size() <= kMaxVehicles) {

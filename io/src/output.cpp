@@ -1,8 +1,15 @@
 #include "platoon/io/output.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "platoon/core/error.hpp"
 
@@ -10,16 +17,67 @@ namespace platoon::io {
 
 namespace fs = std::filesystem;
 
-OutputDir::OutputDir(fs::path final_dir) : final_(std::move(final_dir)) {
-  if (final_.empty()) final_ = ".";
-  if (fs::exists(final_) && !fs::is_directory(final_))
-    throw core::InputError("--out", "'" + final_.string() + "' exists and is not a directory");
-  fs::path parent = fs::absolute(final_).parent_path();
-  if (!fs::exists(parent))
-    fs::create_directories(parent);  // only parents; DIR itself comes at commit
+namespace {
+
+std::string reason(const std::error_code& ec) {
+  return ec.message();
+}
+
+// Removes DIR.partial-<pid> siblings whose process is gone (a run killed with -9).
+void remove_stale_partials(const fs::path& final_dir) {
+  std::error_code ec;
+  const fs::path parent = final_dir.parent_path().empty() ? fs::path(".") : final_dir.parent_path();
+  const std::string prefix = final_dir.filename().string() + ".partial-";
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    if (n.rfind(prefix, 0) != 0) continue;
+    const std::string pid_text = n.substr(prefix.size());
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still alive
+    std::error_code rm;
+    fs::remove_all(it->path(), rm);
+  }
+}
+
+}  // namespace
+
+bool is_plain_file_name(const std::string& name) noexcept {
+  return !name.empty() && name.size() <= 200 && name != "." && name != ".." &&
+         name.find('/') == std::string::npos && name.find('\0') == std::string::npos;
+}
+
+fs::path normalised_out(const fs::path& p) {
+  fs::path n = p.lexically_normal();
+  if (!n.empty() && n.filename().empty()) n = n.parent_path();  // "x/" → "x"
+  return n.empty() ? fs::path(".") : n;
+}
+
+OutputDir::OutputDir(fs::path final_dir, std::string marker, std::string option)
+    : final_(normalised_out(final_dir)), option_(std::move(option)) {
+  const std::string shown = fmt::format("'{}'", final_.string());
+  std::error_code ec;
+  if (fs::exists(final_, ec)) {
+    if (!fs::is_directory(final_, ec))
+      throw core::InputError(option_, shown + " exists and is not a directory");
+    const bool ours = fs::exists(final_ / marker, ec);
+    const bool empty = fs::is_empty(final_, ec);
+    if (!ours && !empty)
+      throw core::InputError(option_, shown + " exists and is not a platoon output folder (no " +
+                                          marker +
+                                          "): it would be replaced whole; choose a new folder");
+  }
+  const fs::path parent = fs::absolute(final_).parent_path();
+  fs::create_directories(parent, ec);
+  if (ec) throw core::InputError(option_, "cannot create '" + parent.string() + "': " + reason(ec));
+  remove_stale_partials(final_);
   tmp_ = fs::path(final_.string() + ".partial-" + std::to_string(::getpid()));
-  fs::remove_all(tmp_);
-  fs::create_directories(tmp_);
+  fs::remove_all(tmp_, ec);
+  if (!fs::create_directory(tmp_, ec) || ec)
+    throw core::InputError(
+        option_, "cannot write in '" + parent.string() +
+                     "': " + (ec ? reason(ec) : std::string("cannot create a folder there")));
 }
 
 OutputDir::~OutputDir() {
@@ -29,21 +87,28 @@ OutputDir::~OutputDir() {
   }
 }
 
+fs::path OutputDir::path(const std::string& name) const {
+  if (!is_plain_file_name(name))
+    throw std::logic_error("output file name '" + name + "' is not a plain file name");
+  return tmp_ / name;
+}
+
 void OutputDir::write_file(const std::string& name, const std::string& content) const {
   std::ofstream out(path(name), std::ios::binary);
   out << content;
+  out.flush();
   if (!out) throw std::runtime_error("cannot write " + path(name).string());
 }
 
 void OutputDir::commit() {
-  if (!fs::exists(final_)) {
+  std::error_code ec;
+  if (!fs::exists(final_, ec)) {
     fs::rename(tmp_, final_);
   } else {
-    if (!fs::is_directory(final_))
-      throw std::runtime_error(final_.string() + " exists and is not a directory");
-    for (const auto& e : fs::directory_iterator(tmp_))
-      fs::rename(e.path(), final_ / e.path().filename());
-    fs::remove_all(tmp_);
+    // One atomic exchange: DIR holds either all old or all new files, never a mix.
+    if (::renameat2(AT_FDCWD, tmp_.c_str(), AT_FDCWD, final_.c_str(), RENAME_EXCHANGE) != 0)
+      throw std::runtime_error("cannot replace " + final_.string() + ": " + std::strerror(errno));
+    fs::remove_all(tmp_, ec);  // now the old contents
   }
   committed_ = true;
 }

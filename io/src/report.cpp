@@ -88,6 +88,18 @@ json summary_json(const core::Scenario& s, const std::string& scenario_yaml, con
   j["timing"] = std::string(core::to_string(s.trigger.timing));
   j["integrator"] = s.integrator.kind;
   j["duration"] = s.duration;
+  // "complete", or "diverged": the run stopped early and every number below covers [0, end_time]
+  // only (docs/scenario-format.md, outputs).
+  j["status"] = r.divergence ? "diverged" : "complete";
+  j["end_time"] = r.end_time;
+  if (r.divergence)
+    j["divergence"] = {{"vehicle", fmt::format("AV{}", r.divergence->vehicle)},
+                       {"signal", r.divergence->signal},
+                       {"value", finite_or_null(r.divergence->value)},
+                       {"value_text", fmt::format("{}", r.divergence->value)},
+                       {"t", r.divergence->t},
+                       {"last_events", r.divergence->last_events},
+                       {"message", r.divergence->message()}};
   j["N_total"] = r.total_samples;
   j["events"] = r.events;
   j["channel"] = {{"sent", r.channel.sent},
@@ -192,6 +204,7 @@ json compare_json(const core::Scenario& s, const std::vector<CompareRow>& rows) 
   for (const auto& row : rows) {
     const CompareStats c = stats_of(row.result, row.metrics);
     arr.push_back({{"policy", row.policy},
+                   {"status", row.result.divergence ? "diverged" : "complete"},
                    {"triggers", c.triggers},
                    {"triggering_ratio_percent", c.ratio},
                    {"rms_long_error_worst", c.rms},

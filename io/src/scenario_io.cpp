@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -55,7 +56,11 @@ core::Scenario parse_scenario(const std::string& text, const std::string& origin
                               const std::vector<std::string>& overrides) {
   YAML::Node doc;
   try {
-    doc = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      throw InputError(origin, "holds " + std::to_string(docs.size()) +
+                                   " YAML documents (separated by ---); a scenario file holds one");
+    if (!docs.empty()) doc = docs.front();
   } catch (const YAML::ParserException& e) {
     throw InputError(
         origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
@@ -79,6 +84,21 @@ core::Scenario load_scenario(const std::string& name_or_path,
   const auto names = core::builtin_scenario_names();
   if (std::find(names.begin(), names.end(), name_or_path) != names.end())
     return finish(to_node(core::builtin_scenario(name_or_path)), overrides);
+  // Only a regular file of reasonable size: a directory, a device (/dev/zero) or a huge file
+  // is refused before it is read.
+  constexpr std::uintmax_t kMaxScenarioBytes = 1 << 20;
+  std::error_code ec;
+  const auto st = std::filesystem::status(name_or_path, ec);
+  if (!ec && std::filesystem::is_directory(st))
+    throw InputError("scenario", "'" + name_or_path + "' is a directory, not a scenario file");
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw InputError("scenario", "'" + name_or_path + "' is not a regular file");
+  if (!ec && std::filesystem::exists(st)) {
+    const std::uintmax_t size = std::filesystem::file_size(name_or_path, ec);
+    if (!ec && size > kMaxScenarioBytes)
+      throw InputError("scenario", "'" + name_or_path + "' has " + std::to_string(size) +
+                                       " bytes; a scenario file has at most 1 MiB");
+  }
   std::ifstream in(name_or_path, std::ios::binary);
   if (!in) {
     std::string all;

@@ -4,11 +4,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 namespace platoon::io {
 
 // Maps merge key by key; anything else (scalars, lists) replaces.
 YAML::Node merge(const YAML::Node& base, const YAML::Node& over);
+
+// `a.b[2].c` → {a, b, 2, c}. @throws InputError("--set", ...) for a malformed path.
+std::vector<std::string> split_key_path(const std::string& path);
 
 // `a.b[2].c=value` or `a.b.2.c=value`: sets one node in the tree. Unknown keys are left for the
 // strict reader, which names them with suggestions. @throws InputError("--set", ...).

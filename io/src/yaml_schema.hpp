@@ -131,6 +131,7 @@ void visit_scenario(V& v, core::Scenario& s) {
     v.field("spacing_uub", m.spacing_uub);
     v.field("lateral_uub", m.lateral_uub);
     v.field("min_distance", m.min_distance);
+    v.optional("divergence_bound", m.divergence_bound, 1000.0);
   });
 }
 

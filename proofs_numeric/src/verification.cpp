@@ -1,12 +1,28 @@
 #include "platoon/proofs_numeric/verification.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
+#include "platoon/core/error.hpp"
+
 namespace platoon::proofs {
+
+double recording_bytes(const core::Scenario& s) {
+  return (s.duration / s.measurement.T + 1) * static_cast<double>(s.vehicles.size()) *
+         static_cast<double>(sizeof(rt::SampleRow));
+}
 
 Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
                        const std::vector<std::string>& also) {
   for (const auto& id : also) claim(id);  // an unknown id fails before the run
+  if (recording_bytes(s) > kMaxRecordingBytes)
+    throw core::InputError(
+        "duration", fmt::format("verify records every sample instant: {:.1f} GiB for {} vehicles "
+                                "over {} s at T = {} s, more than {:.0f} GiB; shorten the run, "
+                                "lengthen measurement.T or use fewer vehicles",
+                                recording_bytes(s) / (1 << 30), s.vehicles.size(), s.duration,
+                                s.measurement.T, kMaxRecordingBytes / (1 << 30)));
   rt::Executor ex(s, opts);
   rt::Recorder rec;
   rt::MetricsSink metrics;
@@ -15,6 +31,23 @@ Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
   sinks.add(metrics);
   Report rep;
   rep.result = ex.run(sinks);
+  if (rep.result.divergence) {
+    // Nothing after the divergence exists to check: every claim fails, saying why.
+    const rt::Divergence& d = *rep.result.divergence;
+    for (const Claim* c : claims().all()) {
+      if (!c->by_default() && std::find(also.begin(), also.end(), c->name()) == also.end())
+        continue;
+      Verdict v = make_verdict(c->name(), "not checked: the run diverged", d.vehicle, d.t,
+                               Sense::at_least, s.duration);
+      v.time = d.t;
+      v.detail = d.message();
+      ClaimOutcome o{c, {}};
+      o.result.verdicts.push_back(v);
+      rep.verdicts.push_back(v);
+      rep.claims.push_back(std::move(o));
+    }
+    return rep;
+  }
   const core::Topology topology =
       core::Topology::build(s.topology, static_cast<int>(s.vehicles.size()));
   const RunRecord rr{s, ex.model(), topology, rec.recording(), metrics.metrics()};

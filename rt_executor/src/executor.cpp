@@ -6,7 +6,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "platoon/core/error.hpp"
 #include "platoon/core/noise.hpp"
+#include "platoon/rt_executor/interrupt.hpp"
 
 namespace platoon::rt {
 
@@ -75,12 +79,61 @@ void Executor::advance(std::size_t i, std::int64_t tick) {
   v.tick = tick;
 }
 
+std::string Divergence::message() const {
+  return fmt::format("AV{} diverged at t = {:.6f} s: {} = {:.6g}; last events: {}", vehicle, t,
+                     signal, value, last_events);
+}
+
+bool Executor::within_bounds(std::size_t i, std::int64_t tick, const double r[2]) {
+  const VehicleRuntime& v = vehicles_[i];
+  const core::VehicleModel& m = model_.vehicles[i];
+  const int n = m.state_size(), stride = m.axis_stride();
+  bool finite = true;
+  for (int j = 0; j < n; ++j) finite &= std::isfinite(v.x[static_cast<std::size_t>(j)]);
+  int bad = -1, axis = -1;
+  double value = 0;
+  if (!finite) {
+    for (int j = 0; j < n && bad < 0; ++j)
+      if (!std::isfinite(v.x[static_cast<std::size_t>(j)])) bad = j;
+    value = v.x[static_cast<std::size_t>(bad)];
+  } else {
+    for (int a = 0; a < core::kAxes && axis < 0; ++a) {
+      const double err = v.x[static_cast<std::size_t>(a * stride + core::slot::p)] -
+                         (r[a] + m.delta[static_cast<std::size_t>(a)]);
+      if (!(std::fabs(err) <= scenario_.metrics.divergence_bound)) axis = a, value = err;
+    }
+    if (axis < 0) return true;
+  }
+  static const char* const kinds[] = {"sample", "trigger", "check", "packet", "record", "observe"};
+  // recent_next_ counts every dispatched event; the ring holds the last min(count, 8), oldest
+  // at recent_next_ % 8 once it has wrapped.
+  const std::uint32_t held = std::min<std::uint32_t>(recent_next_, recent_.size());
+  std::string last;
+  for (std::uint32_t k = recent_next_ - held; k < recent_next_; ++k) {
+    const Event& e = recent_[k % recent_.size()];
+    last += fmt::format("{}t = {:.6f} {}{}", last.empty() ? "" : "; ", seconds(e.key.tick),
+                        kinds[e.kind],
+                        e.key.vehicle ? fmt::format(" AV{}", e.key.vehicle) : std::string());
+  }
+  divergence_ = Divergence{
+      m.id,
+      bad >= 0 ? core::state_name(bad, stride)
+               : std::string("distance from the formation point, ") + (axis == 0 ? "x" : "y") +
+                     " [m] (bound metrics.divergence_bound = " +
+                     fmt::format("{}", scenario_.metrics.divergence_bound) + ")",
+      value, seconds(tick), last};
+  return false;
+}
+
 void Executor::handle_sample(const Event& e, Sink&) {
   const std::int64_t tick = e.key.tick;
   const std::int64_t k = tick / T_ticks_;
   const bool checks = policy_checks_;
+  const double t = seconds(tick);
+  const double r[2] = {model_.reference.at(t, 0).p, model_.reference.at(t, 1).p};
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     advance(i, tick);
+    if (!within_bounds(i, tick, r)) return;  // the loop stops the run here
     VehicleRuntime& v = vehicles_[i];
     const int stride = model_.vehicles[i].axis_stride();
     for (int a = 0; a < core::kAxes; ++a)
@@ -221,11 +274,31 @@ void Executor::handle_record(const Event& e, Sink& sink) {
     queue_->insert(tick + record_ticks_, Phase::record, 0, kRecord, 0);
 }
 
+// Triggers that crowd together (s_D, s_sigma at 5e-324: intervals of a nanosecond) would run
+// for days. A run that has dispatched more than 100 events per vehicle per sample period up to
+// now (plus a start-up allowance) is stopped as bad input: the built-in scenarios stay below 3.
+void Executor::refuse_event_budget(std::uint64_t events, std::uint64_t budget) const {
+  throw core::InputError(
+      "trigger",
+      fmt::format("the run dispatched {} events by t = {:.6f} s, more than its budget of {} "
+                  "(100 per vehicle per sample period): triggers come too close together; raise "
+                  "trigger.s_D, trigger.s_sigma, trigger.T_max or trigger.T_p",
+                  events, seconds(now_), budget));
+}
+
 template <class Pacer>
 void Executor::loop(Pacer& pacer, Sink& sink, RunResult& res, Fingerprint& fp) {
   const std::int64_t progress_every = to_ticks(1.0);
   std::int64_t next_progress = progress_every;
-  while (!queue_->empty()) {
+  for (std::uint32_t polled = 0; !queue_->empty(); ++polled) {
+    if ((polled & 4095U) == 0) {
+      throw_if_interrupted();
+      // 100 events per vehicle per sample period up to now, plus 10^6 for start-up bursts
+      // (`linear`'s transient triggers every ~10 µs for 12 ms).
+      const std::uint64_t budget =
+          100 * static_cast<std::uint64_t>(now_ / T_ticks_ + 1) * (vehicles_.size() + 1) + 1000000;
+      if (res.events > budget) refuse_event_budget(res.events, budget);
+    }
     const Event e = queue_->pop();
     if (e.key.tick >= duration_ticks_) break;  // events at exactly t = duration are not run
     // Kept in release builds: one compare per event, and a broken queue must not go unnoticed.
@@ -239,6 +312,8 @@ void Executor::loop(Pacer& pacer, Sink& sink, RunResult& res, Fingerprint& fp) {
     pacer.before(now_);
     (this->*kHandlers[e.kind])(e, sink);
     pacer.after(now_, e.kind == kTrigger || e.kind == kCheck);
+    if (divergence_) return;
+    recent_[recent_next_++ % recent_.size()] = e;
     if (options_.progress && now_ >= next_progress) {
       options_.progress(seconds(now_), scenario_.duration);
       next_progress += progress_every;
@@ -273,8 +348,12 @@ RunResult Executor::run(Sink& sink) {
     loop(pacer, sink, res, fp);
   }
 
-  for (std::size_t i = 0; i < n; ++i) advance(i, duration_ticks_);
-  now_ = duration_ticks_;
+  // A diverged run ends where it diverged (its state is not worth integrating further).
+  const std::int64_t end = divergence_ ? now_ : duration_ticks_;
+  for (std::size_t i = 0; i < n; ++i) advance(i, end);
+  now_ = end;
+  res.divergence = divergence_;
+  res.end_time = seconds(end);
   for (const VehicleRuntime& v : vehicles_) {
     for (int j = 0; j < model_.vehicles.front().state_size(); ++j)
       fp.add_double(v.x[static_cast<std::size_t>(j)]);
@@ -283,7 +362,7 @@ RunResult Executor::run(Sink& sink) {
   res.fingerprint = fp.value();
   res.channel = channel_.counters();
   res.integrator = integrator_->stats();
-  sink.on_finish(view(duration_ticks_));
+  sink.on_finish(view(end));
   res.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return res;

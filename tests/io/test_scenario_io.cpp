@@ -68,7 +68,7 @@ TEST(ScenarioIo, TypeErrorsNameTheField) {
   EXPECT_TRUE(has(error_of("vehicles: [{mass: 1}]\n"), "vehicles[0].c_r: missing field"));
   EXPECT_TRUE(has(error_of("seed: -3\n"), "seed: expected a non-negative integer"));
   EXPECT_TRUE(has(error_of("measurement: {T: .nan}\n"), "measurement.T"));
-  EXPECT_TRUE(has(error_of("trigger: {T_max: 0}\n"), "trigger.T_max: must be in (0"));
+  EXPECT_TRUE(has(error_of("trigger: {T_max: 0}\n"), "trigger.T_max: must be in [1e-06"));
 }
 
 TEST(ScenarioIo, SetOverrides) {

@@ -168,3 +168,26 @@ TEST(Executor, MetricsOfLinear) {
   }
   EXPECT_GT(m.metrics().min_pairwise_distance, 5.0);
 }
+
+// A lateral damping of 10^7 N·s/m on an 1800 kg vehicle is a pole at −5500 s⁻¹, far beyond what
+// rk4's 1 ms step can follow: the state blows up within the first sample periods. The run must
+// stop at the first sample instant where a state is not finite or a vehicle is more than
+// divergence_bound from its formation point, and say which and when.
+TEST(Executor, DivergenceStopsTheRunAndSaysWhere) {
+  core::Scenario s = short_linear(5.0);
+  s.plant.k_y = 1e7;
+  rt::Executor ex(s);
+  rt::Sink none;
+  const rt::RunResult r = ex.run(none);
+  ASSERT_TRUE(r.divergence.has_value());
+  EXPECT_GE(r.divergence->vehicle, 1);
+  EXPECT_LT(r.divergence->t, 1.0);
+  EXPECT_DOUBLE_EQ(r.end_time, r.divergence->t);
+  EXPECT_FALSE(r.divergence->last_events.empty());
+  EXPECT_NE(r.divergence->message().find("diverged at t ="), std::string::npos);
+  // The same scenario with a sane damping runs to the end.
+  rt::Executor fine(short_linear(5.0));
+  const rt::RunResult ok = fine.run(none);
+  EXPECT_FALSE(ok.divergence.has_value());
+  EXPECT_DOUBLE_EQ(ok.end_time, 5.0);
+}

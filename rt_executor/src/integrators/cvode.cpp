@@ -20,13 +20,13 @@ namespace platoon::rt {
 namespace {
 
 // One checking helper for every SUNDIALS call: a failure names the function.
-void check(int flag, const char* function) {
+void check(int flag, const char* function, const std::string& hint = "") {
   if (flag >= 0) return;
   char* name = CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS
   const std::string text = name ? name : "?";
   std::free(name);
   throw std::runtime_error(std::string("SUNDIALS ") + function + " failed: " + text + " (" +
-                           std::to_string(flag) + ")");
+                           std::to_string(flag) + ")" + hint);
 }
 template <class P>
 P* check_ptr(P* p, const char* function) {
@@ -89,7 +89,11 @@ class CvodeInstance {
     }
     check(CVodeSetStopTime(mem_, t1), "CVodeSetStopTime");
     sunrealtype tret = t0;
-    check(CVode(mem_, t1, y_, &tret, CV_NORMAL), "CVode");
+    check(CVode(mem_, t1, y_, &tret, CV_NORMAL), "CVode",
+          " between t = " + std::to_string(t0) + " and " + std::to_string(t1) +
+              " s: the tolerances or the step cap may be too tight for this run "
+              "(integrator.rtol, integrator.atol, integrator.h_max), or the run diverges; "
+              "integrator.kind: rk4 has no step-size control to fail");
     long steps = 0;
     check(CVodeGetNumSteps(mem_, &steps), "CVodeGetNumSteps");
     const auto taken = static_cast<std::uint64_t>(steps - last_steps_);

@@ -9,6 +9,7 @@
 // read the truth entries.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "platoon/core/plant.hpp"
@@ -26,6 +27,9 @@ constexpr int axis_size(int basis) {
   return slot::w + basis;
 }
 inline constexpr int kMaxStateSize = kAxes * axis_size(kMaxBasis);
+// The name of state entry j in a layout of `stride` entries per axis ("v_hat_x", "W_y[2]"), for
+// diagnostics.
+std::string state_name(int j, int stride);
 using StateVector = std::array<double, kMaxStateSize>;
 
 struct ControllerGains {

@@ -104,6 +104,9 @@ struct MetricsSpec {
   double spacing_uub = 0.5;       // m (CLAIMS C3)
   double lateral_uub = 0.1;       // m
   double min_distance = 5.0;      // m (CLAIMS C6)
+  // m: a vehicle farther than this from its formation point r + δ_i, or with any state not
+  // finite, has diverged: the run stops there with a diagnostic (docs/model.md §11).
+  double divergence_bound = 1000.0;
   bool operator==(const MetricsSpec&) const = default;
 };
 

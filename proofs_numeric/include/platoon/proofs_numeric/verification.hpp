@@ -25,6 +25,12 @@ struct Report {
   }
 };
 
+// The memory the Recorder needs for `s` (every vehicle's row at every sample instant), and the
+// most one verified run may take: beyond it verify_scenario refuses (InputError naming the
+// duration) instead of running out of memory.
+double recording_bytes(const core::Scenario& s);
+inline constexpr double kMaxRecordingBytes = 4.0 * (1 << 30);
+
 // Runs the scenario and checks every claim that runs by default, plus those named in `also`
 // (ids of claims that are off by default, e.g. "C3-trend").
 // @throws InputError for a bad scenario or an unknown claim id in `also`.

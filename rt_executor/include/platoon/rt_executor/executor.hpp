@@ -37,9 +37,12 @@
 // Simultaneous events: sample < packet < trigger < record; AV1 before AV2; then FIFO.
 // Failures: an integrator failure throws std::runtime_error naming the SUNDIALS function;
 // the run is abandoned (sinks get no on_finish).
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "platoon/core/platoon.hpp"
@@ -59,6 +62,17 @@ struct ExecutorOptions {
   std::function<void(double, double)> progress;
 };
 
+// Where a run diverged (docs/model.md §11): the first sample instant at which some state was
+// not finite or a vehicle was farther than metrics.divergence_bound from its formation point.
+struct Divergence {
+  int vehicle = 0;     // AV id
+  std::string signal;  // e.g. "v_hat_x", "distance from the formation point, x"
+  double value = 0;
+  double t = 0;             // s
+  std::string last_events;  // the events dispatched just before, oldest first
+  std::string message() const;
+};
+
 struct RunResult {
   std::uint64_t fingerprint = 0;
   std::uint64_t events = 0;
@@ -67,6 +81,8 @@ struct RunResult {
   ChannelCounters channel;
   IntegratorStats integrator;
   RealtimeReport realtime;
+  std::optional<Divergence> divergence;  // set: the run stopped at divergence->t, not at duration
+  double end_time = 0;                   // s: duration, or where the run stopped
   double wall_seconds = 0;
   double duration = 0;
 };
@@ -112,6 +128,10 @@ class Executor {
   void handle_record(const Event& e, Sink& sink);
   void handle_observe(const Event& e, Sink& sink);
   void trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended_by, Sink& sink);
+  // At a sample instant, after vehicle i was advanced: false (and divergence_ set) when it
+  // diverged.
+  bool within_bounds(std::size_t i, std::int64_t tick, const double r[2]);
+  [[noreturn]] void refuse_event_budget(std::uint64_t events, std::uint64_t budget) const;
   void deliver(std::uint32_t link, const core::Packet& pk, std::int64_t tick, Sink& sink);
 
   core::Scenario scenario_;
@@ -129,6 +149,9 @@ class Executor {
   const bool policy_needs_udot_, policy_checks_;  // read once: two virtual calls fewer per event
   std::int64_t T_ticks_, duration_ticks_, record_ticks_;
   std::int64_t now_ = 0;
+  std::optional<Divergence> divergence_;
+  std::array<Event, 8> recent_{};  // ring of the last dispatched events, for diagnostics
+  std::uint32_t recent_next_ = 0;
   bool ran_ = false;
   bool observe_samples_ = false;
 };

@@ -1,0 +1,223 @@
+// Hostile input through the real `platoon` binary (issue 11): bad input exits 2 naming what to
+// change and leaves nothing; a diverging run stops with a diagnostic and exit 3; SIGINT/SIGTERM
+// leave nothing; outputs are replaced whole; no input writes outside the output folder.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(testing::TempDir()) / ("platoon_hostile_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Result run(const std::string& args) {
+  static int calls = 0;
+  const fs::path err = scratch("err_" + std::to_string(::getpid()) + "_" + std::to_string(calls++));
+  Result r{0, "", ""};
+  FILE* p =
+      popen((std::string(PLATOON_BINARY) + " " + args + " 2>" + err.string()).c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = slurp(err);
+  fs::remove(err);
+  return r;
+}
+
+// Neither the folder nor a temporary sibling of it exists.
+void expect_nothing_at(const fs::path& dir) {
+  EXPECT_FALSE(fs::exists(dir)) << dir;
+  if (!fs::exists(dir.parent_path())) return;
+  for (const auto& e : fs::directory_iterator(dir.parent_path()))
+    EXPECT_EQ(e.path().filename().string().rfind(dir.filename().string() + ".", 0),
+              std::string::npos)
+        << e.path();
+}
+
+const char* kShort = "--set duration=1 --set metrics.t_settle=0.5";
+
+}  // namespace
+
+// Every class of bad input the issue found: exit 2, a message naming the field or option, and
+// nothing written.
+TEST(HostileInput, BadInputExitsTwoNamingTheField) {
+  const fs::path dir = scratch("bad");
+  fs::create_directories(dir);
+  std::ofstream(dir / "multi.yaml") << "name: a\n---\nname: b\n";
+  std::ofstream(dir / "escape.yaml") << "name: ../../escaped\n";
+  std::ofstream(dir / "absolute.yaml") << "name: /tmp/escaped\n";
+  const fs::path out = dir / "out";
+  const struct {
+    std::string args, names;
+  } cases[] = {
+      {"run linear --set name.x=1", "--set: 'name' is a value"},
+      {"run linear --set vehicles.1abc.mass=1", "index it with a number"},
+      {"run linear --set vehicles[0.mass=1", "'[' without ']'"},
+      {"run linear --set trigger..s_D=1", "malformed key path"},
+      {"verify --random 1 --vehicles 2abc", "--vehicles"},
+      {"verify --random 0", "--random"},
+      {"run " + dir.string(), "is a directory"},
+      {"run /dev/zero", "not a regular file"},
+      {"run " + (dir / "multi.yaml").string(), "2 YAML documents"},
+      {"run " + (dir / "escape.yaml").string(), "name: must be"},
+      {"run " + (dir / "absolute.yaml").string(), "name: must be"},
+      {"run linear --set integrator.kind=cvod", "did you mean 'cvode'"},
+      {"run linear --set trigger.policy=selff", "did you mean 'self'"},
+      {"run linear --set integrator.h_max=1e-9", "integrator.h_max"},
+      {"run linear --set integrator.atol=5e-324", "integrator.atol"},
+      {"run linear --set trigger.T_max=1e-12", "trigger.T_max"},
+      {"run linear --set trigger.T_p=1e-9", "trigger.T_p"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run(c.args + " " + kShort + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << "\n" << r.err;
+    expect_nothing_at(out);
+  }
+  // The escaping names wrote nothing outside out/ either.
+  EXPECT_FALSE(fs::exists("/tmp/escaped"));
+  EXPECT_FALSE(fs::exists(dir.parent_path().parent_path() / "escaped"));
+}
+
+// An output folder that is not platoon's is never replaced, and an unwritable one is bad input.
+TEST(HostileInput, OutputFolderRefusals) {
+  const fs::path mine = scratch("not_ours");
+  fs::create_directories(mine);
+  std::ofstream(mine / "thesis.tex") << "precious";
+  Result r = run(std::string("run linear ") + kShort + " --out " + mine.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("not a platoon output folder"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(mine / "thesis.tex"), "precious");
+  r = run(std::string("run linear ") + kShort + " --out /proc/platoon-test");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+}
+
+// `--out X/` is `--out X`; a second run replaces X whole: the first run's figures do not stay
+// beside the second run's data.
+TEST(HostileInput, OutputReplacedWholeAndTrailingSlash) {
+  const fs::path dir = scratch("whole");
+  Result r = run(std::string("run linear ") + kShort + " --plot -q --out " + dir.string() + "/");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+  for (const auto& e : fs::directory_iterator(dir))  // the temporary folder was beside, not in
+    EXPECT_FALSE(fs::is_directory(e.path())) << e.path();
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(dir)) pngs += e.path().extension() == ".png";
+  if (pngs == 0) GTEST_SKIP() << "gnuplot is not installed: no figures to be left behind";
+  r = run(std::string("run linear ") + kShort + " -q --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_NE(e.path().extension(), ".png") << "stale figure " << e.path();
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+}
+
+// A temporary folder left by a process that no longer exists (kill -9) is removed by the next
+// run into the same folder; one whose process is alive (this test) is left alone.
+TEST(HostileInput, StalePartialsOfDeadProcessesRemoved) {
+  const fs::path dir = scratch("stale");
+  const fs::path dead = dir.string() + ".partial-999999999", alive =
+                            dir.string() + ".partial-" + std::to_string(::getpid());
+  fs::create_directories(dead);
+  fs::create_directories(alive);
+  const Result r = run(std::string("run linear ") + kShort + " -q --out " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(alive));
+  fs::remove_all(alive);
+}
+
+// Values inside the old ranges that made the run silently NaN: now it stops where it diverges,
+// exits 3, keeps its outputs labelled "diverged", and no NaN becomes a number in summary.json.
+TEST(HostileInput, DivergenceIsDiagnosedNeverSilentNaN) {
+  for (const std::string set : {"plant.k_y=1e7", "vehicles[1].mass=1", "observer.L1=1e6"}) {
+    const fs::path dir = scratch("diverge");
+    const Result r = run("run linear --set " + set + " -q --out " + dir.string());
+    EXPECT_EQ(r.code, 3) << set << "\n" << r.err;
+    EXPECT_NE(r.err.find("DIVERGED"), std::string::npos) << r.err;
+    const auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
+    EXPECT_EQ(j["status"], "diverged") << set;
+    EXPECT_LT(j["end_time"].get<double>(), 50.0);
+    EXPECT_EQ(j["divergence"]["vehicle"].get<std::string>().rfind("AV", 0), 0u);
+    for (const auto& v : j["vehicles"])
+      for (const char* k : {"rms_long_error", "max_long_error", "max_observer_error"})
+        EXPECT_TRUE(v[k].is_number() && std::isfinite(v[k].get<double>())) << set << " " << k;
+    const std::string traj = slurp(dir / "trajectories.csv");
+    EXPECT_EQ(traj.find("nan"), std::string::npos) << set;
+    const Result v = run("verify linear --set " + set + " --json " + (dir / "v.json").string());
+    EXPECT_EQ(v.code, 3) << v.err;
+    const auto vj = nlohmann::json::parse(slurp(dir / "v.json"));
+    for (const auto& verdict : vj["verdicts"]) {
+      EXPECT_FALSE(verdict["pass"].get<bool>());
+      EXPECT_EQ(verdict["quantity"], "not checked: the run diverged");
+    }
+  }
+}
+
+// Triggers a nanosecond apart (s_D, s_sigma at the smallest double) are refused within seconds
+// instead of running for days.
+TEST(HostileInput, EventBudgetRefusesRunawayTriggering) {
+  const fs::path dir = scratch("budget");
+  const Result r = run("run linear --set trigger.s_D=5e-324 --set trigger.s_sigma=5e-324 --out " +
+                       dir.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("trigger: the run dispatched"), std::string::npos) << r.err;
+  expect_nothing_at(dir);
+}
+
+// SIGINT and SIGTERM stop a long run cleanly: exit 130 / 143, a message, and neither the folder
+// nor its temporary sibling is left.
+TEST(HostileInput, InterruptLeavesNothing) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path dir = scratch("interrupt");
+    const std::string out = dir.string();
+    const char* argv[] = {PLATOON_BINARY, "run",  "linear", "--set", "duration=100000",
+                          "-q",           "--out", out.c_str(), nullptr};
+    pid_t pid = 0;
+    ASSERT_EQ(posix_spawn(&pid, PLATOON_BINARY, nullptr, nullptr, const_cast<char**>(argv),
+                          environ),
+              0);
+    // Wait until the run has created its temporary folder, then interrupt it.
+    const fs::path partial = out + ".partial-" + std::to_string(pid);
+    for (int k = 0; k < 200 && !fs::exists(partial); ++k)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    ASSERT_EQ(::kill(pid, sig), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    expect_nothing_at(dir);
+  }
+}
