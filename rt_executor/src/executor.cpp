@@ -4,6 +4,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -19,6 +20,8 @@ namespace {
 std::int64_t to_ticks(double seconds) {
   return static_cast<std::int64_t>(std::llround(seconds * 1e9));
 }
+
+constexpr std::uint32_t kExpHi = 0x7ff00000U;  // the exponent bits in a double's high word
 
 std::size_t total_links(const core::PlatoonModel& pm) {
   std::size_t n = 0;
@@ -88,8 +91,19 @@ bool Executor::within_bounds(std::size_t i, std::int64_t tick, const double r[2]
   const VehicleRuntime& v = vehicles_[i];
   const core::VehicleModel& m = model_.vehicles[i];
   const int n = m.state_size(), stride = m.axis_stride();
+  // Not finite ⇔ all 11 exponent bits set. Fast screen: test every 32-bit word of the fixed-size
+  // array for that pattern in its bits 20–30 (std::isfinite per entry cost ~3 % of a `linear`
+  // run). A high word with the pattern is a non-finite double; a low word can have it by chance
+  // (mantissa bits), so a flagged screen is confirmed exactly.
+  std::uint32_t words[2 * core::kMaxStateSize];
+  std::memcpy(words, v.x.data(), sizeof words);
+  std::uint32_t flagged = 0;
+  // (w & 0x7ff00000) + 0x00100000 carries into bit 31 exactly when all 11 bits are set: and,
+  // add, or only, which SSE2 has for 32-bit lanes (a compare-to-bool did not vectorise).
+  for (const std::uint32_t w : words) flagged |= (w & kExpHi) + 0x00100000U;
   bool finite = true;
-  for (int j = 0; j < n; ++j) finite &= std::isfinite(v.x[static_cast<std::size_t>(j)]);
+  if (flagged & 0x80000000U)
+    for (int j = 0; j < n; ++j) finite = finite && std::isfinite(v.x[static_cast<std::size_t>(j)]);
   int bad = -1, axis = -1;
   double value = 0;
   if (!finite) {
@@ -97,6 +111,7 @@ bool Executor::within_bounds(std::size_t i, std::int64_t tick, const double r[2]
       if (!std::isfinite(v.x[static_cast<std::size_t>(j)])) bad = j;
     value = v.x[static_cast<std::size_t>(bad)];
   } else {
+    if (r == nullptr) return true;
     for (int a = 0; a < core::kAxes && axis < 0; ++a) {
       const double err = v.x[static_cast<std::size_t>(a * stride + core::slot::p)] -
                          (r[a] + m.delta[static_cast<std::size_t>(a)]);
@@ -129,11 +144,16 @@ void Executor::handle_sample(const Event& e, Sink&) {
   const std::int64_t tick = e.key.tick;
   const std::int64_t k = tick / T_ticks_;
   const bool checks = policy_checks_;
+  // Finiteness at every sample instant (a NaN must reach no sink); the distance bound every 64th
+  // (a vehicle does not stray 1000 m unseen in 64 ms, and the two reference evaluations per
+  // instant were 1 % of a run).
+  const bool distance = (k & 63) == 0;
   const double t = seconds(tick);
-  const double r[2] = {model_.reference.at(t, 0).p, model_.reference.at(t, 1).p};
+  double r[2] = {NAN, NAN};
+  if (distance) r[0] = model_.reference.at(t, 0).p, r[1] = model_.reference.at(t, 1).p;
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     advance(i, tick);
-    if (!within_bounds(i, tick, r)) return;  // the loop stops the run here
+    if (!within_bounds(i, tick, distance ? r : nullptr)) return;  // the loop stops the run here
     VehicleRuntime& v = vehicles_[i];
     const int stride = model_.vehicles[i].axis_stride();
     for (int a = 0; a < core::kAxes; ++a)

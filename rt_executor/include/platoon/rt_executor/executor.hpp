@@ -129,7 +129,7 @@ class Executor {
   void handle_observe(const Event& e, Sink& sink);
   void trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended_by, Sink& sink);
   // At a sample instant, after vehicle i was advanced: false (and divergence_ set) when it
-  // diverged.
+  // diverged. r: the reference positions, or null to check finiteness only.
   bool within_bounds(std::size_t i, std::int64_t tick, const double r[2]);
   [[noreturn]] void refuse_event_budget(std::uint64_t events, std::uint64_t budget) const;
   void deliver(std::uint32_t link, const core::Packet& pk, std::int64_t tick, Sink& sink);
