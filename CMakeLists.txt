@@ -15,6 +15,14 @@ string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" PLATOON_TOP_L
 option(PLATOON_BUILD_TESTS "Build the tests" ${PLATOON_TOP_LEVEL})
 option(PLATOON_BUILD_BENCH "Build the benchmarks" ${PLATOON_TOP_LEVEL})
 option(PLATOON_WERROR "Treat warnings as errors (CI)" OFF)
+# e.g. "address,undefined" (the `asan` preset): every target, the tests and the package-consumer
+# test are built with these sanitizers; UBSan findings are errors, not warnings.
+set(PLATOON_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), e.g. address,undefined")
+if(PLATOON_SANITIZE)
+  add_compile_options(-fsanitize=${PLATOON_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${PLATOON_SANITIZE})
+endif()
 
 include(GNUInstallDirs)
 include(cmake/PlatoonHelpers.cmake)

@@ -7,7 +7,7 @@ platoon_add_test(test_core
 
 platoon_add_test(test_rt_executor
   SOURCES rt_executor/test_event_queue.cpp rt_executor/test_channel.cpp rt_executor/test_executor.cpp
-          rt_executor/test_fast_nvector.cpp
+          rt_executor/test_fast_nvector.cpp rt_executor/test_faults.cpp
   LIBS platoon::rt_executor rapidcheck rapidcheck_gtest LABELS rt_executor
   # rapidcheck: an explicit case count per property (not the library default).
   ENV "RC_PARAMS=max_success=100")
@@ -30,7 +30,8 @@ add_subdirectory(proofs_numeric)
 # build tests/consumer against it with find_package(platoon).
 add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work "-DSANITIZE=${PLATOON_SANITIZE}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 300)
 
 # The worked example policy of docs/extending.md, linked in as a user would link theirs.

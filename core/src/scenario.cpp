@@ -1,6 +1,7 @@
 #include "platoon/core/scenario.hpp"
 #include "platoon/core/trigger_policy.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -275,11 +276,52 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.nonneg("metrics.min_distance", m.min_distance, 1e6, "m");
   c.positive("metrics.divergence_bound", m.divergence_bound, 1e9, "m");
 
+  const int N = static_cast<int>(s.vehicles.size());
+  auto window = [&](const std::string& f, double start, double end) {
+    if (!(std::isfinite(start) && start >= 0))
+      c.errors.push_back(f + ".start: must be a finite time >= 0 s, got " + num(start));
+    else if (!(end > start))  // .inf allowed
+      c.errors.push_back(f + ".end: must be greater than start (" + num(start) +
+                         " s; .inf for ever), got " + num(end));
+  };
+  auto vehicle = [&](const std::string& f, int id) {
+    if (id < 1 || id > N)
+      c.errors.push_back(f + ": must be a vehicle id in [1, " + std::to_string(N) + "], got " +
+                         std::to_string(id));
+  };
+  for (std::size_t k = 0; k < s.faults.link_outages.size(); ++k) {
+    const auto& o = s.faults.link_outages[k];
+    const std::string f = "faults.link_outages[" + std::to_string(k) + "]";
+    vehicle(f + ".from", o.from);
+    vehicle(f + ".to", o.to);
+    window(f, o.start, o.end);
+  }
+  for (std::size_t k = 0; k < s.faults.radio_outages.size(); ++k) {
+    const auto& o = s.faults.radio_outages[k];
+    const std::string f = "faults.radio_outages[" + std::to_string(k) + "]";
+    vehicle(f + ".vehicle", o.vehicle);
+    window(f, o.start, o.end);
+  }
+  for (std::size_t k = 0; k < s.faults.sensor_dropouts.size(); ++k) {
+    const auto& o = s.faults.sensor_dropouts[k];
+    const std::string f = "faults.sensor_dropouts[" + std::to_string(k) + "]";
+    vehicle(f + ".vehicle", o.vehicle);
+    window(f, o.start, o.end);
+  }
+
   // Topology last: its constructor checks edge ranges, then admissibility (docs/model.md §1).
   if (!s.vehicles.empty() && s.vehicles.size() <= kMaxVehicles) {
     try {
       Topology t = Topology::build(s.topology, static_cast<int>(s.vehicles.size()));
       t.require_admissible();
+      for (std::size_t k = 0; k < s.faults.link_outages.size(); ++k) {
+        const auto& o = s.faults.link_outages[k];
+        const auto& edges = t.edges();
+        if (std::find(edges.begin(), edges.end(), Edge{o.from, o.to}) == edges.end())
+          c.errors.push_back("faults.link_outages[" + std::to_string(k) + "]: AV" +
+                             std::to_string(o.from) + " -> AV" + std::to_string(o.to) +
+                             " is not a link of the topology");
+      }
       if (topology) topology->emplace(std::move(t));
     } catch (const InputError& e) {
       c.errors.push_back(e.what());

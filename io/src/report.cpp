@@ -105,7 +105,8 @@ json summary_json(const core::Scenario& s, const std::string& scenario_yaml, con
   j["channel"] = {{"sent", r.channel.sent},
                   {"delivered", r.channel.delivered},
                   {"dropped", r.channel.dropped},
-                  {"stale", r.channel.stale}};
+                  {"stale", r.channel.stale},
+                  {"lost_to_faults", r.channel.faulted}};
   j["integrator_stats"] = {{"steps", r.integrator.steps},
                            {"rhs_evals", r.integrator.rhs_evals},
                            {"reinits", r.integrator.reinits}};

@@ -113,6 +113,25 @@ struct Reader {
                        "unknown field" + hint + "; known fields here: " + all);
     }
   }
+  // Optional groups and lists keep their defaults when absent (files written before they
+  // existed still read).
+  template <class F>
+  void optional_group(const char* key, F&& fn) {
+    if (!top().node.IsMap() || !top().node[key]) {
+      top().known.emplace_back(key);
+      return;
+    }
+    group(key, std::forward<F>(fn));
+  }
+  template <class T, class F>
+  void optional_list(const char* key, std::vector<T>& items, F&& fn) {
+    if (!top().node.IsMap() || !top().node[key]) {
+      top().known.emplace_back(key);
+      items.clear();
+      return;
+    }
+    list(key, items, std::forward<F>(fn));
+  }
   template <class F>
   void group(const char* key, F&& fn) {
     YAML::Node n = lookup(key, true);

@@ -44,6 +44,14 @@ struct Writer {
     field(key, value);
   }
   template <class F>
+  void optional_group(const char* key, F&& fn) {
+    group(key, std::forward<F>(fn));
+  }
+  template <class T, class F>
+  void optional_list(const char* key, std::vector<T>& items, F&& fn) {
+    list(key, items, std::forward<F>(fn));
+  }
+  template <class F>
   void group(const char* key, F&& fn) {
     stack.emplace_back(YAML::NodeType::Map);
     fn();

@@ -67,6 +67,24 @@ Executor::Executor(const core::Scenario& s, ExecutorOptions o)
     }
   }
   link_offset_[n] = static_cast<std::uint32_t>(links_.size());
+  // Fault windows in ticks; an end at or past the duration (or .inf) never closes.
+  auto window = [&](double start, double end) {
+    return Window{to_ticks(start), end >= s.duration ? INT64_MAX : to_ticks(end)};
+  };
+  link_down_.resize(links_.size());
+  radio_down_.resize(n);
+  sensor_down_.resize(n);
+  for (const auto& o : s.faults.link_outages)
+    for (std::uint32_t l = link_offset_[static_cast<std::size_t>(o.from - 1)];
+         l < link_offset_[static_cast<std::size_t>(o.from)]; ++l)
+      if (links_[l].receiver + 1 == static_cast<std::uint32_t>(o.to))
+        link_down_[l].push_back(window(o.start, o.end));
+  for (const auto& o : s.faults.radio_outages)
+    radio_down_[static_cast<std::size_t>(o.vehicle - 1)].push_back(window(o.start, o.end));
+  for (const auto& o : s.faults.sensor_dropouts)
+    sensor_down_[static_cast<std::size_t>(o.vehicle - 1)].push_back(window(o.start, o.end));
+  link_faults_ = !s.faults.link_outages.empty() || !s.faults.radio_outages.empty();
+  sensor_faults_ = !s.faults.sensor_dropouts.empty();
   integrator_ = make_integrator(model_, vehicles_, s.integrator);
   queue_->reserve(4 * n + 4 * links_.size() + 16);
   packets_.reserve(links_.size() + 16);
@@ -155,6 +173,11 @@ void Executor::handle_sample(const Event& e, Sink&) {
     advance(i, tick);
     if (!within_bounds(i, tick, distance ? r : nullptr)) return;  // the loop stops the run here
     VehicleRuntime& v = vehicles_[i];
+    if (sensor_faults_ && active(sensor_down_[i], tick)) {  // dropout: the ZOH keeps p̃
+      if (checks)
+        queue_->insert(tick, Phase::trigger, static_cast<std::uint32_t>(i + 1), kCheck, 0);
+      continue;
+    }
     const int stride = model_.vehicles[i].axis_stride();
     for (int a = 0; a < core::kAxes; ++a)
       v.held.p_meas[a] =
@@ -226,6 +249,10 @@ void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended
     pk.u[a] = v.held.u[a];
   }
   for (std::uint32_t l = link_offset_[i]; l < link_offset_[i + 1]; ++l) {
+    if (link_faults_ && link_faulted(l, i, tick)) {  // nothing goes on the air
+      channel_.count_faulted();
+      continue;
+    }
     const Transmission tx = channel_.transmit(l, pk.seq);
     if (tx.dropped) continue;
     if (tx.delay_ticks == 0) {
@@ -279,6 +306,10 @@ void Executor::handle_check(const Event& e, Sink& sink) {
 void Executor::handle_packet(const Event& e, Sink& sink) {
   const PendingPacket pp = packets_[e.payload];
   free_packets_.push_back(e.payload);
+  if (link_faults_ && active(radio_down_[links_[pp.link].receiver], e.key.tick)) {
+    channel_.count_faulted();  // a delayed packet reaches a receiver whose radio is out
+    return;
+  }
   deliver(pp.link, pp.packet, e.key.tick, sink);
 }
 

@@ -4,8 +4,14 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_
 if(r)
   message(FATAL_ERROR "install failed: ${r}")
 endif()
+# A sanitized build tree is consumed with the same flags (the installed libraries need them).
+set(flags "")
+if(SANITIZE)
+  set(flags "-DCMAKE_CXX_FLAGS=-fsanitize=${SANITIZE} -fno-omit-frame-pointer"
+            "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=${SANITIZE}")
+endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
-                RESULT_VARIABLE r)
+                        ${flags} RESULT_VARIABLE r)
 if(r)
   message(FATAL_ERROR "consumer configure failed: ${r}")
 endif()

@@ -114,3 +114,18 @@ TEST(ScenarioIo, UnknownIntegratorSuggestsClosest) {
         << m;
   }
 }
+
+// Faults round-trip through YAML, and a file without a `faults` group (written before it
+// existed) reads with none.
+TEST(ScenarioIo, FaultsRoundTripAndAreOptional) {
+  core::Scenario s = core::linear_scenario();
+  s.faults.link_outages.push_back({1, 2, 1.5, 2.5});
+  s.faults.radio_outages.push_back({3, 10.0, INFINITY});
+  s.faults.sensor_dropouts.push_back({2, 4.0, 4.25});
+  EXPECT_EQ(io::parse_scenario(io::to_yaml_string(s), "roundtrip"), s);
+  EXPECT_TRUE(io::parse_scenario("name: nofaults\n", "old").faults.link_outages.empty());
+  const core::Scenario o =
+      io::parse_scenario("faults: {sensor_dropouts: [{vehicle: 2, start: 1, end: 2}]}\n", "some");
+  EXPECT_EQ(o.faults.sensor_dropouts.size(), 1u);
+  EXPECT_TRUE(o.faults.radio_outages.empty());
+}

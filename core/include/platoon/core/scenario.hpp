@@ -98,6 +98,30 @@ struct IntegratorSpec {
   bool operator==(const IntegratorSpec&) const = default;
 };
 
+// Deterministic fault windows (docs/model.md §5, §4; docs/scenario-format.md `faults`), each
+// [start, end) in seconds; `end` may be .inf. They work with every trigger policy.
+struct LinkOutage {  // packets on the link from → to are lost
+  int from = 1, to = 2;
+  double start = 0, end = 0;
+  bool operator==(const LinkOutage&) const = default;
+};
+struct RadioOutage {  // the vehicle neither sends nor receives (end = .inf: its radio dies)
+  int vehicle = 1;
+  double start = 0, end = 0;
+  bool operator==(const RadioOutage&) const = default;
+};
+struct SensorDropout {  // no new position sample: the zero-order hold keeps the last one
+  int vehicle = 1;
+  double start = 0, end = 0;
+  bool operator==(const SensorDropout&) const = default;
+};
+struct FaultSpec {
+  std::vector<LinkOutage> link_outages;
+  std::vector<RadioOutage> radio_outages;
+  std::vector<SensorDropout> sensor_dropouts;
+  bool operator==(const FaultSpec&) const = default;
+};
+
 struct MetricsSpec {
   double t_settle = 15.0;         // s
   double record_interval = 0.01;  // s, trajectories.csv rows
@@ -125,6 +149,7 @@ struct Scenario {
   ChannelSpec channel;
   IntegratorSpec integrator;
   MetricsSpec metrics;
+  FaultSpec faults;
   bool operator==(const Scenario&) const = default;
 };
 

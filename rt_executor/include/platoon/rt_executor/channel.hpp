@@ -12,6 +12,7 @@ namespace platoon::rt {
 
 struct ChannelCounters {
   std::uint64_t sent = 0, delivered = 0, dropped = 0, stale = 0;
+  std::uint64_t faulted = 0;  // not sent or not received: a link or radio outage (faults)
 };
 
 struct Transmission {
@@ -26,6 +27,7 @@ class Channel {
   Transmission transmit(std::size_t link, std::uint64_t seq) noexcept;
   void count_delivered() noexcept { ++counters_.delivered; }
   void count_stale() noexcept { ++counters_.stale; }
+  void count_faulted() noexcept { ++counters_.faulted; }
   const ChannelCounters& counters() const noexcept { return counters_; }
 
  private:

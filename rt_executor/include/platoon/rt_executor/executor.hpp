@@ -109,6 +109,20 @@ class Executor {
     std::uint32_t receiver;  // index
     std::uint32_t slot;      // index into the receiver's neighbour table
   };
+  // A fault window [start, end) in ticks (scenario `faults`).
+  struct Window {
+    std::int64_t start, end;
+  };
+  static bool active(const std::vector<Window>& ws, std::int64_t tick) noexcept {
+    for (const Window& w : ws)
+      if (tick >= w.start && tick < w.end) return true;
+    return false;
+  }
+  // A packet on link l at tick is lost to a fault: the link is out, or either radio.
+  bool link_faulted(std::uint32_t l, std::size_t sender, std::int64_t tick) const noexcept {
+    return active(link_down_[l], tick) || active(radio_down_[sender], tick) ||
+           active(radio_down_[links_[l].receiver], tick);
+  }
   struct PendingPacket {
     std::uint32_t link;
     core::Packet packet;
@@ -150,6 +164,8 @@ class Executor {
   std::int64_t T_ticks_, duration_ticks_, record_ticks_;
   std::int64_t now_ = 0;
   std::optional<Divergence> divergence_;
+  std::vector<std::vector<Window>> link_down_, radio_down_, sensor_down_;  // per link / vehicle
+  bool link_faults_ = false, sensor_faults_ = false;
   std::array<Event, 8> recent_{};  // ring of the last dispatched events, for diagnostics
   std::uint32_t recent_next_ = 0;
   bool ran_ = false;

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The whole test suite built with AddressSanitizer, UndefinedBehaviorSanitizer and
+# LeakSanitizer (the `asan` preset; the benchmark smoke is left out: timings under ASan mean
+# nothing). Any finding fails the run. CI runs it after the README's test command.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake --preset asan
+cmake --build --preset asan
+ctest --preset asan
