@@ -1,7 +1,9 @@
 // End-to-end tests through the real `platoon` binary.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
+#include "cli_support.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -14,39 +16,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::path(testing::TempDir()) / ("platoon_cli_" + name);
-  fs::remove_all(p);
-  return p;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Result run(const std::string& args) {
-  static int calls = 0;  // ctest runs tests in parallel processes: one capture file per call
-  const fs::path err =
-      scratch("stderr_" + std::to_string(::getpid()) + "_" + std::to_string(calls++) + ".txt");
-  const std::string cmd = std::string(PLATOON_BINARY) + " " + args + " 2>" + err.string();
-  Result r{0, "", ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err);
-  fs::remove(err);
-  return r;
-}
+using platoon_test::Result;
+using platoon_test::run;
+using platoon_test::scratch;
+using platoon_test::slurp;
 
 nlohmann::json summary(const fs::path& dir) {
   return nlohmann::json::parse(slurp(dir / "summary.json"));

@@ -2,10 +2,12 @@
 // change and leaves nothing; a diverging run stops with a diagnostic and exit 3; SIGINT/SIGTERM
 // leave nothing; outputs are replaced whole; no input writes outside the output folder.
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "cli_support.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -22,38 +24,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::path(testing::TempDir()) / ("platoon_hostile_" + name);
-  fs::remove_all(p);
-  return p;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Result run(const std::string& args) {
-  static int calls = 0;
-  const fs::path err = scratch("err_" + std::to_string(::getpid()) + "_" + std::to_string(calls++));
-  Result r{0, "", ""};
-  FILE* p =
-      popen((std::string(PLATOON_BINARY) + " " + args + " 2>" + err.string()).c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err);
-  fs::remove(err);
-  return r;
-}
+using platoon_test::Result;
+using platoon_test::run;
+using platoon_test::scratch;
+using platoon_test::slurp;
 
 // Neither the folder nor a temporary sibling of it exists.
 void expect_nothing_at(const fs::path& dir) {
@@ -147,8 +121,8 @@ TEST(HostileInput, OutputReplacedWholeAndTrailingSlash) {
 // run into the same folder; one whose process is alive (this test) is left alone.
 TEST(HostileInput, StalePartialsOfDeadProcessesRemoved) {
   const fs::path dir = scratch("stale");
-  const fs::path dead = dir.string() + ".partial-999999999", alive =
-                            dir.string() + ".partial-" + std::to_string(::getpid());
+  const fs::path dead = dir.string() + ".partial-999999999",
+                 alive = dir.string() + ".partial-" + std::to_string(::getpid());
   fs::create_directories(dead);
   fs::create_directories(alive);
   const Result r = run(std::string("run linear ") + kShort + " -q --out " + dir.string());
@@ -189,8 +163,8 @@ TEST(HostileInput, DivergenceIsDiagnosedNeverSilentNaN) {
 // instead of running for days.
 TEST(HostileInput, EventBudgetRefusesRunawayTriggering) {
   const fs::path dir = scratch("budget");
-  const Result r = run("run linear --set trigger.s_D=5e-324 --set trigger.s_sigma=5e-324 --out " +
-                       dir.string());
+  const Result r =
+      run("run linear --set trigger.s_D=5e-324 --set trigger.s_sigma=5e-324 --out " + dir.string());
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("trigger: the run dispatched"), std::string::npos) << r.err;
   expect_nothing_at(dir);
@@ -202,12 +176,11 @@ TEST(HostileInput, InterruptLeavesNothing) {
   for (const int sig : {SIGINT, SIGTERM}) {
     const fs::path dir = scratch("interrupt");
     const std::string out = dir.string();
-    const char* argv[] = {PLATOON_BINARY, "run",  "linear", "--set", "duration=100000",
+    const char* argv[] = {PLATOON_BINARY, "run",   "linear",    "--set", "duration=100000",
                           "-q",           "--out", out.c_str(), nullptr};
     pid_t pid = 0;
-    ASSERT_EQ(posix_spawn(&pid, PLATOON_BINARY, nullptr, nullptr, const_cast<char**>(argv),
-                          environ),
-              0);
+    ASSERT_EQ(
+        posix_spawn(&pid, PLATOON_BINARY, nullptr, nullptr, const_cast<char**>(argv), environ), 0);
     // Wait until the run has created its temporary folder, then interrupt it.
     const fs::path partial = out + ".partial-" + std::to_string(pid);
     for (int k = 0; k < 200 && !fs::exists(partial); ++k)
