@@ -140,9 +140,9 @@ bool Executor::within_bounds(std::size_t i, std::int64_t tick, const double r[2]
   static const char* const kinds[] = {"sample", "trigger", "check", "packet", "record", "observe"};
   // recent_next_ counts every dispatched event; the ring holds the last min(count, 8), oldest
   // at recent_next_ % 8 once it has wrapped.
-  const std::uint32_t held = std::min<std::uint32_t>(recent_next_, recent_.size());
+  const std::uint64_t held = std::min<std::uint64_t>(recent_next_, recent_.size());
   std::string last;
-  for (std::uint32_t k = recent_next_ - held; k < recent_next_; ++k) {
+  for (std::uint64_t k = recent_next_ - held; k < recent_next_; ++k) {
     const Event& e = recent_[k % recent_.size()];
     last += fmt::format("{}t = {:.6f} {}{}", last.empty() ? "" : "; ", seconds(e.key.tick),
                         kinds[e.kind],

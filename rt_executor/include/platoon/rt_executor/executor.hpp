@@ -167,7 +167,7 @@ class Executor {
   std::vector<std::vector<Window>> link_down_, radio_down_, sensor_down_;  // per link / vehicle
   bool link_faults_ = false, sensor_faults_ = false;
   std::array<Event, 8> recent_{};  // ring of the last dispatched events, for diagnostics
-  std::uint32_t recent_next_ = 0;
+  std::uint64_t recent_next_ = 0;  // events dispatched so far
   bool ran_ = false;
   bool observe_samples_ = false;
 };
