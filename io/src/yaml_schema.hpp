@@ -135,21 +135,22 @@ void visit_scenario(V& v, core::Scenario& s) {
   });
   v.optional_group("faults", [&] {
     auto& f = s.faults;
+    const auto window = [&](auto& o) {  // every fault is a window [start, end)
+      v.field("start", o.start);
+      v.field("end", o.end);
+    };
     v.optional_list("link_outages", f.link_outages, [&](core::LinkOutage& o) {
       v.field("from", o.from);
       v.field("to", o.to);
-      v.field("start", o.start);
-      v.field("end", o.end);
+      window(o);
     });
     v.optional_list("radio_outages", f.radio_outages, [&](core::RadioOutage& o) {
       v.field("vehicle", o.vehicle);
-      v.field("start", o.start);
-      v.field("end", o.end);
+      window(o);
     });
     v.optional_list("sensor_dropouts", f.sensor_dropouts, [&](core::SensorDropout& o) {
       v.field("vehicle", o.vehicle);
-      v.field("start", o.start);
-      v.field("end", o.end);
+      window(o);
     });
   });
 }
