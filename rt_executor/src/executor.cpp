@@ -119,14 +119,12 @@ bool Executor::within_bounds(std::size_t i, std::int64_t tick, const double r[2]
   // (w & 0x7ff00000) + 0x00100000 carries into bit 31 exactly when all 11 bits are set: and,
   // add, or only, which SSE2 has for 32-bit lanes (a compare-to-bool did not vectorise).
   for (const std::uint32_t w : words) flagged |= (w & kExpHi) + 0x00100000U;
-  bool finite = true;
+  int bad = -1, axis = -1;  // the first non-finite entry; the axis beyond the distance bound
   if (flagged & 0x80000000U)
-    for (int j = 0; j < n; ++j) finite = finite && std::isfinite(v.x[static_cast<std::size_t>(j)]);
-  int bad = -1, axis = -1;
-  double value = 0;
-  if (!finite) {
     for (int j = 0; j < n && bad < 0; ++j)
       if (!std::isfinite(v.x[static_cast<std::size_t>(j)])) bad = j;
+  double value = 0;
+  if (bad >= 0) {
     value = v.x[static_cast<std::size_t>(bad)];
   } else {
     if (r == nullptr) return true;
