@@ -85,6 +85,8 @@ void TimeTermsCache::update_disturbance(const PlantParams& p, double t) noexcept
     anchored_ = true;
   }
   for (int axis = 0; axis < kAxes; ++axis) disturbance_[axis] = disturbance_from_sines(d, axis, s);
+  if (!p.pulses.empty())  // a fault (docs/model.md §3)
+    for (int axis = 0; axis < kAxes; ++axis) disturbance_[axis] += pulse_force(p, axis, t);
 }
 
 void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& ref,

@@ -36,6 +36,11 @@ PlatoonModel build_platoon(const Scenario& s) {
     m.plant.saturate = s.plant.saturate;
     m.plant.u_max[0] = s.plant.u_max[0];
     m.plant.u_max[1] = s.plant.u_max[1];
+    m.plant.rate_limit = s.plant.rate_limit;
+    m.plant.du_max[0] = s.plant.du_max[0];
+    m.plant.du_max[1] = s.plant.du_max[1];
+    for (const ForcePulse& f : s.faults.force_pulses)
+      if (f.vehicle == i) m.plant.pulses.push_back({f.start, f.end, {f.force[0], f.force[1]}});
     const ControllerSpec& c = s.controller;
     m.gains = ControllerGains{{c.K1[0], c.K1[1]}, {c.K2[0], c.K2[1]}, c.C1,     c.C2,
                               s.observer.L1,      s.observer.L2,      c.Gamma,  c.sigma_W,

@@ -213,6 +213,8 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.finite("plant.disturbance.phase_step", d.phase_step, 1e3, "rad");
   c.positive("plant.u_max[0]", s.plant.u_max[0], 1e4, "m/s^2");
   c.positive("plant.u_max[1]", s.plant.u_max[1], 1e4, "m/s^2");
+  c.positive("plant.du_max[0]", s.plant.du_max[0], 1e6, "m/s^3");
+  c.positive("plant.du_max[1]", s.plant.du_max[1], 1e6, "m/s^3");
 
   c.positive("observer.L1", s.observer.L1, 1e6, "1/s");
   c.positive("observer.L2", s.observer.L2, 1e8, "1/s^2");
@@ -289,25 +291,36 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
       c.errors.push_back(f + ": must be a vehicle id in [1, " + std::to_string(N) + "], got " +
                          std::to_string(id));
   };
-  for (std::size_t k = 0; k < s.faults.link_outages.size(); ++k) {
-    const auto& o = s.faults.link_outages[k];
-    const std::string f = "faults.link_outages[" + std::to_string(k) + "]";
+  // Every fault entry: what is its own, then its window.
+  auto faults = [&](const char* list, const auto& entries, auto&& own) {
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      const std::string f = std::string("faults.") + list + "[" + std::to_string(k) + "]";
+      own(f, entries[k]);
+      window(f, entries[k].start, entries[k].end);
+    }
+  };
+  auto on_vehicle = [&](const std::string& f, const auto& o) {
+    vehicle(f + ".vehicle", o.vehicle);
+  };
+  faults("link_outages", s.faults.link_outages, [&](const std::string& f, const LinkOutage& o) {
     vehicle(f + ".from", o.from);
     vehicle(f + ".to", o.to);
-    window(f, o.start, o.end);
-  }
-  for (std::size_t k = 0; k < s.faults.radio_outages.size(); ++k) {
-    const auto& o = s.faults.radio_outages[k];
-    const std::string f = "faults.radio_outages[" + std::to_string(k) + "]";
-    vehicle(f + ".vehicle", o.vehicle);
-    window(f, o.start, o.end);
-  }
-  for (std::size_t k = 0; k < s.faults.sensor_dropouts.size(); ++k) {
-    const auto& o = s.faults.sensor_dropouts[k];
-    const std::string f = "faults.sensor_dropouts[" + std::to_string(k) + "]";
-    vehicle(f + ".vehicle", o.vehicle);
-    window(f, o.start, o.end);
-  }
+  });
+  faults("radio_outages", s.faults.radio_outages, on_vehicle);
+  faults("sensor_dropouts", s.faults.sensor_dropouts, on_vehicle);
+  faults("sensor_biases", s.faults.sensor_biases, [&](const std::string& f, const SensorBias& o) {
+    on_vehicle(f, o);
+    c.finite2(f + ".bias", o.bias, 1e4, "m");
+  });
+  faults("sensor_spikes", s.faults.sensor_spikes, [&](const std::string& f, const SensorSpikes& o) {
+    on_vehicle(f, o);
+    c.nonneg(f + ".probability", o.probability, 1.0);
+    c.nonneg(f + ".magnitude", o.magnitude, 1e4, "m");
+  });
+  faults("force_pulses", s.faults.force_pulses, [&](const std::string& f, const ForcePulse& o) {
+    on_vehicle(f, o);
+    c.finite2(f + ".force", o.force, 1e7, "N");
+  });
 
   // Topology last: its constructor checks edge ranges, then admissibility (docs/model.md §1).
   if (!s.vehicles.empty() && s.vehicles.size() <= kMaxVehicles) {

@@ -67,6 +67,8 @@ void visit_scenario(V& v, core::Scenario& s) {
     });
     v.field("saturate", s.plant.saturate);
     v.field("u_max", s.plant.u_max);
+    v.optional("rate_limit", s.plant.rate_limit, false);
+    v.optional("du_max", s.plant.du_max, core::Vec2{50.0, 50.0});
   });
   v.group("measurement", [&] {
     v.field("T", s.measurement.T);
@@ -135,22 +137,33 @@ void visit_scenario(V& v, core::Scenario& s) {
   });
   v.optional_group("faults", [&] {
     auto& f = s.faults;
-    const auto window = [&](auto& o) {  // every fault is a window [start, end)
-      v.field("start", o.start);
-      v.field("end", o.end);
+    // Every fault: a list of entries, each ending with its window [start, end).
+    const auto faults = [&](const char* key, auto& entries, auto&& own) {
+      v.optional_list(key, entries, [&](auto& o) {
+        own(o);
+        v.field("start", o.start);
+        v.field("end", o.end);
+      });
     };
-    v.optional_list("link_outages", f.link_outages, [&](core::LinkOutage& o) {
+    const auto vehicle = [&](auto& o) { v.field("vehicle", o.vehicle); };
+    faults("link_outages", f.link_outages, [&](core::LinkOutage& o) {
       v.field("from", o.from);
       v.field("to", o.to);
-      window(o);
     });
-    v.optional_list("radio_outages", f.radio_outages, [&](core::RadioOutage& o) {
-      v.field("vehicle", o.vehicle);
-      window(o);
+    faults("radio_outages", f.radio_outages, vehicle);
+    faults("sensor_dropouts", f.sensor_dropouts, vehicle);
+    faults("sensor_biases", f.sensor_biases, [&](core::SensorBias& o) {
+      vehicle(o);
+      v.field("bias", o.bias);
     });
-    v.optional_list("sensor_dropouts", f.sensor_dropouts, [&](core::SensorDropout& o) {
-      v.field("vehicle", o.vehicle);
-      window(o);
+    faults("sensor_spikes", f.sensor_spikes, [&](core::SensorSpikes& o) {
+      vehicle(o);
+      v.field("probability", o.probability);
+      v.field("magnitude", o.magnitude);
+    });
+    faults("force_pulses", f.force_pulses, [&](core::ForcePulse& o) {
+      vehicle(o);
+      v.field("force", o.force);
     });
   });
 }

@@ -83,8 +83,18 @@ Executor::Executor(const core::Scenario& s, ExecutorOptions o)
     radio_down_[static_cast<std::size_t>(o.vehicle - 1)].push_back(window(o.start, o.end));
   for (const auto& o : s.faults.sensor_dropouts)
     sensor_down_[static_cast<std::size_t>(o.vehicle - 1)].push_back(window(o.start, o.end));
+  sensor_offsets_.resize(n);
+  for (const auto& o : s.faults.sensor_biases)
+    sensor_offsets_[static_cast<std::size_t>(o.vehicle - 1)].push_back(
+        {window(o.start, o.end), {o.bias[0], o.bias[1]}, 0.0, 0.0, 0});
+  for (std::size_t f = 0; f < s.faults.sensor_spikes.size(); ++f) {
+    const auto& o = s.faults.sensor_spikes[f];
+    sensor_offsets_[static_cast<std::size_t>(o.vehicle - 1)].push_back(
+        {window(o.start, o.end), {0.0, 0.0}, o.probability, o.magnitude, f});
+  }
   link_faults_ = !s.faults.link_outages.empty() || !s.faults.radio_outages.empty();
-  sensor_faults_ = !s.faults.sensor_dropouts.empty();
+  sensor_faults_ = !s.faults.sensor_dropouts.empty() || !s.faults.sensor_biases.empty() ||
+                   !s.faults.sensor_spikes.empty();
   integrator_ = make_integrator(model_, vehicles_, s.integrator);
   queue_->reserve(4 * n + 4 * links_.size() + 16);
   packets_.reserve(links_.size() + 16);
@@ -181,6 +191,11 @@ void Executor::handle_sample(const Event& e, Sink&) {
       v.held.p_meas[a] =
           v.x[static_cast<std::size_t>(a * stride + core::slot::p)] +
           core::measurement_noise(scenario_.seed, model_.vehicles[i].id, a, k, model_.zeta_bar);
+    if (sensor_faults_ && !sensor_offsets_[i].empty()) {  // bias and spikes
+      double offset[2];
+      sensor_offset(i, k, tick, offset);
+      for (int a = 0; a < core::kAxes; ++a) v.held.p_meas[a] += offset[a];
+    }
     integrator_->held_changed(i);
     if (checks) queue_->insert(tick, Phase::trigger, static_cast<std::uint32_t>(i + 1), kCheck, 0);
   }
@@ -189,6 +204,19 @@ void Executor::handle_sample(const Event& e, Sink&) {
   if (observe_samples_) queue_->insert(tick, Phase::record, 0, kObserve, 0);
   if (tick + T_ticks_ < duration_ticks_)
     queue_->insert(tick + T_ticks_, Phase::sample, 0, kSample, 0);
+}
+
+void Executor::sensor_offset(std::size_t i, std::int64_t k, std::int64_t tick,
+                             double offset[2]) const noexcept {
+  offset[0] = offset[1] = 0.0;
+  const int id = model_.vehicles[i].id;
+  for (const SensorOffset& o : sensor_offsets_[i]) {
+    if (tick < o.window.start || tick >= o.window.end) continue;
+    for (int a = 0; a < core::kAxes; ++a)
+      offset[a] += o.probability > 0.0 ? core::sensor_spike(scenario_.seed, id, a, k, o.fault,
+                                                            o.probability, o.magnitude)
+                                       : o.bias[a];
+  }
 }
 
 void Executor::handle_trigger(const Event& e, Sink& sink) {
@@ -212,8 +240,11 @@ void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended
 
   core::AxisTerms terms[2];
   core::ideal_control(m, model_.reference, v.held, t, v.x.data(), terms);
+  // The actuator applies ū within its saturation and rate limits (docs/model.md §3).
+  const double since = v.last_trigger_tick >= 0 ? seconds(tick - v.last_trigger_tick) : -1.0;
   for (int a = 0; a < core::kAxes; ++a)
-    v.held.u[a] = rec.u[a] = core::saturate_input(m.plant, a, terms[a].u_bar);
+    v.held.u[a] = rec.u[a] = core::rate_limit_input(
+        m.plant, a, core::saturate_input(m.plant, a, terms[a].u_bar), v.held.u[a], since);
   integrator_->held_changed(i);
 
   if (policy_needs_udot_)

@@ -122,7 +122,16 @@ TEST(ScenarioIo, FaultsRoundTripAndAreOptional) {
   s.faults.link_outages.push_back({1, 2, 1.5, 2.5});
   s.faults.radio_outages.push_back({3, 10.0, INFINITY});
   s.faults.sensor_dropouts.push_back({2, 4.0, 4.25});
+  s.faults.sensor_biases.push_back({2, {0.25, -0.5}, 1.0, 3.0});
+  s.faults.sensor_spikes.push_back({4, 0.05, 2.0, 0.0, INFINITY});
+  s.faults.force_pulses.push_back({1, {-9000.0, 0.0}, 20.0, 21.5});
+  s.plant.rate_limit = true;
+  s.plant.du_max = {3.0, 1.5};
   EXPECT_EQ(io::parse_scenario(io::to_yaml_string(s), "roundtrip"), s);
+  // Files from before the rate limit read with it off.
+  const core::Scenario old = io::parse_scenario("plant: {saturate: true}\n", "old");
+  EXPECT_FALSE(old.plant.rate_limit);
+  EXPECT_EQ(old.plant.du_max, (core::Vec2{50.0, 50.0}));
   EXPECT_TRUE(io::parse_scenario("name: nofaults\n", "old").faults.link_outages.empty());
   const core::Scenario o =
       io::parse_scenario("faults: {sensor_dropouts: [{vehicle: 2, start: 1, end: 2}]}\n", "some");

@@ -25,12 +25,22 @@ core::Scenario base() {
 struct Watch final : rt::Sink {
   std::vector<double> at[5];
   std::vector<std::pair<double, double>> meas2;  // (t, p̃_x of AV2)
+  struct Sample {
+    double t;
+    double error2[2];  // p̃ − p of AV2 (noise plus the sensor faults)
+    double v1, v2;     // v_x of AV1 and AV2
+  };
+  std::vector<Sample> samples;
   bool wants_samples() const override { return true; }
   void on_packet(int receiver, const core::Packet&, double t, bool kept) override {
     if (kept) at[receiver].push_back(t);
   }
   void on_sample(const rt::RunView& v) override {
     meas2.emplace_back(v.t, v.vehicles[1].held.p_meas[0]);
+    Sample s{v.t, {}, v.state(0, 0, core::slot::v), v.state(1, 0, core::slot::v)};
+    for (int a = 0; a < 2; ++a)
+      s.error2[a] = v.vehicles[1].held.p_meas[a] - v.state(1, a, core::slot::p);
+    samples.push_back(s);
   }
   std::size_t count(int receiver, double lo, double hi) const {
     std::size_t n = 0;
@@ -110,12 +120,131 @@ TEST(Faults, WorkWithEveryPolicy) {
   }
 }
 
+// AV2's sensor biased by (0.5, −0.2) m during [2, 3) with the noise off: p̃ − p is exactly the
+// bias there and 0 elsewhere.
+TEST(Faults, SensorBiasShiftsTheMeasurementForItsWindow) {
+  core::Scenario s = base();
+  s.measurement.zeta_bar = 0.0;
+  s.faults.sensor_biases.push_back({2, {0.5, -0.2}, 2.0, 3.0});
+  rt::Executor ex(s);
+  Watch w;
+  ex.run(w);
+  std::size_t in_window = 0;
+  for (const auto& x : w.samples) {
+    const bool open = x.t >= 2.0 - 1e-12 && x.t < 3.0 - 1e-12;
+    in_window += open;
+    EXPECT_NEAR(x.error2[0], open ? 0.5 : 0.0, 1e-9) << "t = " << x.t;
+    EXPECT_NEAR(x.error2[1], open ? -0.2 : 0.0, 1e-9) << "t = " << x.t;
+  }
+  EXPECT_EQ(in_window, 1000u);
+}
+
+// Spikes with probability 1 hit every sample of the window with ±magnitude, both signs
+// occurring; with probability 0.1 about a tenth of the samples (binomial, 5 σ); none outside.
+TEST(Faults, SensorSpikesHitTheirShareOfSamples) {
+  for (const double probability : {1.0, 0.1}) {
+    core::Scenario s = base();
+    s.measurement.zeta_bar = 0.0;
+    s.faults.sensor_spikes.push_back({2, probability, 0.3, 1.0, 2.0});
+    rt::Executor ex(s);
+    Watch w;
+    ex.run(w);
+    std::size_t hits = 0, positive = 0;
+    for (const auto& x : w.samples) {
+      const bool open = x.t >= 1.0 - 1e-12 && x.t < 2.0 - 1e-12;
+      for (double e : x.error2) {
+        if (!open) {
+          EXPECT_NEAR(e, 0.0, 1e-9) << "t = " << x.t;
+          continue;
+        }
+        const bool hit = std::fabs(std::fabs(e) - 0.3) < 1e-9;
+        EXPECT_TRUE(hit || std::fabs(e) < 1e-9) << "t = " << x.t << ", p̃ − p = " << e;
+        hits += hit;
+        positive += hit && e > 0;
+      }
+    }
+    const double n = 2000.0, mean = n * probability,
+                 sd = std::sqrt(n * probability * (1 - probability));
+    EXPECT_GE(static_cast<double>(hits), mean - 5 * sd - 1e-9) << probability;
+    EXPECT_LE(static_cast<double>(hits), mean + 5 * sd + 1e-9) << probability;
+    EXPECT_GT(positive, 0u);
+    EXPECT_LT(positive, hits);
+  }
+}
+
+// A rate-limited actuator: every new command of every vehicle differs from the previous one
+// by at most du_max·Δt, and the limit binds (the unlimited run has larger steps).
+TEST(Faults, RateLimitBoundsEveryCommandStep) {
+  struct Steps final : rt::Sink {
+    double last_t[5] = {NAN, NAN, NAN, NAN, NAN}, last_u[5][2] = {};
+    double worst = 0;   // max |Δu| / Δt
+    double excess = 0;  // max |Δu| − 2 Δt: the limit's violation (rounding of Δt aside)
+    void on_trigger(const rt::TriggerRecord& r, const rt::RunView&) override {
+      if (!std::isnan(last_t[r.vehicle]))
+        for (int a = 0; a < 2; ++a) {
+          const double du = std::fabs(r.u[a] - last_u[r.vehicle][a]), dt = r.t - last_t[r.vehicle];
+          worst = std::fmax(worst, du / dt);
+          excess = std::fmax(excess, du - 2.0 * dt);
+        }
+      last_t[r.vehicle] = r.t;
+      last_u[r.vehicle][0] = r.u[0];
+      last_u[r.vehicle][1] = r.u[1];
+    }
+  };
+  for (const auto* p : core::trigger_policies().all()) {
+    core::Scenario s = base();
+    s.trigger.policy = std::string(p->name());
+    Steps free_run;
+    rt::Executor(s).run(free_run);
+    s.plant.rate_limit = true;
+    s.plant.du_max = {2.0, 2.0};
+    Steps limited;
+    const rt::RunResult r = rt::Executor(s).run(limited);
+    EXPECT_GT(free_run.worst, 2.0) << p->name();
+    EXPECT_LE(limited.excess, 1e-12) << p->name();  // Δt from t_k − t_{k−1} in seconds
+    EXPECT_GT(limited.worst, 1.0) << p->name();     // it runs at the limit somewhere
+    EXPECT_FALSE(r.divergence.has_value()) << p->name();
+  }
+}
+
+// AV1 brakes hard: −3600 N (−2 m/s² at 1800 kg) on [2, 2.5). Up to 2 s the run is the
+// unfaulted one bit for bit; inside the window AV1 is slower, and AV2, which follows it, slows
+// down after it.
+TEST(Faults, ForcePulseBrakesTheLeadVehicle) {
+  core::Scenario s = base();
+  Watch plain;
+  rt::Executor(s).run(plain);
+  s.faults.force_pulses.push_back({1, {-3600.0, 0.0}, 2.0, 2.5});
+  Watch braked;
+  rt::Executor(s).run(braked);
+  ASSERT_EQ(plain.samples.size(), braked.samples.size());
+  double dv1 = 0, dv2 = 0;  // the largest speed losses in the window
+  for (std::size_t k = 0; k < plain.samples.size(); ++k) {
+    const auto &a = plain.samples[k], &b = braked.samples[k];
+    if (a.t <= 2.0 - 1e-12) {
+      EXPECT_EQ(a.v1, b.v1) << "t = " << a.t;
+      EXPECT_EQ(a.v2, b.v2) << "t = " << a.t;
+    } else if (a.t <= 2.5 + 1e-12) {
+      EXPECT_LT(b.v1, a.v1) << "t = " << a.t;
+      dv1 = std::fmax(dv1, a.v1 - b.v1);
+      dv2 = std::fmax(dv2, a.v2 - b.v2);
+    }
+  }
+  EXPECT_GT(dv1, 0.01);  // a visible loss (the open loop alone would lose 1 m/s)
+  EXPECT_LT(dv1, 1.0);   // the controller fights it
+  EXPECT_GT(dv2, 0.0);
+}
+
 // Bad windows, unknown vehicles and links that are not in the topology are named.
 TEST(Faults, ValidationNamesTheBadField) {
   core::Scenario s = base();
   s.faults.link_outages.push_back({1, 3, 1.0, 2.0});  // not a link of the chain
   s.faults.radio_outages.push_back({9, 1.0, 2.0});    // no AV9
   s.faults.sensor_dropouts.push_back({2, 2.0, 1.0});  // ends before it starts
+  s.faults.sensor_biases.push_back({2, {NAN, 0.0}, 1.0, 2.0});
+  s.faults.sensor_spikes.push_back({2, 1.5, 0.1, 1.0, 2.0});
+  s.faults.force_pulses.push_back({0, {0.0, 0.0}, 1.0, 2.0});
+  s.plant.du_max = {0.0, 1.0};
   const auto e = core::validation_errors(s);
   auto has = [&](const std::string& part) {
     for (const auto& m : e)
@@ -125,4 +254,8 @@ TEST(Faults, ValidationNamesTheBadField) {
   EXPECT_TRUE(has("faults.link_outages[0]: AV1 -> AV3 is not a link of the topology"));
   EXPECT_TRUE(has("faults.radio_outages[0].vehicle: must be a vehicle id in [1, 4], got 9"));
   EXPECT_TRUE(has("faults.sensor_dropouts[0].end: must be greater than start"));
+  EXPECT_TRUE(has("faults.sensor_biases[0].bias[0]"));
+  EXPECT_TRUE(has("faults.sensor_spikes[0].probability"));
+  EXPECT_TRUE(has("faults.force_pulses[0].vehicle: must be a vehicle id in [1, 4], got 0"));
+  EXPECT_TRUE(has("plant.du_max[0]"));
 }

@@ -2,6 +2,7 @@
 // Counter-based random numbers (docs/model.md §4, §5): every draw is a pure function of what it
 // describes (seed, vehicle, axis, sample index; or seed, link, packet sequence), so the noise
 // never depends on event order, thread count or which other draws happened.
+#include <cstddef>
 #include <cstdint>
 
 namespace platoon::core {
@@ -15,7 +16,13 @@ constexpr std::uint64_t splitmix64(std::uint64_t x) noexcept {
 }
 
 // Stream tags keep the measurement, channel and topology generators independent.
-enum class Stream : std::uint64_t { measurement = 1, channel = 2, topology = 3, initial = 4 };
+enum class Stream : std::uint64_t {
+  measurement = 1,
+  channel = 2,
+  topology = 3,
+  initial = 4,
+  spikes = 5
+};
 
 constexpr std::uint64_t counter_hash(std::uint64_t seed, Stream stream, std::uint64_t a,
                                      std::uint64_t b, std::uint64_t c) noexcept {
@@ -37,6 +44,18 @@ constexpr double measurement_noise(std::uint64_t seed, int vehicle, int axis, st
       unit_uniform(counter_hash(seed, Stream::measurement, static_cast<std::uint64_t>(vehicle),
                                 static_cast<std::uint64_t>(axis), static_cast<std::uint64_t>(k)));
   return zeta_bar * (2.0 * u - 1.0);
+}
+
+// A sensor spike for (vehicle, axis, sample k): ±magnitude with the given probability, else 0
+// (docs/model.md §4). `fault` tells two spike windows of one vehicle apart.
+constexpr double sensor_spike(std::uint64_t seed, int vehicle, int axis, std::int64_t k,
+                              std::size_t fault, double probability, double magnitude) noexcept {
+  const std::uint64_t h =
+      counter_hash(seed, Stream::spikes,
+                   static_cast<std::uint64_t>(vehicle) | (static_cast<std::uint64_t>(fault) << 32),
+                   static_cast<std::uint64_t>(axis), static_cast<std::uint64_t>(k));
+  if (!(unit_uniform(h) < probability)) return 0.0;
+  return (splitmix64(h) & 1) ? magnitude : -magnitude;
 }
 
 }  // namespace platoon::core

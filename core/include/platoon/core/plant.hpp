@@ -3,6 +3,7 @@
 //   ṗ_a = v_a,  v̇_a = (m̂ u_a + f_a(v_a) + d_a(t)) / m.
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace platoon::core {
 
@@ -12,6 +13,12 @@ struct DisturbanceSpec {
   double ay = 80.0, wy = 0.3;                  // d_y = ay sin(wy t + φ_i)
   double phase_step = std::numbers::pi / 4.0;  // φ_i = i · phase_step
   bool operator==(const DisturbanceSpec&) const = default;
+};
+
+// An extra force [N] on [start, end) (a fault: docs/model.md §3).
+struct ForceWindow {
+  double start = 0, end = 0;
+  double force[2] = {0, 0};
 };
 
 struct PlantParams {
@@ -25,7 +32,18 @@ struct PlantParams {
   DisturbanceSpec d;
   bool saturate = false;
   double u_max[2] = {1e9, 1e9};  // |u_a| ≤ u_max,a when saturate [m/s²]
+  bool rate_limit = false;
+  double du_max[2] = {1e9, 1e9};  // |u_k − u_{k−1}| ≤ du_max,a (t_k − t_{k−1}) [m/s³]
+  std::vector<ForceWindow> pulses;
 };
+
+// The sum of the force pulses open at t on one axis (0 when there are none).
+inline double pulse_force(const PlantParams& p, int axis, double t) noexcept {
+  double f = 0.0;
+  for (const ForceWindow& w : p.pulses)
+    if (t >= w.start && t < w.end) f += w.force[axis];
+  return f;
+}
 
 // f_a(v): resistance force [N] (docs/model.md §3). tanh(v/0.1) smooths the sign of rolling
 // resistance.
@@ -51,11 +69,13 @@ inline double disturbance_from_sines(const DisturbanceSines& d, int axis,
   return d.amplitude[2] * sines[2];
 }
 
+// d_a(t): the sines plus any force pulse open at t.
 inline double disturbance(const PlantParams& p, int axis, double t) noexcept {
   const DisturbanceSines d = disturbance_sines(p);
   double s[3];
   for (int k = 0; k < 3; ++k) s[k] = std::sin(d.omega[k] * t + d.phase[k]);
-  return disturbance_from_sines(d, axis, s);
+  const double sines = disturbance_from_sines(d, axis, s);
+  return p.pulses.empty() ? sines : sines + pulse_force(p, axis, t);
 }
 
 // v̇_a with the disturbance d_a(t) already evaluated (integrators cache it per time).
@@ -73,6 +93,15 @@ inline double lumped_uncertainty(const PlantParams& p, int axis, double v) noexc
 inline double saturate_input(const PlantParams& p, int axis, double u) noexcept {
   if (!p.saturate) return u;
   return std::fmax(-p.u_max[axis], std::fmin(p.u_max[axis], u));
+}
+
+// The actuator's rate limit: the command u moves from the one applied dt seconds ago by at most
+// du_max·dt (dt < 0: the first command, applied whole).
+inline double rate_limit_input(const PlantParams& p, int axis, double u, double u_previous,
+                               double dt) noexcept {
+  if (!p.rate_limit || dt < 0.0) return u;
+  const double step = p.du_max[axis] * dt;
+  return std::fmax(u_previous - step, std::fmin(u_previous + step, u));
 }
 
 }  // namespace platoon::core

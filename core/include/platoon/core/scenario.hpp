@@ -34,6 +34,10 @@ struct PlantSpec {
   DisturbanceSpec disturbance;
   bool saturate = false;
   Vec2 u_max{10.0, 10.0};
+  // Actuator rate limit (docs/model.md §3): each new held command moves at most du_max·Δt from
+  // the previous one, Δt the time since that one was applied.
+  bool rate_limit = false;
+  Vec2 du_max{50.0, 50.0};  // m/s³
   bool operator==(const PlantSpec&) const = default;
 };
 
@@ -115,10 +119,35 @@ struct SensorDropout {  // no new position sample: the zero-order hold keeps the
   double start = 0, end = 0;
   bool operator==(const SensorDropout&) const = default;
 };
+struct SensorBias {  // p̃ = p + ζ + bias while the window is open
+  int vehicle = 1;
+  Vec2 bias{};  // m
+  double start = 0, end = 0;
+  bool operator==(const SensorBias&) const = default;
+};
+// At each sample in the window, independently per axis with `probability`, p̃ gets ±magnitude
+// (sign and occurrence drawn from the seed: docs/model.md §4).
+struct SensorSpikes {
+  int vehicle = 1;
+  double probability = 0.01, magnitude = 1.0;  // per sample and axis; m
+  double start = 0, end = 0;
+  bool operator==(const SensorSpikes&) const = default;
+};
+// An extra force on the plant while the window is open (docs/model.md §3): a hard-braking lead
+// vehicle is vehicle 1 with force x < 0.
+struct ForcePulse {
+  int vehicle = 1;
+  Vec2 force{};  // N
+  double start = 0, end = 0;
+  bool operator==(const ForcePulse&) const = default;
+};
 struct FaultSpec {
   std::vector<LinkOutage> link_outages;
   std::vector<RadioOutage> radio_outages;
   std::vector<SensorDropout> sensor_dropouts;
+  std::vector<SensorBias> sensor_biases;
+  std::vector<SensorSpikes> sensor_spikes;
+  std::vector<ForcePulse> force_pulses;
   bool operator==(const FaultSpec&) const = default;
 };
 

@@ -118,6 +118,16 @@ class Executor {
       if (tick >= w.start && tick < w.end) return true;
     return false;
   }
+  // A sensor bias or spike fault of one vehicle (scenario `faults.sensor_biases`, `sensor_spikes`).
+  struct SensorOffset {
+    Window window;
+    double bias[2];                 // m, added to p̃ while the window is open
+    double probability, magnitude;  // spikes (probability 0: a bias)
+    std::size_t fault;              // the spike fault's index: its own random stream
+  };
+  // What the sensor faults add to vehicle i's sample k at tick, on axis a.
+  void sensor_offset(std::size_t i, std::int64_t k, std::int64_t tick,
+                     double offset[2]) const noexcept;
   // A packet on link l at tick is lost to a fault: the link is out, or either radio.
   bool link_faulted(std::uint32_t l, std::size_t sender, std::int64_t tick) const noexcept {
     return active(link_down_[l], tick) || active(radio_down_[sender], tick) ||
@@ -165,6 +175,7 @@ class Executor {
   std::int64_t now_ = 0;
   std::optional<Divergence> divergence_;
   std::vector<std::vector<Window>> link_down_, radio_down_, sensor_down_;  // per link / vehicle
+  std::vector<std::vector<SensorOffset>> sensor_offsets_;                  // per vehicle
   bool link_faults_ = false, sensor_faults_ = false;
   std::array<Event, 8> recent_{};  // ring of the last dispatched events, for diagnostics
   std::uint64_t recent_next_ = 0;  // events dispatched so far
