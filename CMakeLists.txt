@@ -24,6 +24,16 @@ if(PLATOON_SANITIZE)
   add_link_options(-fsanitize=${PLATOON_SANITIZE})
 endif()
 
+# libFuzzer targets (fuzz/, the `fuzz` preset): clang only; every library is built with the
+# fuzzer's coverage instrumentation.
+option(PLATOON_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(PLATOON_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PLATOON_FUZZ needs clang (libFuzzer), e.g. the `fuzz` preset (clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(GNUInstallDirs)
 include(cmake/PlatoonHelpers.cmake)
 
@@ -42,6 +52,9 @@ add_subdirectory(rt_executor)
 add_subdirectory(proofs_numeric)
 add_subdirectory(io)
 add_subdirectory(cli)
+if(PLATOON_BUILD_TESTS OR PLATOON_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(PLATOON_BUILD_TESTS)
   enable_testing()

@@ -17,6 +17,7 @@ packages=(
   nlohmann-json3-dev       # summary.json, verify.json
   libfmt-dev               # formatting
   gnuplot-nox              # plots (optional at run time)
+  clang-14 libclang-rt-14-dev  # fuzz/: libFuzzer targets (scripts/fuzz.sh)
 )
 
 missing=()

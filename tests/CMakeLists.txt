@@ -26,6 +26,12 @@ add_dependencies(test_cli platoon)
 
 add_subdirectory(proofs_numeric)
 
+# The fuzz targets' seeds and every input they found, replayed (fuzz/, docs/robustness.md).
+platoon_add_test(test_fuzz_replay
+  SOURCES fuzz/test_fuzz_replay.cpp
+  LIBS platoon::fuzz LABELS fuzz)
+target_compile_definitions(test_fuzz_replay PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The installed package works for a consumer: install into a scratch prefix, then configure and
 # build tests/consumer against it with find_package(platoon).
 add_test(NAME package_consumer

@@ -1,10 +1,13 @@
 #include "platoon/io/scenario_io.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include "platoon/core/error.hpp"
@@ -34,6 +37,48 @@ core::Scenario from_node(const YAML::Node& n) {
   return s;
 }
 
+// yaml-cpp reads a stray ',' outside a flow collection as an endless series of
+// empty documents without consuming it: YAML::LoadAll never returns (it filled 2 GB within a
+// minute on a 75-byte file the fuzzer found, fuzz/regressions/scenario/stray-comma.yaml), and
+// YAML::Load silently drops everything after it. So a bounded parse asks whether a second
+// document starts, before the one document is loaded.
+struct DocumentStarts final : YAML::EventHandler {
+  YAML::Mark last;
+  void OnDocumentStart(const YAML::Mark& m) override { last = m; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+bool has_second_document(const std::string& text, YAML::Mark& second) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  if (!parser.HandleNextDocument(starts)) return false;
+  if (!parser.HandleNextDocument(starts)) return false;
+  second = starts.last;
+  return true;
+}
+
+// A built-in scenario as a YAML tree (a copy: merging must not touch the cached one). Writing
+// one costs ~0.4 ms of yaml-cpp node building, a quarter of loading a file; the fuzzers and
+// sweeps load thousands, so each is written once.
+YAML::Node builtin_node(const std::string& name) {
+  static std::mutex mutex;
+  static std::map<std::string, YAML::Node> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(name);
+  if (it == cache.end()) it = cache.emplace(name, to_node(core::builtin_scenario(name))).first;
+  return YAML::Clone(it->second);
+}
+
 core::Scenario finish(YAML::Node merged, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) apply_override(merged, o);
   core::Scenario s = from_node(merged);
@@ -56,11 +101,14 @@ core::Scenario parse_scenario(const std::string& text, const std::string& origin
                               const std::vector<std::string>& overrides) {
   YAML::Node doc;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      throw InputError(origin, "holds " + std::to_string(docs.size()) +
-                                   " YAML documents (separated by ---); a scenario file holds one");
-    if (!docs.empty()) doc = docs.front();
+    YAML::Mark second;
+    if (has_second_document(text, second))
+      throw InputError(
+          origin + ":" + std::to_string(second.line + 1) + ":" + std::to_string(second.column + 1),
+          "a second YAML document starts here (documents are separated by ---, and "
+          "a stray ',' outside [...] or {...} starts one too); a "
+          "scenario file holds one");
+    doc = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(
         origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
@@ -76,14 +124,14 @@ core::Scenario parse_scenario(const std::string& text, const std::string& origin
     base = doc["base"].Scalar();
     doc.remove("base");
   }
-  return finish(merge(to_node(core::builtin_scenario(base)), doc), overrides);
+  return finish(merge(builtin_node(base), doc), overrides);
 }
 
 core::Scenario load_scenario(const std::string& name_or_path,
                              const std::vector<std::string>& overrides) {
   const auto names = core::builtin_scenario_names();
   if (std::find(names.begin(), names.end(), name_or_path) != names.end())
-    return finish(to_node(core::builtin_scenario(name_or_path)), overrides);
+    return finish(builtin_node(name_or_path), overrides);
   // Only a regular file of reasonable size: a directory, a device (/dev/zero) or a huge file
   // is refused before it is read.
   constexpr std::uintmax_t kMaxScenarioBytes = 1 << 20;

@@ -63,7 +63,10 @@ TEST(HostileInput, BadInputExitsTwoNamingTheField) {
       {"verify --random 0", "--random"},
       {"run " + dir.string(), "is a directory"},
       {"run /dev/zero", "not a regular file"},
-      {"run " + (dir / "multi.yaml").string(), "2 YAML documents"},
+      {"run " + (dir / "multi.yaml").string(), "a second YAML document starts here"},
+      // A stray ',' made yaml-cpp's LoadAll allocate without end (found by fuzz_scenario).
+      {"run " + std::string(PLATOON_SOURCE_DIR) + "/fuzz/regressions/scenario/stray-comma.yaml",
+       "a stray ','"},
       {"run " + (dir / "escape.yaml").string(), "name: must be"},
       {"run " + (dir / "absolute.yaml").string(), "name: must be"},
       {"run linear --set integrator.kind=cvod", "did you mean 'cvode'"},

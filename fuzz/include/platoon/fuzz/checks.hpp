@@ -1,0 +1,27 @@
+#pragma once
+// What the fuzz targets check, one input at a time (docs/robustness.md "Fuzzing"). The
+// libFuzzer drivers in fuzz/ and the replay test in tests/fuzz/ share these, so every input the
+// fuzzer ever found is replayed by the ordinary test suite, with the ordinary compiler.
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "platoon/core/scenario.hpp"
+
+namespace platoon::fuzz {
+
+// The contract for any way of loading a scenario: "" when `load` returns a scenario that reads
+// back equal from its own YAML, or throws core::InputError; otherwise what went wrong.
+std::string check_loading(const std::function<core::Scenario()>& load);
+
+// A scenario file's text through the CLI's loading path (parse, merge onto its base,
+// validate). Returns "" when it was handled as `platoon` must handle it: accepted, or refused
+// with an InputError (exit 2); and an accepted scenario reads back equal from its own YAML.
+// Anything else (another exception, a round trip that differs) is described in the result.
+std::string check_scenario_text(std::string_view text);
+
+// `--set` assignments, one per line (at most 16), applied to the built-in `linear`; the same
+// contract as check_scenario_text.
+std::string check_set_paths(std::string_view text);
+
+}  // namespace platoon::fuzz

@@ -1,0 +1,1 @@
+integrator: {kind: cvode, rtol: 5e-324}

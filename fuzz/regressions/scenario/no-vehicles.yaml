@@ -1,0 +1,2 @@
+topology: {kind: random, random: {extra_edge_probability: 1}}
+vehicles: []

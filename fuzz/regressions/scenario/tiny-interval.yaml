@@ -1,0 +1,1 @@
+trigger: {T_max: 1e-12}
