@@ -128,6 +128,9 @@ void check_reference(Checker& c, const std::string& f, const ReferenceAxisSpec& 
     c.positive(g + ".duration", r.segments[k].duration, 1e7, "s");
     if (r.segments[k].kind == SpeedSegment::Kind::quintic)
       c.finite(g + ".v_end", r.segments[k].v_end, 200, "m/s");
+    else if (r.segments[k].v_end != 0.0)  // it would be ignored, and lost from scenario.yaml
+      c.errors.push_back(g + ".v_end: a hold segment keeps its speed; v_end is only for kind: " +
+                         "quintic (got " + num(r.segments[k].v_end) + ")");
   }
 }
 

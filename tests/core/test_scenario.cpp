@@ -122,3 +122,13 @@ TEST(Scenario, EventQueueKeyLimits) {
   ASSERT_FALSE(e.empty());
   EXPECT_TRUE(has(e.front(), "vehicles: must list between 1 and 100000")) << e.front();
 }
+
+// v_end on a hold segment would be ignored and then lost from the written scenario.yaml (found
+// by fuzz_set_paths: the round trip differed), so it is refused.
+TEST(Scenario, VEndOnlyOnQuinticSegments) {
+  Scenario s = linear_scenario();
+  ASSERT_EQ(s.reference_x.segments[0].kind, SpeedSegment::Kind::hold);
+  s.reference_x.segments[0].v_end = 15.0;
+  EXPECT_NE(only_error(s).find("reference.x.segments[0].v_end: a hold segment keeps its speed"),
+            std::string::npos);
+}
