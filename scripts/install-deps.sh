@@ -18,6 +18,7 @@ packages=(
   libfmt-dev               # formatting
   gnuplot-nox              # plots (optional at run time)
   clang-14 libclang-rt-14-dev  # fuzz/: libFuzzer targets (scripts/fuzz.sh)
+  python3                  # scripts/robustness.py (the fault matrix)
 )
 
 missing=()

@@ -26,6 +26,15 @@ add_dependencies(test_cli platoon)
 
 add_subdirectory(proofs_numeric)
 
+# scripts/robustness.py (the fault matrix of docs/robustness.md) works end to end: two cells.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME robustness_matrix_smoke
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/robustness.py --smoke
+            --binary $<TARGET_FILE:platoon> --out ${CMAKE_CURRENT_BINARY_DIR}/robustness-smoke)
+  set_tests_properties(robustness_matrix_smoke PROPERTIES LABELS scripts TIMEOUT 120)
+endif()
+
 # The fuzz targets' seeds and every input they found, replayed (fuzz/, docs/robustness.md).
 platoon_add_test(test_fuzz_replay
   SOURCES fuzz/test_fuzz_replay.cpp
