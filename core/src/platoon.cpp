@@ -15,6 +15,7 @@ PlatoonModel build_platoon(const Scenario& s) {
   pm.T = s.measurement.T;
   pm.zeta_bar = s.measurement.zeta_bar;
   pm.udot_step = s.controller.udot_step;
+  pm.innovation = s.observer.innovation;
   const int n = static_cast<int>(s.vehicles.size());
   const RbfNetwork rbf = RbfNetwork::evenly_spaced(s.controller.rbf.count, s.controller.rbf.lo,
                                                    s.controller.rbf.hi, s.controller.rbf.width);
@@ -60,8 +61,13 @@ PlatoonModel build_platoon(const Scenario& s) {
 HeldInputs initial_held(const PlatoonModel& pm, const Scenario& s, int index) {
   const VehicleModel& m = pm.vehicles[index];
   HeldInputs h;
-  for (int a = 0; a < kAxes; ++a)
-    h.p_meas[a] = s.vehicles[index].p0[a] + measurement_noise(s.seed, m.id, a, 0, pm.zeta_bar);
+  for (int a = 0; a < kAxes; ++a) {
+    // The sensed position (docs/model.md §6): own, or the predecessor's (the reference for AV1).
+    const double p = pm.innovation == Innovation::own ? s.vehicles[index].p0[a]
+                     : index == 0                     ? pm.reference.at(0.0, a).p
+                                                      : s.vehicles[index - 1].p0[a];
+    h.p_meas[a] = p + measurement_noise(s.seed, m.id, a, 0, pm.zeta_bar);
+  }
   for (const NeighbourLink& l : m.in) {
     const VehicleSpec& vj = s.vehicles[l.j - 1];
     Packet pk;

@@ -20,8 +20,11 @@ json finite_or_null(double v) {
 
 std::string format_table1(const core::Scenario& s, const rt::RunResult& r) {
   std::string o =
-      fmt::format("Table 1 ({}, policy {}, {} timing; N_total = duration/T = {})\n", s.name,
-                  s.trigger.policy, core::to_string(s.trigger.timing), r.total_samples);
+      fmt::format("Table 1 ({}, policy {}, {} timing; N_total = {}/T = {})\n", s.name,
+                  s.trigger.policy, core::to_string(s.trigger.timing),
+                  r.divergence ? fmt::format("{:.3f} s simulated before divergence", r.end_time)
+                               : std::string("duration"),
+                  r.total_samples);
   o += fmt::format("  {:<8} {:>22} {:>20} {:>22} {:>14}\n", "Vehicle", "Self-triggered updates",
                    "Continuous updates", "Triggering ratio %", "Reduction %");
   o += fmt::format("  {:<8} {:>22} {:>20} {:>22} {:>14}\n", "", "(N_trigger)", "(N_total)",

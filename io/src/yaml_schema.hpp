@@ -77,6 +77,7 @@ void visit_scenario(V& v, core::Scenario& s) {
   v.group("observer", [&] {
     v.field("L1", s.observer.L1);
     v.field("L2", s.observer.L2);
+    v.optional("innovation", s.observer.innovation, core::Innovation::own);
   });
   v.group("controller", [&] {
     auto& c = s.controller;

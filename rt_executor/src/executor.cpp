@@ -186,10 +186,9 @@ void Executor::handle_sample(const Event& e, Sink&) {
         queue_->insert(tick, Phase::trigger, static_cast<std::uint32_t>(i + 1), kCheck, 0);
       continue;
     }
-    const int stride = model_.vehicles[i].axis_stride();
     for (int a = 0; a < core::kAxes; ++a)
       v.held.p_meas[a] =
-          v.x[static_cast<std::size_t>(a * stride + core::slot::p)] +
+          sensed_position(i, a, t) +
           core::measurement_noise(scenario_.seed, model_.vehicles[i].id, a, k, model_.zeta_bar);
     if (sensor_faults_ && !sensor_offsets_[i].empty()) {  // bias and spikes
       double offset[2];
@@ -204,6 +203,18 @@ void Executor::handle_sample(const Event& e, Sink&) {
   if (observe_samples_) queue_->insert(tick, Phase::record, 0, kObserve, 0);
   if (tick + T_ticks_ < duration_ticks_)
     queue_->insert(tick + T_ticks_, Phase::sample, 0, kSample, 0);
+}
+
+double Executor::sensed_position(std::size_t i, int axis, double t) const noexcept {
+  // observer.innovation: predecessor samples vehicle i−1, which this sample instant has already
+  // advanced (vehicles are visited in order), and AV1 the reference (docs/model.md §6).
+  std::size_t source = i;
+  if (model_.innovation == core::Innovation::predecessor) {
+    if (i == 0) return model_.reference.at(t, axis).p;
+    source = i - 1;
+  }
+  const int stride = model_.vehicles[source].axis_stride();
+  return vehicles_[source].x[static_cast<std::size_t>(axis * stride + core::slot::p)];
 }
 
 void Executor::sensor_offset(std::size_t i, std::int64_t k, std::int64_t tick,
@@ -408,7 +419,6 @@ RunResult Executor::run(Sink& sink) {
   const std::size_t n = vehicles_.size();
   RunResult res;
   res.duration = scenario_.duration;
-  res.total_samples = duration_ticks_ / T_ticks_;
 
   queue_->insert(0, Phase::sample, 0, kSample, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -434,6 +444,8 @@ RunResult Executor::run(Sink& sink) {
   now_ = end;
   res.divergence = divergence_;
   res.end_time = seconds(end);
+  // Over the simulated time: a diverged run's ratios are not diluted by the samples it never had.
+  res.total_samples = end / T_ticks_;
   for (const VehicleRuntime& v : vehicles_) {
     for (int j = 0; j < model_.vehicles.front().state_size(); ++j)
       fp.add_double(v.x[static_cast<std::size_t>(j)]);

@@ -127,10 +127,12 @@ TEST(ScenarioIo, FaultsRoundTripAndAreOptional) {
   s.faults.force_pulses.push_back({1, {-9000.0, 0.0}, 20.0, 21.5});
   s.plant.rate_limit = true;
   s.plant.du_max = {3.0, 1.5};
+  s.observer.innovation = core::Innovation::predecessor;
   EXPECT_EQ(io::parse_scenario(io::to_yaml_string(s), "roundtrip"), s);
   // Files from before the rate limit read with it off.
   const core::Scenario old = io::parse_scenario("plant: {saturate: true}\n", "old");
   EXPECT_FALSE(old.plant.rate_limit);
+  EXPECT_EQ(old.observer.innovation, core::Innovation::own);
   EXPECT_EQ(old.plant.du_max, (core::Vec2{50.0, 50.0}));
   EXPECT_TRUE(io::parse_scenario("name: nofaults\n", "old").faults.link_outages.empty());
   const core::Scenario o =

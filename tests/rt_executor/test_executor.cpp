@@ -183,6 +183,8 @@ TEST(Executor, DivergenceStopsTheRunAndSaysWhere) {
   EXPECT_GE(r.divergence->vehicle, 1);
   EXPECT_LT(r.divergence->t, 1.0);
   EXPECT_DOUBLE_EQ(r.end_time, r.divergence->t);
+  // Table 1's N_total counts the samples the run had, not the ones it never reached.
+  EXPECT_EQ(r.total_samples, std::llround(r.end_time / s.measurement.T));
   EXPECT_FALSE(r.divergence->last_events.empty());
   EXPECT_NE(r.divergence->message().find("diverged at t ="), std::string::npos);
   // The same scenario with a sane damping runs to the end.
@@ -190,4 +192,36 @@ TEST(Executor, DivergenceStopsTheRunAndSaysWhere) {
   const rt::RunResult ok = fine.run(none);
   EXPECT_FALSE(ok.divergence.has_value());
   EXPECT_DOUBLE_EQ(ok.end_time, 5.0);
+}
+
+// observer.innovation: predecessor (eq. (9)–(10) as printed): with the noise off, AV2's held
+// sample is exactly AV1's true position and AV1's is the reference's; by default each vehicle
+// samples itself.
+TEST(Executor, PredecessorInnovationSamplesThePrecedingVehicle) {
+  struct Samples final : rt::Sink {
+    double worst_own = 0, worst_predecessor = 0, worst_reference = 0;
+    bool wants_samples() const override { return true; }
+    void on_sample(const rt::RunView& v) override {
+      for (int a = 0; a < 2; ++a) {
+        const double p1 = v.state(0, a, core::slot::p), p2 = v.state(1, a, core::slot::p);
+        const double m1 = v.vehicles[0].held.p_meas[a], m2 = v.vehicles[1].held.p_meas[a];
+        worst_own = std::fmax(worst_own, std::fabs(m2 - p2));
+        worst_predecessor = std::fmax(worst_predecessor, std::fabs(m2 - p1));
+        worst_reference =
+            std::fmax(worst_reference, std::fabs(m1 - v.model.reference.at(v.t, a).p));
+      }
+    }
+  };
+  core::Scenario s = short_linear(0.2);
+  s.measurement.zeta_bar = 0.0;
+  Samples own;
+  rt::Executor(s).run(own);
+  EXPECT_EQ(own.worst_own, 0.0);
+  EXPECT_GT(own.worst_predecessor, 5.0);  // the vehicles are ~10 m apart
+  s.observer.innovation = core::Innovation::predecessor;
+  Samples pred;
+  rt::Executor(s).run(pred);
+  EXPECT_EQ(pred.worst_predecessor, 0.0);
+  EXPECT_EQ(pred.worst_reference, 0.0);
+  EXPECT_GT(pred.worst_own, 5.0);
 }

@@ -19,6 +19,7 @@ struct PlatoonModel {
   double T = 0.001;
   double zeta_bar = 0.0;
   double udot_step = 1e-4;
+  Innovation innovation = Innovation::own;  // whose position vehicle i samples (ObserverSpec)
 };
 
 // Formation errors of vehicle index i, one definition for the metrics, the figures and C3:

@@ -47,8 +47,18 @@ struct MeasurementSpec {
   bool operator==(const MeasurementSpec&) const = default;
 };
 
+// Whose sampled position corrects vehicle i's observer (docs/model.md §6, errata 1): its own
+// (the default), or the preceding vehicle's p̃_{i−1} as eq. (9)–(10) print it (AV1's
+// predecessor is the reference, node 0).
+enum class Innovation : std::uint8_t { own, predecessor };
+template <>
+struct EnumNames<Innovation> {
+  static constexpr std::pair<Innovation, std::string_view> values[] = {
+      {Innovation::own, "own"}, {Innovation::predecessor, "predecessor"}};
+};
 struct ObserverSpec {
   double L1 = 20.0, L2 = 100.0;
+  Innovation innovation = Innovation::own;
   bool operator==(const ObserverSpec&) const = default;
 };
 

@@ -77,7 +77,7 @@ struct RunResult {
   std::uint64_t fingerprint = 0;
   std::uint64_t events = 0;
   std::vector<std::uint64_t> triggers;  // per vehicle
-  std::int64_t total_samples = 0;       // N_total = duration / T
+  std::int64_t total_samples = 0;       // N_total = end_time / T (duration / T unless diverged)
   ChannelCounters channel;
   IntegratorStats integrator;
   RealtimeReport realtime;
@@ -125,6 +125,8 @@ class Executor {
     double probability, magnitude;  // spikes (probability 0: a bias)
     std::size_t fault;              // the spike fault's index: its own random stream
   };
+  // The true position vehicle i's sensor samples on one axis at time t (its own by default).
+  double sensed_position(std::size_t i, int axis, double t) const noexcept;
   // What the sensor faults add to vehicle i's sample k at tick, on axis a.
   void sensor_offset(std::size_t i, std::int64_t k, std::int64_t tick,
                      double offset[2]) const noexcept;
