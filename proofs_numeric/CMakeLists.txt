@@ -2,5 +2,5 @@ platoon_add_library(proofs_numeric
   SOURCES src/claim.cpp src/verification.cpp src/numerics.cpp src/random_case.cpp
           src/claims/c1_zeno.cpp src/claims/c2_hold_error.cpp src/claims/c3_uub.cpp
           src/claims/c3_trend.cpp src/claims/c4_lyapunov.cpp src/claims/c5_topology.cpp
-          src/claims/c6_safety.cpp
+          src/claims/c6_safety.cpp src/claims/c7_string.cpp
   DEPS platoon::rt_executor Eigen3::Eigen Boost::graph fmt::fmt)

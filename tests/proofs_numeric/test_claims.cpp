@@ -89,7 +89,7 @@ int run_binary(const std::string& args, std::string& out) {
 // Every registered claim has its must-fail and must-pass cases in this file: registering a
 // claim without adding them makes this test fail.
 TEST(Claims, EveryRegisteredClaimIsTestedToFail) {
-  const std::set<std::string> tested = {"C1", "C2", "C3", "C3-trend", "C4", "C5", "C6"};
+  const std::set<std::string> tested = {"C1", "C2", "C3", "C3-trend", "C4", "C5", "C6", "C7"};
   std::set<std::string> registered;
   for (const auto* c : proofs::claims().all()) registered.emplace(c->name());
   EXPECT_EQ(registered, tested);
@@ -248,16 +248,23 @@ TEST(C6, Safety) {
   EXPECT_FALSE(tr.check("C6")[0].pass);
 }
 
-// The whole pipeline on `linear` under self+guard: C1, C3, C5, C6 and the asserted C2 hold.
+// The whole pipeline on `linear` under self+guard: C1, C3, C5, C6 and the asserted C2 hold;
+// C4 and C7 fail there (docs/verification.md findings), and C7 must keep failing until that
+// finding is revisited.
 TEST(Verify, LinearSelfGuard) {
   core::Scenario s = core::linear_scenario();
   s.trigger.policy = "self+guard";
   const proofs::Report rep = proofs::verify_scenario(s);
-  for (const auto& v : rep.verdicts)
-    if (v.claim != "C4") {
+  bool c7_fails = false;
+  for (const auto& v : rep.verdicts) {
+    if (v.claim == "C7") c7_fails = c7_fails || !v.pass;
+    if (v.claim != "C4" && v.claim != "C7") {
       EXPECT_TRUE(v.pass) << v.claim << " AV" << v.vehicle << ": " << v.detail;
     }
-  EXPECT_EQ(rep.verdicts.size(), 4u + 4u + 8u + 2u + 1u + 1u);  // C4: V and its tracking part
+  }
+  EXPECT_TRUE(c7_fails);
+  // C4: V and its tracking part; C7: l2 and peak gain for each of the 3 pairs.
+  EXPECT_EQ(rep.verdicts.size(), 4u + 4u + 8u + 2u + 1u + 1u + 6u);
 }
 
 // The exit code agrees with the printed table: 3 exactly when some asserted claim prints FAIL.
@@ -391,5 +398,39 @@ TEST(C3Trend, VerdictMatchesItsPoints) {
     EXPECT_DOUBLE_EQ(r.verdicts[c].measured, growth);
     EXPECT_EQ(r.verdicts[c].pass, growth <= 0.0);
     EXPECT_LT(ratio[0], ratio[2]);
+  }
+}
+
+// Two vehicles on `linear`'s model: AV1's error to the reference e1(t) = 0.2 sin t, AV2's to its
+// spacing k·e1(t). k = 2 doubles the error down the chain: both gains are 2, fail. k = 0.5
+// halves it: both 0.5, pass. Only t ≥ t_settle counts: a larger AV2 error before it changes
+// nothing.
+TEST(C7, AmplificationDownTheChain) {
+  for (const double k : {2.0, 0.5}) {
+    core::Scenario s = core::linear_scenario();
+    s.vehicles.resize(2);
+    const core::PlatoonModel pm = core::build_platoon(s);
+    const core::Topology topology = core::Topology::build(s.topology, 2);
+    rt::Recording rec;
+    rec.samples.resize(2);
+    rt::PlatoonMetrics metrics;
+    for (int j = 0; j <= 4000; ++j) {
+      const double t = 0.01 * j;
+      const double e1 = 0.2 * std::sin(t), e2 = t < s.metrics.t_settle ? 5.0 : k * e1;
+      rt::SampleRow a, b;
+      a.t = b.t = t;
+      a.x[core::slot::p] = pm.reference.at(t, 0).p + pm.vehicles[0].delta[0] + e1;
+      b.x[core::slot::p] =
+          a.x[core::slot::p] - (pm.vehicles[0].delta[0] - pm.vehicles[1].delta[0]) - e2;
+      rec.samples[0].push_back(a);
+      rec.samples[1].push_back(b);
+    }
+    const auto v = proofs::claim("C7").check({s, pm, topology, rec, metrics}).verdicts;
+    ASSERT_EQ(v.size(), 2u);
+    for (const auto& x : v) {
+      EXPECT_NEAR(x.measured, k, 1e-9) << x.what;
+      EXPECT_EQ(x.pass, k <= 1.0) << x.what;
+      EXPECT_EQ(x.vehicle, 2);
+    }
   }
 }
