@@ -1,4 +1,5 @@
-add_executable(platoon_bench bench_main.cpp bench_controller.cpp bench_queue.cpp bench_scenario.cpp alloc_counter.cpp)
+add_executable(platoon_bench bench_main.cpp bench_controller.cpp bench_queue.cpp bench_queue_rivals.cpp
+               bench_scenario.cpp alloc_counter.cpp)
 target_link_libraries(platoon_bench PRIVATE platoon::rt_executor benchmark::benchmark)
 platoon_warnings(platoon_bench)
 if(PLATOON_BUILD_TESTS)
