@@ -112,7 +112,7 @@ int cmd_run(const RunOptions& o) {
 
   ProgressLine progress(s.name);
   rt::ExecutorOptions opts;
-  opts.realtime_speed = o.realtime_speed;
+  opts.realtime = o.realtime;
   opts.progress = std::ref(progress);
   rt::Executor ex(s, opts);
   const rt::RunResult r = ex.run(sinks);
@@ -122,6 +122,8 @@ int cmd_run(const RunOptions& o) {
   }
   out.write_file("summary.json", io::summary_json(s, yaml, r, metrics.metrics()).dump(2) + "\n");
   out.write_file("scenario.yaml", yaml);
+  if (r.realtime.enabled)
+    out.write_file("realtime.json", io::realtime_json(r.realtime).dump(2) + "\n");
 
   std::string plot_note;
   if (o.plot) {
@@ -151,13 +153,15 @@ int cmd_run(const RunOptions& o) {
       std::cout << fmt::format(
           "real time x{}: lateness p50 {:.0f} ns p99 {:.0f} ns max {:.0f} ns; trigger compute p50 "
           "{:.0f} ns p99 {:.0f} ns max {:.0f} ns; deadline misses {}\n",
-          r.realtime.speed, r.realtime.lateness_ns.p50, r.realtime.lateness_ns.p99,
+          r.realtime.options.speed, r.realtime.lateness_ns.p50, r.realtime.lateness_ns.p99,
           r.realtime.lateness_ns.max, r.realtime.compute_ns.p50, r.realtime.compute_ns.p99,
           r.realtime.compute_ns.max, r.realtime.deadline_misses);
   }
   if (!plot_note.empty()) std::cerr << plot_note << "\n";
+  for (const std::string& w : r.realtime.warnings) std::cerr << "platoon: warning: " << w << "\n";
   std::cout << "wrote " << dir.string()
-            << "/{trajectories.csv, events.csv, formation.csv, summary.json, scenario.yaml}\n";
+            << "/{trajectories.csv, events.csv, formation.csv, summary.json, scenario.yaml"
+            << (r.realtime.enabled ? ", realtime.json" : "") << "}\n";
   if (r.divergence) {
     std::cerr << fmt::format(
         "platoon: the run DIVERGED and was stopped: {}\n  the outputs in {} cover t = 0 to {} s "

@@ -2,6 +2,8 @@
 #include <string>
 #include <vector>
 
+#include "platoon/rt_executor/pacer.hpp"
+
 namespace platoon::cli {
 
 struct RunOptions {
@@ -11,7 +13,7 @@ struct RunOptions {
   std::vector<std::string> compare;
   bool plot = false;
   bool quiet = false;
-  double realtime_speed = 0.0;
+  rt::RealtimeOptions realtime;  // --realtime, --rt-priority, --mlock, --cpu, --spin-us
 };
 struct ShowOptions {
   std::string scenario = "linear";

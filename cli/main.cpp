@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <iostream>
@@ -64,10 +65,29 @@ int main(int argc, char** argv) {
       ->add_option("--compare", run.compare,
                    "Compare trigger policies, comma-separated, from: " + policies)
       ->delimiter(',');
+  auto* realtime =
+      run_cmd
+          ->add_option("--realtime", run.realtime.speed,
+                       "Pace dispatch to the wall clock at this speed factor (1 = real time)")
+          ->check(CLI::PositiveNumber);
+  // docs/realtime.md: what the OS refuses (no privilege) is a warning, and the run goes on.
   run_cmd
-      ->add_option("--realtime", run.realtime_speed,
-                   "Pace dispatch to the wall clock at this speed factor (1 = real time)")
-      ->check(CLI::PositiveNumber);
+      ->add_option("--rt-priority", run.realtime.priority,
+                   "With --realtime: run under SCHED_FIFO at this priority")
+      ->check(CLI::Range(1, 99))
+      ->needs(realtime);
+  run_cmd->add_flag("--mlock", run.realtime.lock_memory, "With --realtime: lock memory (mlockall)")
+      ->needs(realtime);
+  const int cpus = std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+  run_cmd->add_option("--cpu", run.realtime.cpu, "With --realtime: pin the process to this CPU")
+      ->check(CLI::Range(0, cpus - 1))
+      ->needs(realtime);
+  run_cmd
+      ->add_option("--spin-us", run.realtime.spin_us,
+                   "With --realtime: sleep until this many microseconds before each deadline, "
+                   "then spin")
+      ->check(CLI::Range(0.0, 10000.0))
+      ->needs(realtime);
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print only the output directory");
 
   platoon::cli::ShowOptions show;

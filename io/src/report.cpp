@@ -81,6 +81,44 @@ std::string format_intervals(const rt::PlatoonMetrics& m) {
   return o;
 }
 
+json realtime_json(const rt::RealtimeReport& r) {
+  auto lat = [](const rt::LatencySummary& l) {
+    return json{{"p50_ns", l.p50},
+                {"p99_ns", l.p99},
+                {"max_ns", l.max},
+                {"mean_ns", l.mean},
+                {"count", l.count}};
+  };
+  // Non-empty bins only, as [lower edge ns, count]; the overflow bin separately.
+  auto histogram = [](const rt::Histogram& h) {
+    json bins = json::array();
+    for (std::size_t b = 0; b + 1 < h.bins().size(); ++b)
+      if (h.bins()[b] != 0)
+        bins.push_back({static_cast<std::int64_t>(b) * h.width_ns(), h.bins()[b]});
+    return json{{"bin_width_ns", h.width_ns()},
+                {"bins", bins},
+                {"overflow_from_ns", static_cast<std::int64_t>(h.bins().size() - 1) * h.width_ns()},
+                {"overflow", h.bins().back()}};
+  };
+  json by_kind = json::object();
+  for (std::size_t k = 0; k < r.kinds.size() && k < r.lateness_by_kind.size(); ++k)
+    if (r.lateness_by_kind[k].count() != 0) by_kind[r.kinds[k]] = histogram(r.lateness_by_kind[k]);
+  const rt::RealtimeOptions& o = r.options;
+  return json{{"speed", o.speed},
+              {"options",
+               {{"rt_priority", o.priority},
+                {"mlock", o.lock_memory},
+                {"cpu", o.cpu},
+                {"spin_us", o.spin_us}}},
+              {"warnings", r.warnings},
+              {"lateness", lat(r.lateness_ns)},
+              {"trigger_compute", lat(r.compute_ns)},
+              {"deadline_misses", r.deadline_misses},
+              {"histograms",
+               {{"lateness_by_kind", by_kind},
+                {"trigger_compute", r.compute.empty() ? json() : histogram(r.compute.front())}}}};
+}
+
 json summary_json(const core::Scenario& s, const std::string& scenario_yaml, const rt::RunResult& r,
                   const rt::PlatoonMetrics& m) {
   json j;
@@ -149,13 +187,9 @@ json summary_json(const core::Scenario& s, const std::string& scenario_yaml, con
   j["min_pair"] = {fmt::format("AV{}", m.min_pair[0]), fmt::format("AV{}", m.min_pair[1])};
   j["spacing_reversed"] = m.spacing_reversed;
   if (r.realtime.enabled) {
-    auto lat = [](const rt::LatencySummary& l) {
-      return json{{"p50_ns", l.p50}, {"p99_ns", l.p99}, {"max_ns", l.max}, {"count", l.count}};
-    };
-    j["realtime"] = {{"speed", r.realtime.speed},
-                     {"lateness", lat(r.realtime.lateness_ns)},
-                     {"trigger_compute", lat(r.realtime.compute_ns)},
-                     {"deadline_misses", r.realtime.deadline_misses}};
+    json rt = realtime_json(r.realtime);
+    rt.erase("histograms");  // realtime.json has them
+    j["realtime"] = rt;
   }
   return j;
 }

@@ -400,7 +400,7 @@ void Executor::loop(Pacer& pacer, Sink& sink, RunResult& res, Fingerprint& fp) {
       fp.add((static_cast<std::uint64_t>(e.key.phase) << 32) | e.key.vehicle);
       ++res.events;
     }
-    pacer.before(now_);
+    pacer.before(now_, e.kind);
     (this->*kHandlers[e.kind])(e, sink);
     pacer.after(now_, e.kind == kTrigger || e.kind == kCheck);
     if (divergence_) return;
@@ -429,8 +429,9 @@ RunResult Executor::run(Sink& sink) {
   sink.on_start(view(0));
 
   Fingerprint fp;
-  if (options_.realtime_speed > 0.0) {
-    RealtimePacer pacer(options_.realtime_speed, T_ticks_);
+  if (options_.realtime.speed > 0.0) {
+    RealtimePacer pacer(options_.realtime, T_ticks_,
+                        {"sample", "trigger", "check", "packet", "record", "observe"});
     loop(pacer, sink, res, fp);
     res.realtime = pacer.report();
   } else {

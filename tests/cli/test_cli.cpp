@@ -131,7 +131,44 @@ TEST(Cli, BadInputExitsTwoAndLeavesNothing) {
   r = run("run linear --compare periodic,sometimes --out " + scratch("c3").string());
   EXPECT_NE(r.err.find("--compare"), std::string::npos) << r.err;
   EXPECT_EQ(run("run linear --realtime -1").code, 2);
+  // The real-time settings need --realtime and name their range.
+  r = run("run linear --rt-priority 50");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--rt-priority requires --realtime"), std::string::npos) << r.err;
+  r = run("run linear --realtime 1 --rt-priority 100");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--rt-priority"), std::string::npos) << r.err;
+  r = run("run linear --realtime 1 --cpu 100000");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--cpu"), std::string::npos) << r.err;
+  EXPECT_EQ(run("run linear --realtime 1 --spin-us -1").code, 2);
   EXPECT_EQ(run("verify --random 3 --vehicles 9..2").code, 2);
+}
+
+// A paced run writes realtime.json: every dispatched event in exactly one kind's lateness
+// histogram, the settings echoed, and the fingerprint of the unpaced run (pacing only waits).
+TEST(Cli, RealtimeRunWritesHistograms) {
+  const fs::path out = scratch("realtime");
+  const std::string args = "run linear --set duration=0.2 --set metrics.t_settle=0.1 --out ";
+  const Result paced =
+      run(args + out.string() + " --realtime 1 --spin-us 20 --mlock --rt-priority 10");
+  ASSERT_EQ(paced.code, 0) << paced.err;
+  const auto j = nlohmann::json::parse(std::ifstream(out / "realtime.json"));
+  EXPECT_EQ(j["options"]["spin_us"].get<double>(), 20.0);
+  std::uint64_t in_bins = 0;
+  for (const auto& [kind, h] : j["histograms"]["lateness_by_kind"].items()) {
+    for (const auto& b : h["bins"]) in_bins += b[1].get<std::uint64_t>();
+    in_bins += h["overflow"].get<std::uint64_t>();
+  }
+  EXPECT_EQ(in_bins, j["lateness"]["count"].get<std::uint64_t>());
+  EXPECT_GT(in_bins, 0u);
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  const fs::path off = scratch("realtime-off");
+  const Result plain = run(args + off.string());
+  ASSERT_EQ(plain.code, 0);
+  const auto s2 = nlohmann::json::parse(std::ifstream(off / "summary.json"));
+  EXPECT_EQ(summary["fingerprint"], s2["fingerprint"]);
+  EXPECT_FALSE(fs::exists(off / "realtime.json"));
 }
 
 // show-config prints the effective scenario; feeding it back reproduces the run exactly.

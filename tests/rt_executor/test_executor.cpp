@@ -144,13 +144,34 @@ TEST(Executor, Rk4AndCvodeAgreeUnderPeriodicTriggering) {
 TEST(Executor, RealtimePacingDoesNotChangeResults) {
   const core::Scenario s = short_linear(0.05);
   rt::ExecutorOptions rt_opts;
-  rt_opts.realtime_speed = 1.0;
+  rt_opts.realtime.speed = 1.0;
+  rt_opts.realtime.spin_us = 20;  // spinning changes the waiting, never the results
   rt::Sink none;
   rt::Executor a(s), b(s, rt_opts);
   const auto ra = a.run(none), rb = b.run(none);
   EXPECT_EQ(ra.fingerprint, rb.fingerprint);
   EXPECT_TRUE(rb.realtime.enabled);
   EXPECT_GT(rb.realtime.lateness_ns.count, 0u);
+  // Every dispatched event is in exactly one kind's histogram.
+  std::uint64_t by_kind = 0;
+  for (const auto& h : rb.realtime.lateness_by_kind) by_kind += h.count();
+  EXPECT_EQ(by_kind, rb.realtime.lateness_ns.count);
+  EXPECT_EQ(rb.realtime.kinds.size(), rb.realtime.lateness_by_kind.size());
+}
+
+// The histogram's percentiles are bin upper edges, clipped to the exact maximum; values past
+// the last bin land in the overflow bin and still count.
+TEST(Executor, LatencyHistogram) {
+  rt::Histogram h(1000, 10);                 // 1 µs bins up to 10 µs
+  for (int k = 0; k < 98; ++k) h.add(1500);  // bin [1, 2) µs
+  h.add(-5);                                 // an early wake-up counts as 0
+  h.add(50000);                              // overflow
+  EXPECT_EQ(h.count(), 100u);
+  EXPECT_DOUBLE_EQ(h.percentile(0.5), 2000.0);
+  EXPECT_DOUBLE_EQ(h.max(), 50000.0);
+  EXPECT_DOUBLE_EQ(h.percentile(1.0), 50000.0);
+  EXPECT_EQ(h.bins().back(), 1u);
+  EXPECT_EQ(h.bins()[0], 1u);
 }
 
 // Streaming metrics of the default scenario: every vehicle triggers at t = 0, intervals are

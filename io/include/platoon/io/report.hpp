@@ -19,6 +19,9 @@ std::string format_tracking(const core::Scenario& s, const rt::PlatoonMetrics& m
 std::string format_intervals(const rt::PlatoonMetrics& m);
 
 // summary.json: the scenario echo, the run fingerprint, Table 1, tracking and intervals.
+// realtime.json (docs/realtime.md): options, what the OS refused, lateness and compute
+// summaries, and the histograms (non-empty bins) per event kind.
+nlohmann::json realtime_json(const rt::RealtimeReport& r);
 nlohmann::json summary_json(const core::Scenario& s, const std::string& scenario_yaml,
                             const rt::RunResult& r, const rt::PlatoonMetrics& m);
 

@@ -57,7 +57,7 @@ namespace platoon::rt {
 
 struct ExecutorOptions {
   QueueKind queue = QueueKind::indexed_heap;
-  double realtime_speed = 0.0;  // 0: as fast as possible; 1: paced to the wall clock
+  RealtimeOptions realtime;  // speed 0: as fast as possible; 1: paced to the wall clock
   // Called about once per simulated second with (t, duration).
   std::function<void(double, double)> progress;
 };

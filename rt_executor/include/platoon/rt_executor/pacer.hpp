@@ -1,51 +1,97 @@
 #pragma once
-// Real-time pacing (docs/architecture.md "Real time"): the executor's loop is a template over a
-// pacer, so the as-fast-as-possible path (NoPacer, empty inline hooks) pays nothing for it.
-// RealtimePacer sleeps until each event's wall-clock deadline (CLOCK_MONOTONIC, absolute) and
-// measures lateness, handler compute time and deadline misses. Pacing never changes what is
-// computed, so a paced run has the same fingerprint.
+// Real-time pacing (docs/realtime.md; docs/architecture.md "Real time"): the executor's loop is
+// a template over a pacer, so the as-fast-as-possible path (NoPacer, empty inline hooks) pays
+// nothing for it. RealtimePacer sleeps until each event's wall-clock deadline (CLOCK_MONOTONIC,
+// absolute; optionally sleeping only until spin_us before it and spinning the rest), and
+// measures wake-up lateness per event kind and the control handlers' compute time into
+// histograms allocated up front, so the loop never allocates. It can run under SCHED_FIFO,
+// with memory locked and pinned to one CPU. Pacing never changes what is computed: a paced run
+// has the same fingerprint.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace platoon::rt {
 
+// What `--realtime`, `--rt-priority`, `--mlock`, `--cpu`, `--spin-us` ask for.
+struct RealtimeOptions {
+  double speed = 0.0;        // simulated s per wall s; ≤ 0: not paced
+  int priority = 0;          // SCHED_FIFO priority in [1, 99]; 0: the scheduler is left alone
+  bool lock_memory = false;  // mlockall(MCL_CURRENT | MCL_FUTURE)
+  int cpu = -1;              // pin the process to this CPU; −1: no affinity
+  double spin_us = 0.0;      // sleep until this long before each deadline, then spin [µs]
+};
+
+// A fixed-bin histogram of nanosecond values: `bins` bins of `width_ns`, plus one overflow bin;
+// the exact maximum and mean are kept beside it. Percentiles are bin upper edges.
+class Histogram {
+ public:
+  Histogram(std::int64_t width_ns, std::size_t bins);
+  void add(std::int64_t ns) noexcept;
+  std::uint64_t count() const noexcept { return count_; }
+  double percentile(double q) const noexcept;  // ns; the overflow bin reports the maximum
+  double max() const noexcept { return static_cast<double>(max_); }
+  double mean() const noexcept;
+  std::int64_t width_ns() const noexcept { return width_; }
+  const std::vector<std::uint64_t>& bins() const noexcept { return bins_; }  // last: overflow
+
+ private:
+  std::int64_t width_;
+  std::vector<std::uint64_t> bins_;
+  std::uint64_t count_ = 0;
+  std::int64_t max_ = 0;
+  double sum_ = 0;
+};
+
 struct LatencySummary {
-  double p50 = 0, p99 = 0, max = 0;  // ns
+  double p50 = 0, p99 = 0, max = 0, mean = 0;  // ns
   std::uint64_t count = 0;
 };
 
 struct RealtimeReport {
   bool enabled = false;
-  double speed = 0;
+  RealtimeOptions options;
+  std::vector<std::string> warnings;  // what the OS refused (priority, locking, affinity)
   LatencySummary lateness_ns;         // handler start − deadline, every event
-  LatencySummary compute_ns;          // trigger handler duration
+  LatencySummary compute_ns;          // trigger and check handler duration
   std::uint64_t deadline_misses = 0;  // handler finished after the next sample instant
+  // Per event kind (names as given to the pacer): lateness in 1 µs bins up to 10 ms.
+  std::vector<std::string> kinds;
+  std::vector<Histogram> lateness_by_kind;
+  std::vector<Histogram> compute;  // one: 100 ns bins up to 1 ms
 };
 
 struct NoPacer {
-  void before(std::int64_t /*tick*/) noexcept {}
+  void before(std::int64_t /*tick*/, std::uint32_t /*kind*/) noexcept {}
   void after(std::int64_t /*tick*/, bool /*computes_control*/) noexcept {}
   RealtimeReport report() { return {}; }
 };
 
 class RealtimePacer {
  public:
-  // speed: simulated seconds per wall second (1 = real time); T_ticks: the sample period [ns].
-  RealtimePacer(double speed, std::int64_t T_ticks);
-  // Sleeps until the deadline of an event at `tick`.
-  void before(std::int64_t tick);
+  // T_ticks: the sample period [ns]; kinds: a name per event kind the executor dispatches.
+  // Applies the priority, memory locking and affinity; what the OS refuses becomes a warning
+  // in the report and the run continues without it.
+  RealtimePacer(const RealtimeOptions& options, std::int64_t T_ticks,
+                std::vector<std::string> kinds);
+  // Sleeps (and spins) until the deadline of an event at `tick` of the given kind.
+  void before(std::int64_t tick, std::uint32_t kind);
   // After the handler of the event at `tick`; computes_control: it was a trigger or a check.
   void after(std::int64_t tick, bool computes_control);
   RealtimeReport report();
 
  private:
   std::int64_t deadline(std::int64_t tick) const noexcept;
-  double speed_;
+  RealtimeOptions options_;
   std::int64_t T_ticks_;
+  std::int64_t spin_ns_;
   std::int64_t wall0_;
   std::int64_t started_ = 0;
   std::uint64_t misses_ = 0;
-  std::vector<double> lateness_, compute_;
+  std::vector<std::string> warnings_;
+  std::vector<std::string> kinds_;
+  std::vector<Histogram> lateness_;  // per kind
+  Histogram all_lateness_, compute_;
 };
 
 }  // namespace platoon::rt
