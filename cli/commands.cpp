@@ -152,10 +152,12 @@ int cmd_run(const RunOptions& o) {
     if (r.realtime.enabled)
       std::cout << fmt::format(
           "real time x{}: lateness p50 {:.0f} ns p99 {:.0f} ns max {:.0f} ns; trigger compute p50 "
-          "{:.0f} ns p99 {:.0f} ns max {:.0f} ns; deadline misses {}\n",
+          "{:.0f} ns p99 {:.0f} ns max {:.0f} ns (of which integration p50 {:.0f} ns, sinks p50 "
+          "{:.0f} ns); deadline misses {}\n",
           r.realtime.options.speed, r.realtime.lateness_ns.p50, r.realtime.lateness_ns.p99,
           r.realtime.lateness_ns.max, r.realtime.compute_ns.p50, r.realtime.compute_ns.p99,
-          r.realtime.compute_ns.max, r.realtime.deadline_misses);
+          r.realtime.compute_ns.max, r.realtime.trigger_integration_ns.p50,
+          r.realtime.trigger_sinks_ns.p50, r.realtime.deadline_misses);
   }
   if (!plot_note.empty()) std::cerr << plot_note << "\n";
   for (const std::string& w : r.realtime.warnings) std::cerr << "platoon: warning: " << w << "\n";

@@ -237,7 +237,13 @@ void Executor::handle_trigger(const Event& e, Sink& sink) {
 }
 
 void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended_by, Sink& sink) {
-  advance(i, tick);
+  if (trigger_integration_) {  // real time: split the handler's cost (docs/realtime.md)
+    const std::int64_t t0 = monotonic_ns();
+    advance(i, tick);
+    trigger_integration_->add(monotonic_ns() - t0);
+  } else {
+    advance(i, tick);
+  }
   const core::VehicleModel& m = model_.vehicles[i];
   VehicleRuntime& v = vehicles_[i];
   const core::TriggerParams& tp = model_.trigger;
@@ -311,7 +317,13 @@ void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended
     }
     queue_->insert(tick + tx.delay_ticks, Phase::packet, links_[l].receiver + 1, kPacket, slot);
   }
-  sink.on_trigger(rec, view(tick));
+  if (trigger_sinks_) {
+    const std::int64_t t0 = monotonic_ns();
+    sink.on_trigger(rec, view(tick));
+    trigger_sinks_->add(monotonic_ns() - t0);
+  } else {
+    sink.on_trigger(rec, view(tick));
+  }
 }
 
 void Executor::deliver(std::uint32_t link, const core::Packet& pk, std::int64_t tick, Sink& sink) {
@@ -432,8 +444,11 @@ RunResult Executor::run(Sink& sink) {
   if (options_.realtime.speed > 0.0) {
     RealtimePacer pacer(options_.realtime, T_ticks_,
                         {"sample", "trigger", "check", "packet", "record", "observe"});
+    trigger_integration_ = &pacer.trigger_integration();
+    trigger_sinks_ = &pacer.trigger_sinks();
     loop(pacer, sink, res, fp);
     res.realtime = pacer.report();
+    trigger_integration_ = trigger_sinks_ = nullptr;
   } else {
     NoPacer pacer;
     loop(pacer, sink, res, fp);

@@ -10,13 +10,13 @@
 
 namespace platoon::rt {
 
-namespace {
-
-std::int64_t monotonic_ns() {
+std::int64_t monotonic_ns() noexcept {
   timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
+
+namespace {
 
 void sleep_until_ns(std::int64_t deadline) {
   timespec ts{static_cast<time_t>(deadline / 1000000000LL),
@@ -78,7 +78,9 @@ RealtimePacer::RealtimePacer(const RealtimeOptions& options, std::int64_t T_tick
       kinds_(std::move(kinds)),
       lateness_(kinds_.size(), Histogram(1000, 10000)),  // 1 µs bins up to 10 ms
       all_lateness_(1000, 10000),
-      compute_(100, 10000) {  // 100 ns bins up to 1 ms
+      compute_(100, 10000),  // 100 ns bins up to 1 ms
+      integration_(100, 10000),
+      sinks_(100, 10000) {
   if (options_.cpu >= 0) {
     cpu_set_t set;
     CPU_ZERO(&set);
@@ -132,6 +134,10 @@ RealtimeReport RealtimePacer::report() {
   r.kinds = kinds_;
   r.lateness_by_kind = lateness_;
   r.compute = {compute_};
+  r.trigger_integration_ns = summarise(integration_);
+  r.integration = {integration_};
+  r.trigger_sinks_ns = summarise(sinks_);
+  r.sinks = {sinks_};
   return r;
 }
 

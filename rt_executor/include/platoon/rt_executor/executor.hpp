@@ -176,6 +176,8 @@ class Executor {
   std::int64_t T_ticks_, duration_ticks_, record_ticks_;
   std::int64_t now_ = 0;
   std::optional<Divergence> divergence_;
+  // Real-time runs: the pacer's histograms of each trigger handler's integration and sink time.
+  Histogram *trigger_integration_ = nullptr, *trigger_sinks_ = nullptr;
   std::vector<std::vector<Window>> link_down_, radio_down_, sensor_down_;  // per link / vehicle
   std::vector<std::vector<SensorOffset>> sensor_offsets_;                  // per vehicle
   bool link_faults_ = false, sensor_faults_ = false;

@@ -13,6 +13,9 @@
 
 namespace platoon::rt {
 
+// CLOCK_MONOTONIC in ns.
+std::int64_t monotonic_ns() noexcept;
+
 // What `--realtime`, `--rt-priority`, `--mlock`, `--cpu`, `--spin-us` ask for.
 struct RealtimeOptions {
   double speed = 0.0;        // simulated s per wall s; ≤ 0: not paced
@@ -59,6 +62,13 @@ struct RealtimeReport {
   std::vector<std::string> kinds;
   std::vector<Histogram> lateness_by_kind;
   std::vector<Histogram> compute;  // one: 100 ns bins up to 1 ms
+  // The part of each trigger handler spent integrating the vehicle up to the trigger instant
+  // (the rest is the control law, u̇̂, the broadcast and the sinks).
+  LatencySummary trigger_integration_ns;
+  std::vector<Histogram> integration;  // one: 100 ns bins up to 1 ms
+  // The part spent in the sinks' on_trigger (CSV rows, metrics).
+  LatencySummary trigger_sinks_ns;
+  std::vector<Histogram> sinks;  // one: 100 ns bins up to 1 ms
 };
 
 struct NoPacer {
@@ -79,6 +89,9 @@ class RealtimePacer {
   // After the handler of the event at `tick`; computes_control: it was a trigger or a check.
   void after(std::int64_t tick, bool computes_control);
   RealtimeReport report();
+  // Where the executor adds the integration time of each trigger handler.
+  Histogram& trigger_integration() noexcept { return integration_; }
+  Histogram& trigger_sinks() noexcept { return sinks_; }
 
  private:
   std::int64_t deadline(std::int64_t tick) const noexcept;
@@ -91,7 +104,7 @@ class RealtimePacer {
   std::vector<std::string> warnings_;
   std::vector<std::string> kinds_;
   std::vector<Histogram> lateness_;  // per kind
-  Histogram all_lateness_, compute_;
+  Histogram all_lateness_, compute_, integration_, sinks_;
 };
 
 }  // namespace platoon::rt
