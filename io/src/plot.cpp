@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -97,6 +99,40 @@ std::vector<std::string> write_plots(const std::filesystem::path& dir, const std
         i > 1 ? ", " : "", i, i);
   d += "\nunset logscale y\nset format y '% h'\nunset title\n";
   figure("fig3_intervals", d);
+
+  // A paced run (docs/realtime.md): wake-up lateness per event kind from realtime.json, one
+  // data block per kind in realtime_lateness.dat (bin lower edge µs, count).
+  if (std::filesystem::exists(dir / "realtime.json")) {
+    const nlohmann::json rt = nlohmann::json::parse(std::ifstream(dir / "realtime.json"));
+    std::ofstream dat(dir / "realtime_lateness.dat");
+    std::string e = fmt::format(
+        "set title \"Wake-up lateness per event kind (real time x{}) - {}\"\nset xlabel 'lateness "
+        "[us] (1 us bins)'\nset ylabel 'events'\nset datafile separator whitespace\nset logscale "
+        "xy\n"
+        "set format y '10^{{%L}}'\n"
+        "plot ",
+        rt["speed"].get<double>(), title);
+    int block = 0;
+    for (const auto& [kind, h] : rt["histograms"]["lateness_by_kind"].items()) {
+      const double width_us = h["bin_width_ns"].get<double>() / 1000.0;
+      dat << "# " << kind << "\n";
+      for (const auto& b : h["bins"])  // log x: the 0 µs bin is drawn at its centre
+        dat << fmt::format("{} {}\n", std::max(b[0].get<double>() / 1000.0, width_us / 2),
+                           b[1].get<std::uint64_t>());
+      if (h["overflow"].get<std::uint64_t>() != 0)
+        dat << fmt::format("{} {}\n", h["overflow_from_ns"].get<double>() / 1000.0,
+                           h["overflow"].get<std::uint64_t>());
+      dat << "\n\n";
+      e += fmt::format(
+          "{}'realtime_lateness.dat' index {} using 1:2 with linespoints pt 7 ps 0.4 "
+          "title '{}'",
+          block > 0 ? ", " : "", block, kind);
+      ++block;
+    }
+    e += "\nunset logscale xy\nset format y '% h'\nset datafile separator ','\nunset title\n";
+    if (!dat) throw std::runtime_error("cannot write " + (dir / "realtime_lateness.dat").string());
+    if (block > 0) figure("fig_realtime_lateness", e);
+  }
 
   {
     std::ofstream f(dir / "plots.gp");

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include "cli_support.hpp"
+#include "platoon/io/plot.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -151,7 +152,7 @@ TEST(Cli, RealtimeRunWritesHistograms) {
   const fs::path out = scratch("realtime");
   const std::string args = "run linear --set duration=0.2 --set metrics.t_settle=0.1 --out ";
   const Result paced =
-      run(args + out.string() + " --realtime 1 --spin-us 20 --mlock --rt-priority 10");
+      run(args + out.string() + " --realtime 1 --spin-us 20 --mlock --rt-priority 10 --plot");
   ASSERT_EQ(paced.code, 0) << paced.err;
   const auto j = nlohmann::json::parse(std::ifstream(out / "realtime.json"));
   EXPECT_EQ(j["options"]["spin_us"].get<double>(), 20.0);
@@ -162,6 +163,10 @@ TEST(Cli, RealtimeRunWritesHistograms) {
   }
   EXPECT_EQ(in_bins, j["lateness"]["count"].get<std::uint64_t>());
   EXPECT_GT(in_bins, 0u);
+  // --plot draws the lateness histogram too (where gnuplot is installed, as install-deps does).
+  if (platoon::io::gnuplot_available()) {
+    EXPECT_TRUE(fs::exists(out / "fig_realtime_lateness.png"));
+  }
   const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   const fs::path off = scratch("realtime-off");
   const Result plain = run(args + off.string());
