@@ -32,6 +32,39 @@ BENCHMARK(BM_LinearScenario)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
+// The cost of a CVODE reinitialisation (issue 15 item 7): one vehicle of `linear` advanced in
+// 1 ms segments, with (restart = 1) and without (0) CVODE being restarted before each segment,
+// as the executor restarts it after every event that changes the vehicle's held values. The
+// difference of the two per segment is the cost of a restart; a run's CVODE cost is then about
+// reinits × that + rhs_evals × the cost of one right-hand side (BM_VehicleRhs), both reported
+// in summary.json's integrator counts.
+void BM_CvodeSegment(benchmark::State& state) {
+  core::Scenario s = core::linear_scenario();
+  s.integrator.kind = "cvode";
+  const core::PlatoonModel pm = core::build_platoon(s);
+  std::vector<rt::VehicleRuntime> vehicles(pm.vehicles.size());
+  for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    vehicles[i].held = core::initial_held(pm, s, static_cast<int>(i));
+    vehicles[i].x = core::initial_state(pm, s, static_cast<int>(i), vehicles[i].held);
+  }
+  auto integrator = rt::make_integrator(pm, vehicles, s.integrator);
+  const bool restart = state.range(0) != 0;
+  rt::VehicleRuntime& v = vehicles[0];
+  double t = 0;
+  for (auto _ : state) {
+    if (restart) integrator->held_changed(0);
+    integrator->advance(0, pm.vehicles[0], v, t, t + 1e-3);
+    t += 1e-3;
+    v.tick += 1000000;
+  }
+  const rt::IntegratorStats& st = integrator->stats();
+  const double n = static_cast<double>(state.iterations());
+  state.counters["rhs_per_segment"] = benchmark::Counter(static_cast<double>(st.rhs_evals) / n);
+  state.counters["reinits_per_segment"] = benchmark::Counter(static_cast<double>(st.reinits) / n);
+  state.SetLabel(restart ? "restart before every segment" : "continuing");
+}
+BENCHMARK(BM_CvodeSegment)->Arg(0)->Arg(1)->ArgName("restart");
+
 // N vehicles in formation 10 m apart behind the paper's reference, small initial errors.
 core::Scenario platoon_of(int n, bool random) {
   core::Scenario s = core::linear_scenario();
