@@ -149,15 +149,17 @@ int cmd_run(const RunOptions& o) {
     std::cout << fmt::format(
         "fingerprint {}  events {}  wall {:.3f} s  ({:.0f} simulated s per wall s)\n",
         io::hex64(r.fingerprint), r.events, r.wall_seconds, s.duration / r.wall_seconds);
-    if (r.realtime.enabled)
+    if (r.realtime.enabled) {
+      const rt::LatencySummary late = r.realtime.lateness.summary(),
+                               compute = r.realtime.compute.summary();
       std::cout << fmt::format(
           "real time x{}: lateness p50 {:.0f} ns p99 {:.0f} ns max {:.0f} ns; trigger compute p50 "
           "{:.0f} ns p99 {:.0f} ns max {:.0f} ns (of which integration p50 {:.0f} ns, sinks p50 "
           "{:.0f} ns); deadline misses {}\n",
-          r.realtime.options.speed, r.realtime.lateness_ns.p50, r.realtime.lateness_ns.p99,
-          r.realtime.lateness_ns.max, r.realtime.compute_ns.p50, r.realtime.compute_ns.p99,
-          r.realtime.compute_ns.max, r.realtime.trigger_integration_ns.p50,
-          r.realtime.trigger_sinks_ns.p50, r.realtime.deadline_misses);
+          r.realtime.options.speed, late.p50, late.p99, late.max, compute.p50, compute.p99,
+          compute.max, r.realtime.integration.summary().p50, r.realtime.sinks.summary().p50,
+          r.realtime.deadline_misses);
+    }
   }
   if (!plot_note.empty()) std::cerr << plot_note << "\n";
   for (const std::string& w : r.realtime.warnings) std::cerr << "platoon: warning: " << w << "\n";

@@ -104,24 +104,23 @@ json realtime_json(const rt::RealtimeReport& r) {
   for (std::size_t k = 0; k < r.kinds.size() && k < r.lateness_by_kind.size(); ++k)
     if (r.lateness_by_kind[k].count() != 0) by_kind[r.kinds[k]] = histogram(r.lateness_by_kind[k]);
   const rt::RealtimeOptions& o = r.options;
-  return json{
-      {"speed", o.speed},
-      {"options",
-       {{"rt_priority", o.priority},
-        {"mlock", o.lock_memory},
-        {"cpu", o.cpu},
-        {"spin_us", o.spin_us}}},
-      {"warnings", r.warnings},
-      {"lateness", lat(r.lateness_ns)},
-      {"trigger_compute", lat(r.compute_ns)},
-      {"trigger_integration", lat(r.trigger_integration_ns)},
-      {"trigger_sinks", lat(r.trigger_sinks_ns)},
-      {"deadline_misses", r.deadline_misses},
-      {"histograms",
-       {{"lateness_by_kind", by_kind},
-        {"trigger_compute", r.compute.empty() ? json() : histogram(r.compute.front())},
-        {"trigger_integration", r.integration.empty() ? json() : histogram(r.integration.front())},
-        {"trigger_sinks", r.sinks.empty() ? json() : histogram(r.sinks.front())}}}};
+  return json{{"speed", o.speed},
+              {"options",
+               {{"rt_priority", o.priority},
+                {"mlock", o.lock_memory},
+                {"cpu", o.cpu},
+                {"spin_us", o.spin_us}}},
+              {"warnings", r.warnings},
+              {"lateness", lat(r.lateness.summary())},
+              {"trigger_compute", lat(r.compute.summary())},
+              {"trigger_integration", lat(r.integration.summary())},
+              {"trigger_sinks", lat(r.sinks.summary())},
+              {"deadline_misses", r.deadline_misses},
+              {"histograms",
+               {{"lateness_by_kind", by_kind},
+                {"trigger_compute", histogram(r.compute)},
+                {"trigger_integration", histogram(r.integration)},
+                {"trigger_sinks", histogram(r.sinks)}}}};
 }
 
 json summary_json(const core::Scenario& s, const std::string& scenario_yaml, const rt::RunResult& r,

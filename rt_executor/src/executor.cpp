@@ -237,13 +237,8 @@ void Executor::handle_trigger(const Event& e, Sink& sink) {
 }
 
 void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended_by, Sink& sink) {
-  if (trigger_integration_) {  // real time: split the handler's cost (docs/realtime.md)
-    const std::int64_t t0 = monotonic_ns();
-    advance(i, tick);
-    trigger_integration_->add(monotonic_ns() - t0);
-  } else {
-    advance(i, tick);
-  }
+  // Real time: the handler's cost is split into integration and sinks (docs/realtime.md).
+  timed(trigger_integration_, [&] { advance(i, tick); });
   const core::VehicleModel& m = model_.vehicles[i];
   VehicleRuntime& v = vehicles_[i];
   const core::TriggerParams& tp = model_.trigger;
@@ -317,13 +312,7 @@ void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended
     }
     queue_->insert(tick + tx.delay_ticks, Phase::packet, links_[l].receiver + 1, kPacket, slot);
   }
-  if (trigger_sinks_) {
-    const std::int64_t t0 = monotonic_ns();
-    sink.on_trigger(rec, view(tick));
-    trigger_sinks_->add(monotonic_ns() - t0);
-  } else {
-    sink.on_trigger(rec, view(tick));
-  }
+  timed(trigger_sinks_, [&] { sink.on_trigger(rec, view(tick)); });
 }
 
 void Executor::deliver(std::uint32_t link, const core::Packet& pk, std::int64_t tick, Sink& sink) {

@@ -25,17 +25,6 @@ void sleep_until_ns(std::int64_t deadline) {
   }
 }
 
-LatencySummary summarise(const Histogram& h) {
-  LatencySummary s;
-  s.count = h.count();
-  if (s.count == 0) return s;
-  s.p50 = h.percentile(0.5);
-  s.p99 = h.percentile(0.99);
-  s.max = h.max();
-  s.mean = h.mean();
-  return s;
-}
-
 std::string refused(const char* what, int err) {
   return std::string(what) + " refused (" + std::strerror(err) + "): continuing without it";
 }
@@ -44,6 +33,17 @@ std::string refused(const char* what, int err) {
 
 Histogram::Histogram(std::int64_t width_ns, std::size_t bins)
     : width_(width_ns), bins_(bins + 1, 0) {}
+
+LatencySummary Histogram::summary() const noexcept {
+  LatencySummary s;
+  s.count = count_;
+  if (count_ == 0) return s;
+  s.p50 = percentile(0.5);
+  s.p99 = percentile(0.99);
+  s.max = max();
+  s.mean = mean();
+  return s;
+}
 
 void Histogram::add(std::int64_t ns) noexcept {
   const std::int64_t v = std::max<std::int64_t>(ns, 0);  // early wake-ups count as on time
@@ -128,16 +128,13 @@ RealtimeReport RealtimePacer::report() {
   r.enabled = true;
   r.options = options_;
   r.warnings = warnings_;
-  r.lateness_ns = summarise(all_lateness_);
-  r.compute_ns = summarise(compute_);
+  r.lateness = all_lateness_;
   r.deadline_misses = misses_;
   r.kinds = kinds_;
   r.lateness_by_kind = lateness_;
-  r.compute = {compute_};
-  r.trigger_integration_ns = summarise(integration_);
-  r.integration = {integration_};
-  r.trigger_sinks_ns = summarise(sinks_);
-  r.sinks = {sinks_};
+  r.compute = compute_;
+  r.integration = integration_;
+  r.sinks = sinks_;
   return r;
 }
 

@@ -151,11 +151,11 @@ TEST(Executor, RealtimePacingDoesNotChangeResults) {
   const auto ra = a.run(none), rb = b.run(none);
   EXPECT_EQ(ra.fingerprint, rb.fingerprint);
   EXPECT_TRUE(rb.realtime.enabled);
-  EXPECT_GT(rb.realtime.lateness_ns.count, 0u);
+  EXPECT_GT(rb.realtime.lateness.count(), 0u);
   // Every dispatched event is in exactly one kind's histogram.
   std::uint64_t by_kind = 0;
   for (const auto& h : rb.realtime.lateness_by_kind) by_kind += h.count();
-  EXPECT_EQ(by_kind, rb.realtime.lateness_ns.count);
+  EXPECT_EQ(by_kind, rb.realtime.lateness.count());
   EXPECT_EQ(rb.realtime.kinds.size(), rb.realtime.lateness_by_kind.size());
 }
 

@@ -25,11 +25,18 @@ struct RealtimeOptions {
   double spin_us = 0.0;      // sleep until this long before each deadline, then spin [µs]
 };
 
+struct LatencySummary {
+  double p50 = 0, p99 = 0, max = 0, mean = 0;  // ns
+  std::uint64_t count = 0;
+};
+
 // A fixed-bin histogram of nanosecond values: `bins` bins of `width_ns`, plus one overflow bin;
 // the exact maximum and mean are kept beside it. Percentiles are bin upper edges.
 class Histogram {
  public:
+  Histogram() : Histogram(1, 0) {}  // empty: only the overflow bin
   Histogram(std::int64_t width_ns, std::size_t bins);
+  LatencySummary summary() const noexcept;
   void add(std::int64_t ns) noexcept;
   std::uint64_t count() const noexcept { return count_; }
   double percentile(double q) const noexcept;  // ns; the overflow bin reports the maximum
@@ -46,29 +53,20 @@ class Histogram {
   double sum_ = 0;
 };
 
-struct LatencySummary {
-  double p50 = 0, p99 = 0, max = 0, mean = 0;  // ns
-  std::uint64_t count = 0;
-};
-
 struct RealtimeReport {
   bool enabled = false;
   RealtimeOptions options;
   std::vector<std::string> warnings;  // what the OS refused (priority, locking, affinity)
-  LatencySummary lateness_ns;         // handler start − deadline, every event
-  LatencySummary compute_ns;          // trigger and check handler duration
   std::uint64_t deadline_misses = 0;  // handler finished after the next sample instant
-  // Per event kind (names as given to the pacer): lateness in 1 µs bins up to 10 ms.
+  // Handler start − deadline: every event (1 µs bins up to 10 ms), and per event kind (names as
+  // given to the pacer).
+  Histogram lateness;
   std::vector<std::string> kinds;
   std::vector<Histogram> lateness_by_kind;
-  std::vector<Histogram> compute;  // one: 100 ns bins up to 1 ms
-  // The part of each trigger handler spent integrating the vehicle up to the trigger instant
-  // (the rest is the control law, u̇̂, the broadcast and the sinks).
-  LatencySummary trigger_integration_ns;
-  std::vector<Histogram> integration;  // one: 100 ns bins up to 1 ms
-  // The part spent in the sinks' on_trigger (CSV rows, metrics).
-  LatencySummary trigger_sinks_ns;
-  std::vector<Histogram> sinks;  // one: 100 ns bins up to 1 ms
+  // Trigger and check handler duration (100 ns bins up to 1 ms); of a trigger handler, the
+  // part spent integrating the vehicle up to the trigger instant and the part spent in the
+  // sinks' on_trigger (CSV rows, metrics); the rest is the control law, u̇̂ and the broadcast.
+  Histogram compute, integration, sinks;
 };
 
 struct NoPacer {
@@ -106,5 +104,17 @@ class RealtimePacer {
   std::vector<Histogram> lateness_;  // per kind
   Histogram all_lateness_, compute_, integration_, sinks_;
 };
+
+// Runs f and adds its duration to *h; just runs f when h is null (not a real-time run).
+template <class F>
+void timed(Histogram* h, F&& f) {
+  if (!h) {
+    f();
+    return;
+  }
+  const std::int64_t t0 = monotonic_ns();
+  f();
+  h->add(monotonic_ns() - t0);
+}
 
 }  // namespace platoon::rt
