@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -22,6 +23,9 @@ std::int64_t to_ticks(double seconds) {
 }
 
 constexpr std::uint32_t kExpHi = 0x7ff00000U;  // the exponent bits in a double's high word
+
+// The event kinds' names, in Executor::Kind order (divergence diagnostics, realtime.json).
+constexpr const char* kKindNames[] = {"sample", "trigger", "check", "packet", "record", "observe"};
 
 std::size_t total_links(const core::PlatoonModel& pm) {
   std::size_t n = 0;
@@ -116,6 +120,7 @@ std::string Divergence::message() const {
 }
 
 bool Executor::within_bounds(std::size_t i, std::int64_t tick, const double r[2]) {
+  static_assert(std::size(kKindNames) == kKinds, "a name for every event kind");
   const VehicleRuntime& v = vehicles_[i];
   const core::VehicleModel& m = model_.vehicles[i];
   const int n = m.state_size(), stride = m.axis_stride();
@@ -145,7 +150,6 @@ bool Executor::within_bounds(std::size_t i, std::int64_t tick, const double r[2]
     }
     if (axis < 0) return true;
   }
-  static const char* const kinds[] = {"sample", "trigger", "check", "packet", "record", "observe"};
   // recent_next_ counts every dispatched event; the ring holds the last min(count, 8), oldest
   // at recent_next_ % 8 once it has wrapped.
   const std::uint64_t held = std::min<std::uint64_t>(recent_next_, recent_.size());
@@ -153,7 +157,7 @@ bool Executor::within_bounds(std::size_t i, std::int64_t tick, const double r[2]
   for (std::uint64_t k = recent_next_ - held; k < recent_next_; ++k) {
     const Event& e = recent_[k % recent_.size()];
     last += fmt::format("{}t = {:.6f} {}{}", last.empty() ? "" : "; ", seconds(e.key.tick),
-                        kinds[e.kind],
+                        kKindNames[e.kind],
                         e.key.vehicle ? fmt::format(" AV{}", e.key.vehicle) : std::string());
   }
   divergence_ = Divergence{
@@ -432,7 +436,7 @@ RunResult Executor::run(Sink& sink) {
   Fingerprint fp;
   if (options_.realtime.speed > 0.0) {
     RealtimePacer pacer(options_.realtime, T_ticks_,
-                        {"sample", "trigger", "check", "packet", "record", "observe"});
+                        {std::begin(kKindNames), std::end(kKindNames)});
     trigger_integration_ = &pacer.trigger_integration();
     trigger_sinks_ = &pacer.trigger_sinks();
     loop(pacer, sink, res, fp);
