@@ -184,10 +184,12 @@ int cmd_show_config(const ShowOptions& o) {
 int cmd_scenarios() {
   for (const auto& n : core::builtin_scenario_names()) {
     const core::Scenario s = core::builtin_scenario(n);
-    std::cout << fmt::format("{:<14} {} vehicles, {} s, topology {}, policy {}\n", n,
-                             s.vehicles.size(), s.duration, core::to_string(s.topology.kind),
-                             s.trigger.policy);
+    std::cout << fmt::format(
+        "{:<14} {} vehicles, {} s, controller {} on {}, topology {}, policy {}\n", n,
+        s.vehicles.size(), s.duration, s.controller.family, s.plant.kind,
+        core::to_string(s.topology.kind), s.trigger.policy);
   }
+  std::cout << "cacc-string-N  cacc-string with N vehicles, N in [2, 1000]\n";
   return 0;
 }
 

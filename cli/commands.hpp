@@ -30,6 +30,8 @@ struct VerifyOptions {
   double duration = 10.0;
   std::string out;
   bool trend = false;
+  bool frequency_sweep = false;  // C7-frequency
+  std::vector<double> omegas;
   int jobs = 1;
 };
 

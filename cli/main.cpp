@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "platoon/core/controller_family.hpp"
 #include "platoon/core/error.hpp"
 #include "platoon/core/trigger_policy.hpp"
 #include "platoon/proofs_numeric/claim.hpp"
@@ -43,14 +44,17 @@ int main(int argc, char** argv) {
   // in the help without an edit here.
   const std::string policies = platoon::core::join_names(platoon::core::trigger_policies().names());
   const std::string claim_ids = platoon::core::join_names(platoon::proofs::claims().names());
-  std::string policy_help;
-  for (const auto* p : platoon::core::trigger_policies().all())
-    policy_help += fmt::format("\n  {:<11} {}", p->name(), p->summary());
-  std::string integrator_help;
-  for (const auto* i : platoon::rt::integrators().all())
-    integrator_help += fmt::format("\n  {:<11} {}", i->name(), i->summary());
-  app.footer("Trigger policies (trigger.policy, --policy, --compare):" + policy_help +
-             "\nIntegrators (integrator.kind):" + integrator_help + "\nClaims: " + claim_ids);
+  const auto help_of = [](const auto& registry) {
+    std::string h;
+    for (const auto* e : registry.all()) h += fmt::format("\n  {:<11} {}", e->name(), e->summary());
+    return h;
+  };
+  app.footer("Trigger policies (trigger.policy, --policy, --compare):" +
+             help_of(platoon::core::trigger_policies()) +
+             "\nControllers (controller.family):" + help_of(platoon::core::controller_families()) +
+             "\nPlants (plant.kind):" + help_of(platoon::core::plant_models()) +
+             "\nIntegrators (integrator.kind):" + help_of(platoon::rt::integrators()) +
+             "\nClaims: " + claim_ids);
 
   platoon::cli::RunOptions run;
   auto* run_cmd = app.add_subcommand(
@@ -132,6 +136,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   verify_cmd->add_flag("--trend", verify.trend,
                        "Also check C3's trend: 6 more runs with s_sigma and s_D at 2x, 1x, 1/2x");
+  verify_cmd->add_flag("--frequency-sweep", verify.frequency_sweep,
+                       "Also check C7-frequency: one more run per leader frequency, the measured "
+                       "|Gamma(jw)| against 1 and (cacc, acc) the closed form");
+  verify_cmd
+      ->add_option("--omegas", verify.omegas,
+                   "The sweep's frequencies [rad/s] (default 0.1 0.2 0.5 1 2 5); implies "
+                   "--frequency-sweep")
+      ->check(CLI::PositiveNumber)
+      ->delimiter(',');
 
   try {
     app.parse(argc, argv);

@@ -241,8 +241,10 @@ int cmd_verify(const VerifyOptions& o) {
   ProgressLine progress(s.name + " verify");
   rt::ExecutorOptions opts;
   opts.progress = std::ref(progress);
-  const proofs::Report rep = proofs::verify_scenario(
-      s, opts, o.trend ? std::vector<std::string>{"C3-trend"} : std::vector<std::string>{});
+  std::vector<std::string> also;
+  if (o.trend) also.emplace_back("C3-trend");
+  if (o.frequency_sweep || !o.omegas.empty()) also.emplace_back("C7-frequency");
+  const proofs::Report rep = proofs::verify_scenario(s, opts, also, o.omegas);
   std::cout << fmt::format("Claims on {} (policy {}, {} timing, {} s; fingerprint {})\n", s.name,
                            s.trigger.policy, core::to_string(s.trigger.timing), s.duration,
                            io::hex64(rep.result.fingerprint))

@@ -1,8 +1,19 @@
 #include "platoon/core/controller.hpp"
 
+#include "platoon/core/controller_family.hpp"
+#include "platoon/core/plant_model.hpp"
+
 #include <cmath>
 
 namespace platoon::core {
+
+namespace {
+// The paper's layout (axis_size): what VehicleModel::axis_stride() is for this family, without
+// its branch for hand-built models (one per call of axis_terms, ~1 % of a run).
+int paper_stride(const VehicleModel& m) noexcept {
+  return axis_size(m.rbf.count);
+}
+}  // namespace
 
 std::string state_name(int j, int stride) {
   static const char* const names[] = {"p", "v", "p_hat", "v_hat", "phi", "varphi", "Theta_hat"};
@@ -30,7 +41,7 @@ Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref
 }
 
 AxisTerms axis_terms(const VehicleModel& m, int axis, const double* x, Desired d) noexcept {
-  const double* xa = x + axis * m.axis_stride();
+  const double* xa = x + axis * paper_stride(m);
   const ControllerGains& g = m.gains;
   AxisTerms a;
   a.d = d;
@@ -63,7 +74,7 @@ void controller_rhs_axis(const VehicleModel& m, int axis, const HeldInputs& in, 
 
 }  // namespace
 
-void TimeTermsCache::update_disturbance(const PlantParams& p, double t) noexcept {
+void TimeTermsCache::rotate_disturbance(const PlantParams& p, double t) noexcept {
   const DisturbanceSines d = disturbance_sines(p);
   double s[3];
   const double dt = t - t_anchor_;
@@ -91,11 +102,7 @@ void TimeTermsCache::update_disturbance(const PlantParams& p, double t) noexcept
 
 void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& ref,
                             const HeldInputs& in, double t) noexcept {
-  if (!disturbance_valid_ || t != t_disturbance_) {
-    update_disturbance(m.plant, t);
-    t_disturbance_ = t;
-    disturbance_valid_ = true;
-  }
+  update_disturbance(m.plant, t);
   if (!desired_valid_ || t != t_desired_) {
     for (int axis = 0; axis < kAxes; ++axis)
       desired_[axis] = desired_trajectory(m, ref, in, t, axis);
@@ -106,18 +113,27 @@ void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& re
 
 void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCache& tt,
                  const double* x, double* dx) noexcept {
-  const int stride = m.axis_stride();
+  const int stride = paper_stride(m);
   // Both axes' terms first: their libm calls are independent, and issuing them back to back
   // lets the out-of-order core overlap them (same operations, same results).
   const AxisTerms a[kAxes] = {axis_terms(m, 0, x, tt.desired(0)),
                               axis_terms(m, 1, x, tt.desired(1))};
-  for (int axis = 0; axis < kAxes; ++axis) {
-    const double* xa = x + axis * stride;
-    double* dxa = dx + axis * stride;
-    dxa[slot::p] = xa[slot::v];
-    dxa[slot::v] = plant_acceleration(m.plant, axis, xa[slot::v], in.u[axis], tt.disturbance(axis));
-    controller_rhs_axis(m, axis, in, xa, a[axis], dxa);
+  if (m.point_mass) {  // the point-mass plant's rhs, inlined (docs/model.md §3)
+    for (int axis = 0; axis < kAxes; ++axis) {
+      const double* xa = x + axis * stride;
+      double* dxa = dx + axis * stride;
+      dxa[slot::p] = xa[slot::v];
+      dxa[slot::v] =
+          plant_acceleration(m.plant, axis, xa[slot::v], in.u[axis], tt.disturbance(axis));
+    }
+  } else {
+    const PlantModel& plant = plant_of(m);
+    for (int axis = 0; axis < kAxes; ++axis)
+      plant.rhs(m.plant, axis, x + axis * stride, in.u[axis], tt.disturbance(axis),
+                dx + axis * stride);
   }
+  for (int axis = 0; axis < kAxes; ++axis)
+    controller_rhs_axis(m, axis, in, x + axis * stride, a[axis], dx + axis * stride);
 }
 
 void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
@@ -155,7 +171,7 @@ void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, c
   // One explicit Euler step of the controller state only (the controller never reads the
   // truth); the held measurement stays, the reference and predictions move to t + h.
   StateVector y;
-  const int stride = m.axis_stride();
+  const int stride = paper_stride(m);
   for (int axis = 0; axis < kAxes; ++axis) {
     const double* xa = x + axis * stride;
     double* ya = y.data() + axis * stride;

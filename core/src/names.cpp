@@ -1,5 +1,7 @@
 #include "platoon/core/names.hpp"
 
+#include <sstream>
+
 #include <algorithm>
 
 namespace platoon::core {
@@ -36,6 +38,13 @@ std::string closest_name(std::string_view got, const std::vector<std::string_vie
     if (d < best_d) best_d = d, best = std::string(k);
   }
   return best_d <= std::max<std::size_t>(2, got.size() / 3) ? best : std::string();
+}
+
+std::string number_text(double v) {
+  std::ostringstream o;
+  o.precision(12);
+  o << v;
+  return o.str();
 }
 
 std::string one_of_message(std::string_view got, const std::vector<std::string_view>& known) {

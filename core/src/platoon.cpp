@@ -16,6 +16,8 @@ PlatoonModel build_platoon(const Scenario& s) {
   pm.zeta_bar = s.measurement.zeta_bar;
   pm.udot_step = s.controller.udot_step;
   pm.innovation = s.observer.innovation;
+  pm.family = &controller_family(s.controller.family);
+  pm.plant = &plant_model(s.plant.kind);
   const int n = static_cast<int>(s.vehicles.size());
   const RbfNetwork rbf = RbfNetwork::evenly_spaced(s.controller.rbf.count, s.controller.rbf.lo,
                                                    s.controller.rbf.hi, s.controller.rbf.width);
@@ -27,6 +29,7 @@ PlatoonModel build_platoon(const Scenario& s) {
     m.id = i;
     m.plant.mass = vs.mass;
     m.plant.mass_actuator = vs.mass_actuator;
+    m.plant.tau = s.plant.tau;
     m.plant.c_r = vs.c_r;
     m.plant.cda = vs.cda;
     m.plant.g = s.plant.g;
@@ -54,7 +57,13 @@ PlatoonModel build_platoon(const Scenario& s) {
       m.in.push_back({j, {s.vehicles[j - 1].delta[0], s.vehicles[j - 1].delta[1]}});
     m.c = static_cast<double>(m.in.size()) + m.b;
     pm.out[i - 1] = topo.out_neighbours(i);
+    m.controller = pm.family;
+    m.plant_model = pm.plant;
+    m.point_mass = pm.plant == &plant_model("point-mass");
+    pm.family->configure(s, m);
+    m.stride = pm.family->axis_stride(m);
   }
+  pm.headway = n > 0 ? pm.family->headway(pm.vehicles.front()) : 0.0;
   return pm;
 }
 
@@ -77,25 +86,19 @@ HeldInputs initial_held(const PlatoonModel& pm, const Scenario& s, int index) {
     }
     h.neighbours.push_back(pk);
   }
+  if (pm.family->senses_gap() && index > 0) {  // the range sensor's first sample (§13)
+    const VehicleSpec &v = s.vehicles[index], &prev = s.vehicles[index - 1];
+    h.gap = prev.p0[0] - v.p0[0] + (h.p_meas[0] - v.p0[0]);
+    h.gap_rate = prev.v0[0] - v.v0[0];
+  }
   return h;
 }
 
 StateVector initial_state(const PlatoonModel& pm, const Scenario& s, int index,
                           const HeldInputs& held) {
-  const VehicleModel& m = pm.vehicles[index];
-  const VehicleSpec& vs = s.vehicles[index];
   StateVector x{};
-  const int stride = m.axis_stride();
-  for (int a = 0; a < kAxes; ++a) {
-    double* xa = x.data() + a * stride;
-    xa[slot::p] = vs.p0[a];
-    xa[slot::v] = vs.v0[a];
-    xa[slot::p_hat] = vs.p_hat0[a];
-    xa[slot::v_hat] = vs.v_hat0[a];
-    const Desired d = desired_trajectory(m, pm.reference, held, 0.0, a);
-    xa[slot::phi] = d.qdot;                                    // φ(0) = q̇_i(0)
-    xa[slot::varphi] = -m.gains.K1[a] * (vs.p_hat0[a] - d.q);  // ϕ(0) = α(0)
-  }
+  family_of(pm.vehicles[static_cast<std::size_t>(index)])
+      .initial_state(pm, s, index, held, x.data());
   return x;
 }
 

@@ -1,19 +1,31 @@
 #include "platoon/core/reference.hpp"
 
+#include <cmath>
+
 namespace platoon::core {
 
 ReferenceAxis::ReferenceAxis(const ReferenceAxisSpec& spec) {
   double t = 0.0, p = spec.p0, v = spec.v0;
+  using Kind = SpeedSegment::Kind;
   for (const auto& s : spec.segments) {
-    const bool q = s.kind == SpeedSegment::Kind::quintic;
+    const double D = s.duration;
+    if (s.kind == Kind::sine) {
+      // v = v0 + A sin ωτ, r = p0 + v0 τ + A (1 − cos ωτ)/ω; the speed at its end then holds.
+      pieces_.push_back({t, t + D, p, v, v, Kind::sine, s.amplitude, s.omega});
+      p += v * D + s.amplitude * (1.0 - std::cos(s.omega * D)) / s.omega;
+      v += s.amplitude * std::sin(s.omega * D);
+      t += D;
+      continue;
+    }
+    const bool q = s.kind == Kind::quintic;
     const double v1 = q ? s.v_end : v;
-    pieces_.push_back({t, t + s.duration, p, v, v1, q});
+    pieces_.push_back({t, t + D, p, v, v1, s.kind, 0.0, 0.0});
     // Exact end position: ∫ v0 + (v1 − v0) s(τ) dt = v0 D + (v1 − v0) D ∫₀¹ s = (v0 + v1) D / 2.
-    p += q ? v * s.duration + (v1 - v) * s.duration * quintic_s_integral(1.0) : v * s.duration;
-    t += s.duration;
+    p += q ? v * D + (v1 - v) * D * quintic_s_integral(1.0) : v * D;
+    t += D;
     v = v1;
   }
-  pieces_.push_back({t, t, p, v, v, false});  // final hold to +∞
+  pieces_.push_back({t, t, p, v, v, Kind::hold, 0.0, 0.0});  // final hold to +∞
 }
 
 ReferenceSample ReferenceAxis::at(double t) const noexcept {
@@ -22,7 +34,12 @@ ReferenceSample ReferenceAxis::at(double t) const noexcept {
   while (k > 0 && t < pieces_[k].t0) --k;
   const Piece& pc = pieces_[k];
   const double dt = t - pc.t0;
-  if (!pc.quintic) return {pc.p0 + pc.v0 * dt, pc.v0, 0.0};
+  if (pc.kind == SpeedSegment::Kind::hold) return {pc.p0 + pc.v0 * dt, pc.v0, 0.0};
+  if (pc.kind == SpeedSegment::Kind::sine) {
+    const double s = std::sin(pc.omega * dt), c = std::cos(pc.omega * dt);
+    return {pc.p0 + pc.v0 * dt + pc.amplitude * (1.0 - c) / pc.omega, pc.v0 + pc.amplitude * s,
+            pc.amplitude * pc.omega * c};
+  }
   const double D = pc.t1 - pc.t0;
   const double tau = dt / D;
   const double dv = pc.v1 - pc.v0;

@@ -1,4 +1,6 @@
 #include "platoon/core/scenario.hpp"
+#include "platoon/core/controller_family.hpp"
+#include "platoon/core/plant_model.hpp"
 #include "platoon/core/trigger_policy.hpp"
 
 #include <algorithm>
@@ -63,24 +65,84 @@ Scenario linear_queue_scenario() {
   return s;
 }
 
+// docs/model.md §13: a chain at v0 = 20 m/s, every vehicle on its spacing policy
+// d_r + h v0 (d_r = 10 m) so that the start is an equilibrium, and the leader's reference speed
+// 20 + 1 sin(0.5 t) m/s after 5 s at constant speed. No disturbance: a string-stability test
+// drives the chain with the leader alone.
+Scenario cacc_string_scenario(int n) {
+  if (n < 2 || n > 1000)
+    throw InputError("scenario", "cacc-string-N: N must be in [2, 1000], got " + std::to_string(n));
+  Scenario s;
+  s.name = n == 8 ? "cacc-string" : "cacc-string-" + std::to_string(n);
+  s.duration = 100.0;
+  s.plant.kind = "linear-lag";
+  s.plant.tau = 0.1;
+  s.plant.disturbance = {0, 0.4, 0, 2.1, 0, 0.3, 0};
+  s.controller.family = "cacc";
+  s.channel.delay = 0.02;  // θ
+  s.trigger.policy = "periodic";
+  s.trigger.T_p = 0.01;
+  s.measurement.zeta_bar = 0.0;
+  s.metrics.t_settle = 40.0;
+  s.metrics.min_distance = 5.0;
+  const double v0 = 20.0, gap = 10.0 + s.controller.cacc.h * v0;
+  s.reference_x = {0.0,
+                   v0,
+                   {{SpeedSegment::Kind::hold, 5.0, 0.0, 0.0, 0.0},
+                    {SpeedSegment::Kind::sine, 1e6, 0.0, 1.0, 0.5}}};
+  s.reference_y = {0.0, 0.0, {}};
+  s.vehicles.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    VehicleSpec& v = s.vehicles[static_cast<std::size_t>(i)];
+    v.p0 = v.p_hat0 = {0.0 - gap * i, 0.0};  // 0.0 − …: no −0 in scenario.yaml
+    v.v0 = v.v_hat0 = {v0, 0.0};
+    v.delta = {0.0 - 10.0 * i, 0.0};
+  }
+  return s;
+}
+
 std::vector<std::string> builtin_scenario_names() {
-  return {"linear", "linear-queue"};
+  return {"linear", "linear-queue", "cacc-string"};
+}
+
+namespace {
+
+// cacc-string-N: N as written (digits only, at most 4), or −1 for any other name.
+int cacc_string_size(const std::string& name) {
+  const std::string prefix = "cacc-string-";
+  if (name.size() <= prefix.size() || name.size() > prefix.size() + 4 ||
+      name.compare(0, prefix.size(), prefix) != 0 ||
+      name.find_first_not_of("0123456789", prefix.size()) != std::string::npos)
+    return -1;
+  return std::stoi(name.substr(prefix.size()));
+}
+
+}  // namespace
+
+bool is_builtin_scenario(const std::string& name) {
+  const auto names = builtin_scenario_names();
+  return std::find(names.begin(), names.end(), name) != names.end() || cacc_string_size(name) >= 0;
 }
 
 Scenario builtin_scenario(const std::string& name) {
   if (name == "linear") return linear_scenario();
   if (name == "linear-queue") return linear_queue_scenario();
-  throw InputError("scenario",
-                   "unknown built-in scenario '" + name + "' (built-ins: linear, linear-queue)");
+  if (name == "cacc-string") return cacc_string_scenario(8);
+  if (const int n = cacc_string_size(name); n >= 0) {  // the same chain with N vehicles
+    if (n < 2 || n > 1000)
+      throw InputError("scenario",
+                       "cacc-string-N: N must be in [2, 1000], got '" + name.substr(12) + "'");
+    return cacc_string_scenario(n);
+  }
+  throw InputError("scenario", "unknown built-in scenario '" + name +
+                                   "' (built-ins: linear, linear-queue, cacc-string, "
+                                   "cacc-string-N for N in [2, 1000])");
 }
 
 namespace {
 
 std::string num(double v) {
-  std::ostringstream o;
-  o.precision(12);
-  o << v;
-  return o.str();
+  return number_text(v);
 }
 
 // Collects "field: must be in [lo, hi] unit, got v" messages.
@@ -126,11 +188,22 @@ void check_reference(Checker& c, const std::string& f, const ReferenceAxisSpec& 
   for (std::size_t k = 0; k < r.segments.size(); ++k) {
     const std::string g = f + ".segments[" + std::to_string(k) + "]";
     c.positive(g + ".duration", r.segments[k].duration, 1e7, "s");
-    if (r.segments[k].kind == SpeedSegment::Kind::quintic)
-      c.finite(g + ".v_end", r.segments[k].v_end, 200, "m/s");
-    else if (r.segments[k].v_end != 0.0)  // it would be ignored, and lost from scenario.yaml
-      c.errors.push_back(g + ".v_end: a hold segment keeps its speed; v_end is only for kind: " +
-                         "quintic (got " + num(r.segments[k].v_end) + ")");
+    const SpeedSegment& sg = r.segments[k];
+    if (sg.kind == SpeedSegment::Kind::quintic)
+      c.finite(g + ".v_end", sg.v_end, 200, "m/s");
+    else if (sg.v_end != 0.0)  // it would be ignored, and lost from scenario.yaml
+      c.errors.push_back(g + ".v_end: a " + std::string(to_string(sg.kind)) +
+                         " segment does not ramp to a speed; v_end is only for kind: quintic "
+                         "(got " +
+                         num(sg.v_end) + ")");
+    if (sg.kind == SpeedSegment::Kind::sine) {
+      c.finite(g + ".amplitude", sg.amplitude, 200, "m/s");
+      c.positive(g + ".omega", sg.omega, 1e3, "rad/s");
+    } else {
+      for (const auto& [key, value] : {std::pair{".amplitude", sg.amplitude}, {".omega", sg.omega}})
+        if (value != 0.0)
+          c.errors.push_back(g + key + ": only for kind: sine (got " + num(value) + ")");
+    }
   }
 }
 
@@ -203,6 +276,16 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
     c.errors.push_back("topology.edges: only allowed with kind: explicit (kind is " +
                        std::string(to_string(s.topology.kind)) + ")");
 
+  const PlantModel* plant = plant_models().find(s.plant.kind);
+  if (!plant)
+    c.errors.push_back("plant.kind: " + one_of_message(s.plant.kind, plant_models().names()));
+  c.range("plant.tau", s.plant.tau, 1e-4, B::closed, 10, B::closed, "s");
+  const ControllerFamily* family = controller_families().find(s.controller.family);
+  if (!family)
+    c.errors.push_back("controller.family: " +
+                       one_of_message(s.controller.family, controller_families().names()));
+  if (family && plant)
+    if (std::string m = family->plant_mismatch(*plant); !m.empty()) c.errors.push_back(m);
   c.positive("plant.g", s.plant.g, 100, "m/s^2");
   c.nonneg("plant.rho", s.plant.rho, 100, "kg/m^3");
   c.nonneg("plant.k_y", s.plant.k_y, 1e7, "N s/m");
@@ -338,10 +421,17 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
                              std::to_string(o.from) + " -> AV" + std::to_string(o.to) +
                              " is not a link of the topology");
       }
+      if (family)
+        for (std::string& e : family->validation_errors(s, &t)) c.errors.push_back(std::move(e));
       if (topology) topology->emplace(std::move(t));
     } catch (const InputError& e) {
       c.errors.push_back(e.what());
+      if (family)
+        for (std::string& e2 : family->validation_errors(s, nullptr))
+          c.errors.push_back(std::move(e2));
     }
+  } else if (family) {
+    for (std::string& e : family->validation_errors(s, nullptr)) c.errors.push_back(std::move(e));
   }
   return c.errors;
 }

@@ -29,7 +29,7 @@ void FormationCsvSink::on_record(const rt::RunView& v) {
     const double qx = i > 0 ? v.state(i - 1, 0, p) : 0.0, qy = i > 0 ? v.state(i - 1, 1, p) : 0.0;
     const double dist = i > 0 ? std::hypot(qx - px, qy - py) : 0.0;
     fmt::format_to(std::back_inserter(b), ",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", px, py,
-                   core::longitudinal_error(v.model, i, px, qx, rx),
+                   core::longitudinal_error(v.model, i, px, qx, rx, v.state(i, 0, core::slot::v)),
                    core::lateral_error(v.model, i, py, ry), dist);
   }
   b.push_back('\n');

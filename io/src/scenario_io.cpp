@@ -130,8 +130,7 @@ core::Scenario parse_scenario(const std::string& text, const std::string& origin
 core::Scenario load_scenario(const std::string& name_or_path,
                              const std::vector<std::string>& overrides) {
   const auto names = core::builtin_scenario_names();
-  if (std::find(names.begin(), names.end(), name_or_path) != names.end())
-    return finish(builtin_node(name_or_path), overrides);
+  if (core::is_builtin_scenario(name_or_path)) return finish(builtin_node(name_or_path), overrides);
   // Only a regular file of reasonable size: a directory, a device (/dev/zero) or a huge file
   // is refused before it is read.
   constexpr std::uintmax_t kMaxScenarioBytes = 1 << 20;
@@ -151,6 +150,7 @@ core::Scenario load_scenario(const std::string& name_or_path,
   if (!in) {
     std::string all;
     for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+    all += ", cacc-string-N";
     throw InputError("scenario", "cannot open file '" + name_or_path +
                                      "' (and it is not a built-in scenario: " + all + ")");
   }

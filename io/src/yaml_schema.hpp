@@ -16,6 +16,10 @@ void visit_reference(V& v, core::ReferenceAxisSpec& r) {
     v.field("duration", s.duration);
     if (s.kind == core::SpeedSegment::Kind::quintic || V::writing == false)
       v.optional("v_end", s.v_end, s.v_end);
+    if (s.kind == core::SpeedSegment::Kind::sine || V::writing == false) {
+      v.optional("amplitude", s.amplitude, s.amplitude);
+      v.optional("omega", s.omega, s.omega);
+    }
   });
 }
 
@@ -52,6 +56,8 @@ void visit_scenario(V& v, core::Scenario& s) {
     });
   });
   v.group("plant", [&] {
+    v.optional("kind", s.plant.kind, std::string("point-mass"));
+    v.optional("tau", s.plant.tau, 0.1);
     v.field("g", s.plant.g);
     v.field("rho", s.plant.rho);
     v.field("k_y", s.plant.k_y);
@@ -81,6 +87,14 @@ void visit_scenario(V& v, core::Scenario& s) {
   });
   v.group("controller", [&] {
     auto& c = s.controller;
+    v.optional("family", c.family, std::string("paper"));
+    v.optional_group("cacc", [&] {
+      v.optional("k_p", c.cacc.k_p, 0.2);
+      v.optional("k_d", c.cacc.k_d, 0.7);
+      v.optional("h", c.cacc.h, 0.5);
+      v.optional("lane_kp", c.cacc.lane_kp, 1.0);
+      v.optional("lane_kd", c.cacc.lane_kd, 2.0);
+    });
     v.field("K1", c.K1);
     v.field("K2", c.K2);
     v.field("C1", c.C1);

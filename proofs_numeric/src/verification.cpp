@@ -14,7 +14,7 @@ double recording_bytes(const core::Scenario& s) {
 }
 
 Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
-                       const std::vector<std::string>& also) {
+                       const std::vector<std::string>& also, const std::vector<double>& omegas) {
   for (const auto& id : also) claim(id);  // an unknown id fails before the run
   if (recording_bytes(s) > kMaxRecordingBytes)
     throw core::InputError(
@@ -37,6 +37,7 @@ Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
     for (const Claim* c : claims().all()) {
       if (!c->by_default() && std::find(also.begin(), also.end(), c->name()) == also.end())
         continue;
+      if (!c->applies_to(*ex.model().family)) continue;
       Verdict v = make_verdict(c->name(), "not checked: the run diverged", d.vehicle, d.t,
                                Sense::at_least, s.duration);
       v.time = d.t;
@@ -50,9 +51,10 @@ Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
   }
   const core::Topology topology =
       core::Topology::build(s.topology, static_cast<int>(s.vehicles.size()));
-  const RunRecord rr{s, ex.model(), topology, rec.recording(), metrics.metrics()};
+  const RunRecord rr{s, ex.model(), topology, rec.recording(), metrics.metrics(), omegas};
   for (const Claim* c : claims().all()) {
     if (!c->by_default() && std::find(also.begin(), also.end(), c->name()) == also.end()) continue;
+    if (!c->applies_to(*ex.model().family)) continue;
     ClaimOutcome o{c, c->check(rr)};
     rep.verdicts.insert(rep.verdicts.end(), o.result.verdicts.begin(), o.result.verdicts.end());
     rep.claims.push_back(std::move(o));

@@ -20,16 +20,18 @@ void CsvSink::on_start(const RunView&) {
 void CsvSink::on_record(const RunView& v) {
   fmt::memory_buffer b;
   for (std::size_t i = 0; i < v.vehicles.size(); ++i) {
-    const core::AxisTerms ax = v.terms(i, 0), ay = v.terms(i, 1);
+    core::AxisTerms terms[2];
+    v.terms(i, terms);
+    const core::AxisTerms &ax = terms[0], &ay = terms[1];
     const auto& u = v.vehicles[i].held.u;
     fmt::format_to(std::back_inserter(b),
                    "{:.6f},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}"
                    ",{:.9g},{:.9g},"
                    "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
                    v.t, i + 1, v.state(i, 0, p), v.state(i, 1, p), v.state(i, 0, core::slot::v),
-                   v.state(i, 1, core::slot::v), v.state(i, 0, p_hat), v.state(i, 1, p_hat),
-                   v.state(i, 0, v_hat), v.state(i, 1, v_hat), u[0], u[1], ax.u_bar, ay.u_bar,
-                   ax.z1, ay.z1, ax.z2, ay.z2, ax.d.q, ay.d.q);
+                   v.state(i, 1, core::slot::v), v.estimate(i, 0, 0), v.estimate(i, 1, 0),
+                   v.estimate(i, 0, 1), v.estimate(i, 1, 1), u[0], u[1], ax.u_bar, ay.u_bar, ax.z1,
+                   ay.z1, ax.z2, ay.z2, ax.d.q, ay.d.q);
   }
   traj_->write(b.data(), static_cast<std::streamsize>(b.size()));
 }

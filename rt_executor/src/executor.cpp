@@ -48,6 +48,7 @@ Executor::Executor(const core::Scenario& s, ExecutorOptions o)
       policy_(*model_.policy),
       policy_needs_udot_(policy_.needs_control_derivative()),
       policy_checks_(policy_.checks_at_samples()),
+      senses_gap_(model_.family->senses_gap()),
       T_ticks_(to_ticks(s.measurement.T)),
       duration_ticks_(to_ticks(s.duration)),
       record_ticks_(to_ticks(s.metrics.record_interval)) {
@@ -190,14 +191,20 @@ void Executor::handle_sample(const Event& e, Sink&) {
         queue_->insert(tick, Phase::trigger, static_cast<std::uint32_t>(i + 1), kCheck, 0);
       continue;
     }
-    for (int a = 0; a < core::kAxes; ++a)
-      v.held.p_meas[a] =
-          sensed_position(i, a, t) +
+    double noise[2], offset[2] = {0.0, 0.0};
+    for (int a = 0; a < core::kAxes; ++a) {
+      noise[a] =
           core::measurement_noise(scenario_.seed, model_.vehicles[i].id, a, k, model_.zeta_bar);
+      v.held.p_meas[a] = sensed_position(i, a, t) + noise[a];
+    }
     if (sensor_faults_ && !sensor_offsets_[i].empty()) {  // bias and spikes
-      double offset[2];
       sensor_offset(i, k, tick, offset);
       for (int a = 0; a < core::kAxes; ++a) v.held.p_meas[a] += offset[a];
+    }
+    if (senses_gap_ && i > 0) {  // the range sensor, with the x measurement's errors (§13)
+      const core::StateVector &x = v.x, &prev = vehicles_[i - 1].x;
+      v.held.gap = prev[core::slot::p] - x[core::slot::p] + noise[0] + offset[0];
+      v.held.gap_rate = prev[core::slot::v] - x[core::slot::v];
     }
     integrator_->held_changed(i);
     if (checks) queue_->insert(tick, Phase::trigger, static_cast<std::uint32_t>(i + 1), kCheck, 0);
@@ -255,7 +262,7 @@ void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended
   if (v.last_trigger_tick >= 0) rec.since_last = seconds(tick - v.last_trigger_tick);
 
   core::AxisTerms terms[2];
-  core::ideal_control(m, model_.reference, v.held, t, v.x.data(), terms);
+  m.controller->control(m, model_.reference, v.held, t, v.x.data(), terms);
   // The actuator applies ū within its saturation and rate limits (docs/model.md §3).
   const double since = v.last_trigger_tick >= 0 ? seconds(tick - v.last_trigger_tick) : -1.0;
   for (int a = 0; a < core::kAxes; ++a)
@@ -264,8 +271,8 @@ void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended
   integrator_->held_changed(i);
 
   if (policy_needs_udot_)
-    core::control_derivative(m, model_.reference, v.held, t, v.x.data(), terms, model_.udot_step,
-                             rec.u_dot);
+    m.controller->control_derivative(m, model_.reference, v.held, t, v.x.data(), terms,
+                                     model_.udot_step, rec.u_dot);
   const core::NextTrigger n = policy_.next_trigger({tp, t, model_.T, v.held.u, rec.u_dot});
   rec.next_term = n.term;
   v.next_trigger = {};
@@ -288,9 +295,11 @@ void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended
   pk.t_s = t;
   pk.seq = ++v.packets_sent;
   const int stride = m.axis_stride();
+  const auto p_hat = static_cast<std::size_t>(m.controller->estimate_slot(0)),
+             v_hat = static_cast<std::size_t>(m.controller->estimate_slot(1));
   for (int a = 0; a < core::kAxes; ++a) {
-    pk.p_hat[a] = v.x[static_cast<std::size_t>(a * stride + core::slot::p_hat)];
-    pk.v_hat[a] = v.x[static_cast<std::size_t>(a * stride + core::slot::v_hat)];
+    pk.p_hat[a] = v.x[static_cast<std::size_t>(a * stride) + p_hat];
+    pk.v_hat[a] = v.x[static_cast<std::size_t>(a * stride) + v_hat];
     pk.u[a] = v.held.u[a];
   }
   for (std::uint32_t l = link_offset_[i]; l < link_offset_[i + 1]; ++l) {
@@ -339,9 +348,10 @@ void Executor::handle_check(const Event& e, Sink& sink) {
   const std::int64_t tick = e.key.tick;
   advance(i, tick);
   VehicleRuntime& v = vehicles_[i];
-  double u_bar[2];
-  core::ideal_control(model_.vehicles[i], model_.reference, v.held, seconds(tick), v.x.data(),
-                      u_bar);
+  const core::VehicleModel& m = model_.vehicles[i];
+  core::AxisTerms terms[2];
+  m.controller->control(m, model_.reference, v.held, seconds(tick), v.x.data(), terms);
+  const double u_bar[2] = {terms[0].u_bar, terms[1].u_bar};
   const std::optional<core::TriggerTerm> term = policy_.check(model_.trigger, v.held.u, u_bar);
   if (!term) return;
   if (v.next_trigger.valid()) queue_->cancel(v.next_trigger);

@@ -6,7 +6,6 @@
 namespace platoon::rt {
 
 using core::slot::p;
-using core::slot::p_hat;
 
 void MetricsSink::on_start(const RunView& v) {
   m_.vehicles.assign(v.vehicles.size(), VehicleMetrics{});
@@ -23,14 +22,15 @@ void MetricsSink::on_sample(const RunView& v) {
     VehicleMetrics& vm = m_.vehicles[i];
     const double px = v.state(i, 0, p), py = v.state(i, 1, p);
     const double prev_x = i > 0 ? v.state(i - 1, 0, p) : 0.0;
-    const double e_long = core::longitudinal_error(v.model, i, px, prev_x, rx.p);
+    const double e_long =
+        core::longitudinal_error(v.model, i, px, prev_x, rx.p, v.state(i, 0, core::slot::v));
     if (i > 0) {
       const double gap = prev_x - px;
       vm.min_spacing = std::min(vm.min_spacing, gap);
       if (gap <= 0) m_.spacing_reversed = true;
     }
     const double e_lat = core::lateral_error(v.model, i, py, ry.p);
-    const double eo = std::hypot(px - v.state(i, 0, p_hat), py - v.state(i, 1, p_hat));
+    const double eo = std::hypot(px - v.estimate(i, 0, 0), py - v.estimate(i, 1, 0));
     vm.max_observer_error_all = std::max(vm.max_observer_error_all, eo);
     if (std::fabs(e_lat) > lateral_uub_) vm.lateral_settling_time = t;
     vm.lateral_settled = std::fabs(e_lat) <= lateral_uub_;
@@ -43,8 +43,10 @@ void MetricsSink::on_sample(const RunView& v) {
     }
     // C2: the hold error at this sample instant (ū is continuous across the sample itself).
     double rho = 0;
+    core::AxisTerms terms[2];
+    v.terms(i, terms);
     for (int a = 0; a < core::kAxes; ++a) {
-      const double ub = v.terms(i, a).u_bar;
+      const double ub = terms[a].u_bar;
       const double u = v.vehicles[i].held.u[a];
       rho = std::max(rho, std::fabs(u - ub) / core::hold_threshold(v.model.trigger, u));
     }

@@ -22,8 +22,10 @@ void Recorder::on_sample(const RunView& v) {
     SampleRow r;
     r.t = v.t;
     r.x = v.vehicles[i].x;
+    core::AxisTerms terms[2];
+    v.terms(i, terms);
     for (int a = 0; a < core::kAxes; ++a) {
-      const core::AxisTerms at = v.terms(i, a);
+      const core::AxisTerms& at = terms[a];
       r.u[a] = v.vehicles[i].held.u[a];
       r.u_bar[a] = at.u_bar;
       r.z1[a] = at.z1;

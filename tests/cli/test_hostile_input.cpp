@@ -75,6 +75,20 @@ TEST(HostileInput, BadInputExitsTwoNamingTheField) {
       {"run linear --set integrator.atol=5e-324", "integrator.atol"},
       {"run linear --set trigger.T_max=1e-12", "trigger.T_max"},
       {"run linear --set trigger.T_p=1e-9", "trigger.T_p"},
+      // Controller and plant constants (docs/model.md §13).
+      {"run cacc-string --set plant.tau=0", "plant.tau: must be in [0.0001, 10]"},
+      {"run cacc-string --set plant.tau=-1", "plant.tau"},
+      {"run cacc-string --set controller.cacc.h=-0.1", "controller.cacc.h: must be in [0, 100]"},
+      {"run cacc-string --set controller.cacc.k_p=0", "controller.cacc.k_p: must be in (0, 1000]"},
+      {"run cacc-string --set controller.cacc.k_p=-2", "controller.cacc.k_p"},
+      {"run cacc-string --set controller.family=cac", "did you mean 'cacc'"},
+      {"run cacc-string --set plant.kind=linear-lagg", "did you mean 'linear-lag'"},
+      {"run cacc-string --set plant.kind=point-mass", "needs a plant with an acceleration state"},
+      {"run linear --set plant.kind=linear-lag", "needs a plant of 2 states per axis"},
+      {"run cacc-string --set topology.kind=bidirectional --set controller.cacc.k_d=0.01",
+       "controller.cacc.k_d: must exceed plant.tau * k_p"},
+      {"run cacc-string-1", "N must be in [2, 1000]"},
+      {"run cacc-string-x", "cacc-string-N"},
   };
   for (const auto& c : cases) {
     const Result r = run(c.args + " " + kShort + " --out " + out.string());

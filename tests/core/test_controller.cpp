@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "platoon/core/plant_model.hpp"
 #include "platoon/core/platoon.hpp"
 
 using namespace platoon::core;
@@ -200,4 +201,23 @@ TEST(Controller, RotatedDisturbanceMatchesDirectSines) {
     // |d| ≤ 200 N and the angles reach ~|ω|·60 rad, whose own rounding is ~|θ|·1.1e-16.
     EXPECT_LT(worst, 200.0 * (60.0 * std::fmax(w, 2.1) + 10.0) * 4e-16) << "w = " << w;
   }
+}
+
+// The paper's right-hand side inlines the point-mass plant (VehicleModel::point_mass); through
+// the registered plant it must give the same bits.
+TEST(Controller, InlinedPointMassEqualsTheRegisteredPlant) {
+  VehicleModel m = lone_vehicle();
+  const auto ref = still_reference();
+  HeldInputs in;
+  in.p_meas[0] = 0.3;
+  in.u[0] = 0.7;
+  in.u[1] = -0.2;
+  StateVector x{};
+  for (int j = 0; j < m.state_size(); ++j) x[static_cast<std::size_t>(j)] = 0.1 * (j + 1);
+  StateVector inlined{}, dispatched{};
+  vehicle_rhs(m, ref, in, 1.25, x.data(), inlined.data());
+  m.point_mass = false;
+  m.plant_model = &plant_model("point-mass");
+  vehicle_rhs(m, ref, in, 1.25, x.data(), dispatched.data());
+  EXPECT_EQ(std::memcmp(inlined.data(), dispatched.data(), sizeof inlined), 0);
 }

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "platoon/core/scenario.hpp"
 
 using namespace platoon::core;
@@ -48,4 +50,27 @@ TEST(Reference, SpeedIsDerivativeOfPosition) {
     EXPECT_NEAR((r.at(t + h, 0).p - r.at(t - h, 0).p) / (2 * h), r.at(t, 0).v, 1e-6) << "t = " << t;
     EXPECT_NEAR((r.at(t + h, 0).v - r.at(t - h, 0).v) / (2 * h), r.at(t, 0).a, 1e-6) << "t = " << t;
   }
+}
+
+// A sine segment: v = v0 + A sin ωτ, r̈ = Aω cos ωτ; r, ṙ, r̈ consistent by central differences,
+// continuous into the hold that follows (whose speed is the segment's last), and exact at the
+// knots: after a whole period the speed is back to v0 and the distance is v0·P.
+TEST(Reference, SineSegmentIsConsistentAndContinuous) {
+  using K = SpeedSegment::Kind;
+  const double w = 0.5, P = 2 * 3.14159265358979323846 / w;
+  const ReferenceAxisSpec spec{
+      10.0, 20.0, {{K::hold, 2.0, 0, 0, 0}, {K::sine, P, 0, 1.5, w}, {K::sine, 1.0, 0, 1.0, 2.0}}};
+  const ReferenceAxis r(spec);
+  EXPECT_NEAR(r.at(2.0 + P).v, 20.0, 1e-12);
+  EXPECT_NEAR(r.at(2.0 + P).p - r.at(2.0).p, 20.0 * P, 1e-9);
+  EXPECT_NEAR(r.at(2.0 + P / 4).v, 21.5, 1e-12);
+  EXPECT_NEAR(r.at(2.0).a, 1.5 * w, 1e-12);  // the sine starts with its slope
+  for (double t : {2.5, 5.0, 13.9, 2.0 + P + 0.5, 50.0}) {
+    const double h = 1e-5;
+    EXPECT_NEAR((r.at(t + h).p - r.at(t - h).p) / (2 * h), r.at(t).v, 1e-6) << "t = " << t;
+    EXPECT_NEAR((r.at(t + h).v - r.at(t - h).v) / (2 * h), r.at(t).a, 1e-6) << "t = " << t;
+  }
+  const double end = 3.0 + P;  // into the final hold: the speed at the last segment's end
+  EXPECT_NEAR(r.at(end + 1.0).v, 20.0 + std::sin(2.0), 1e-12);
+  EXPECT_NEAR(r.at(end + 1e-9).p, r.at(end - 1e-9).p, 1e-7);
 }

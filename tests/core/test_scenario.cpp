@@ -129,6 +129,6 @@ TEST(Scenario, VEndOnlyOnQuinticSegments) {
   Scenario s = linear_scenario();
   ASSERT_EQ(s.reference_x.segments[0].kind, SpeedSegment::Kind::hold);
   s.reference_x.segments[0].v_end = 15.0;
-  EXPECT_NE(only_error(s).find("reference.x.segments[0].v_end: a hold segment keeps its speed"),
+  EXPECT_NE(only_error(s).find("reference.x.segments[0].v_end: a hold segment does not ramp"),
             std::string::npos);
 }

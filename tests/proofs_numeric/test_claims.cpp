@@ -86,10 +86,11 @@ int run_binary(const std::string& args, std::string& out) {
 
 }  // namespace
 
-// Every registered claim has its must-fail and must-pass cases in this file: registering a
-// claim without adding them makes this test fail.
+// Every registered claim has its must-fail and must-pass cases in this file (C7-frequency's in
+// test_string_stability.cpp): registering a claim without adding them makes this test fail.
 TEST(Claims, EveryRegisteredClaimIsTestedToFail) {
-  const std::set<std::string> tested = {"C1", "C2", "C3", "C3-trend", "C4", "C5", "C6", "C7"};
+  const std::set<std::string> tested = {"C1", "C2", "C3", "C3-trend",    "C4",
+                                        "C5", "C6", "C7", "C7-frequency"};
   std::set<std::string> registered;
   for (const auto* c : proofs::claims().all()) registered.emplace(c->name());
   EXPECT_EQ(registered, tested);
@@ -257,7 +258,7 @@ TEST(Verify, LinearSelfGuard) {
   const proofs::Report rep = proofs::verify_scenario(s);
   bool c7_fails = false;
   for (const auto& v : rep.verdicts) {
-    if (v.claim == "C7") c7_fails = c7_fails || !v.pass;
+    if (v.claim == "C7") c7_fails = c7_fails || (v.asserted && !v.pass);
     if (v.claim != "C4" && v.claim != "C7") {
       EXPECT_TRUE(v.pass) << v.claim << " AV" << v.vehicle << ": " << v.detail;
     }
@@ -401,36 +402,47 @@ TEST(C3Trend, VerdictMatchesItsPoints) {
   }
 }
 
-// Two vehicles on `linear`'s model: AV1's error to the reference e1(t) = 0.2 sin t, AV2's to its
-// spacing k·e1(t). k = 2 doubles the error down the chain: both gains are 2, fail. k = 0.5
-// halves it: both 0.5, pass. Only t ≥ t_settle counts: a larger AV2 error before it changes
-// nothing.
+// Three vehicles on `linear`'s model: AV1's error to the reference e1(t) = 0.2 sin t, AV2's to
+// its spacing e2 = 0.3 sin t, AV3's k·e2. k = 2 doubles the spacing error down the chain: both
+// gains of the pair (AV2, AV3) are 2, fail; k = 0.5 halves it: 0.5, pass. The pair (AV1, AV2),
+// gain 1.5, compares a spacing error with a tracking error: reported, never failing the claim.
+// Only t ≥ t_settle counts: a larger AV3 error before it changes nothing.
 TEST(C7, AmplificationDownTheChain) {
   for (const double k : {2.0, 0.5}) {
     core::Scenario s = core::linear_scenario();
-    s.vehicles.resize(2);
+    s.vehicles.resize(3);
     const core::PlatoonModel pm = core::build_platoon(s);
-    const core::Topology topology = core::Topology::build(s.topology, 2);
+    const core::Topology topology = core::Topology::build(s.topology, 3);
     rt::Recording rec;
-    rec.samples.resize(2);
+    rec.samples.resize(3);
     rt::PlatoonMetrics metrics;
     for (int j = 0; j <= 4000; ++j) {
       const double t = 0.01 * j;
-      const double e1 = 0.2 * std::sin(t), e2 = t < s.metrics.t_settle ? 5.0 : k * e1;
-      rt::SampleRow a, b;
-      a.t = b.t = t;
+      const double e1 = 0.2 * std::sin(t), e2 = 0.3 * std::sin(t),
+                   e3 = t < s.metrics.t_settle ? 5.0 : k * e2;
+      rt::SampleRow a, b, c;
+      a.t = b.t = c.t = t;
       a.x[core::slot::p] = pm.reference.at(t, 0).p + pm.vehicles[0].delta[0] + e1;
       b.x[core::slot::p] =
           a.x[core::slot::p] - (pm.vehicles[0].delta[0] - pm.vehicles[1].delta[0]) - e2;
+      c.x[core::slot::p] =
+          b.x[core::slot::p] - (pm.vehicles[1].delta[0] - pm.vehicles[2].delta[0]) - e3;
       rec.samples[0].push_back(a);
       rec.samples[1].push_back(b);
+      rec.samples[2].push_back(c);
     }
     const auto v = proofs::claim("C7").check({s, pm, topology, rec, metrics}).verdicts;
-    ASSERT_EQ(v.size(), 2u);
+    ASSERT_EQ(v.size(), 4u);
     for (const auto& x : v) {
+      if (x.vehicle == 2) {
+        EXPECT_NEAR(x.measured, 1.5, 1e-9) << x.what;
+        EXPECT_FALSE(x.asserted) << x.what;
+        continue;
+      }
+      EXPECT_EQ(x.vehicle, 3);
+      EXPECT_TRUE(x.asserted);
       EXPECT_NEAR(x.measured, k, 1e-9) << x.what;
       EXPECT_EQ(x.pass, k <= 1.0) << x.what;
-      EXPECT_EQ(x.vehicle, 2);
     }
   }
 }

@@ -29,6 +29,7 @@ class C3Uub final : public Claim {
     for (std::size_t i = 0; i < n; ++i) {
       const core::VehicleModel& m = r.model.vehicles[i];
       const int st = m.axis_stride();
+      const bool paper = r.model.family->adaptive_backstepping();
       double b_long = 0, b_lat = 0, b_z1 = 0, b_z2 = 0, b_ep = 0, b_ev = 0, b_w = 0, b_th = 0;
       double t_long = NAN, t_lat = NAN, settle_long = 0;
       bool finite = true;
@@ -38,7 +39,7 @@ class C3Uub final : public Claim {
           finite = finite && std::isfinite(s.x[static_cast<std::size_t>(j)]);
         const double rx = r.model.reference.at(s.t, 0).p, ry = r.model.reference.at(s.t, 1).p;
         const double prev_x = i > 0 ? r.rec.samples[i - 1][k].x[p] : 0.0;
-        const double e_long = core::longitudinal_error(r.model, i, s.x[p], prev_x, rx);
+        const double e_long = core::longitudinal_error(r.model, i, s.x[p], prev_x, rx, s.x[v]);
         const double e_lat =
             core::lateral_error(r.model, i, s.x[static_cast<std::size_t>(st + p)], ry);
         if (std::fabs(e_long) > ms.spacing_uub) settle_long = s.t;
@@ -50,6 +51,7 @@ class C3Uub final : public Claim {
           const double* x = s.x.data() + a * st;
           b_z1 = std::max(b_z1, std::fabs(s.z1[a]));
           b_z2 = std::max(b_z2, std::fabs(s.z2[a]));
+          if (!paper) continue;  // the observer, Θ̂ and Ŵ exist in the paper's family only
           b_ep = std::max(b_ep, std::fabs(x[p] - x[p_hat]));
           b_ev = std::max(b_ev, std::fabs(x[v] - x[v_hat]));
           b_th = std::max(b_th, std::fabs(x[theta]));
@@ -57,10 +59,15 @@ class C3Uub final : public Claim {
         }
         b_w = std::max(b_w, std::sqrt(wn));
       }
-      const std::string others = fmt::format(
-          "ultimate bounds after t_settle: |z1| {:.3g}, |z2| {:.3g}, |p-p^| {:.3g}, "
-          "|v-v^| {:.3g}, |W^| {:.3g}, Theta^ {:.3g}; all finite: {}",
-          b_z1, b_z2, b_ep, b_ev, b_w, b_th, finite ? "yes" : "NO");
+      const std::string others =
+          paper ? fmt::format(
+                      "ultimate bounds after t_settle: |z1| {:.3g}, |z2| {:.3g}, |p-p^| "
+                      "{:.3g}, |v-v^| {:.3g}, |W^| {:.3g}, Theta^ {:.3g}; all finite: {}",
+                      b_z1, b_z2, b_ep, b_ev, b_w, b_th, finite ? "yes" : "NO")
+                : fmt::format(
+                      "ultimate bounds after t_settle: |z1| {:.3g}, |z2| {:.3g}; all "
+                      "finite: {}",
+                      b_z1, b_z2, finite ? "yes" : "NO");
       const int av = static_cast<int>(i + 1);
       Verdict lg = make_verdict(name(), "ultimate |longitudinal error| [m]", av, b_long,
                                 Sense::at_most, ms.spacing_uub);

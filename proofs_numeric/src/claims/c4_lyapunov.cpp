@@ -76,6 +76,10 @@ class C4Lyapunov final : public Claim {
            "reported as a diagnostic";
   }
   bool explain_always() const noexcept override { return true; }
+  // V is built from the paper's z1, z2, observer errors, W̃ and Θ̃ (docs/claims.md C4).
+  bool applies_to(const core::ControllerFamily& f) const override {
+    return f.adaptive_backstepping();
+  }
   // Finding (2) of docs/verification.md: V ≈ ½‖W*‖²/Γ does not decay without persistent
   // excitation, so C4 fails on almost every case; it is reported there, not asserted.
   bool expected_on_random_cases(const RunRecord&) const override { return false; }

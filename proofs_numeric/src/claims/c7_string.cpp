@@ -1,7 +1,11 @@
 // C7 string stability (docs/claims.md C7): spacing errors must not grow down the platoon. For
 // every consecutive pair (AV_{i−1}, AV_i), i ≥ 2, the amplification of the longitudinal
 // formation error e_i (core::longitudinal_error: AV1's to the reference, the others' to their
-// predecessor's spacing) over [t_settle, end] in ℓ2 and ℓ∞, asserted ≤ 1 (no tolerance).
+// predecessor's spacing, less h v_i for a time-headway family) over [t_settle, end] in ℓ2 and
+// ℓ∞, asserted ≤ 1 (no tolerance) for i ≥ 3, where both are spacing errors. The first pair
+// compares AV2's spacing error with AV1's error to the reference, a different quantity (AV1
+// tracks the exact reference; the chain's string stability is about what its followers do with
+// AV1's motion: Ploeg et al. 2014): reported, not asserted.
 #include "builtin.hpp"
 
 namespace platoon::proofs {
@@ -16,7 +20,8 @@ class C7String final : public Claim {
   }
   std::string_view scope() const noexcept override {
     return "asserted: ||e_i|| / ||e_{i-1}|| <= 1 in l2 and l-infinity after t_settle, for every "
-           "consecutive pair in platoon order";
+           "consecutive pair of spacing errors (i >= 3); AV2 against AV1's tracking error "
+           "reported";
   }
   // The paper claims nothing about string stability; whether it holds is a finding
   // (docs/verification.md), not a property every random case must have.
@@ -37,7 +42,8 @@ class C7String final : public Claim {
       for (std::size_t i = 0; i < n; ++i) {
         const double p = r.rec.samples[i][k].x[core::slot::p];
         const double prev = i > 0 ? r.rec.samples[i - 1][k].x[core::slot::p] : 0.0;
-        const double e = core::longitudinal_error(r.model, i, p, prev, rx);
+        const double e =
+            core::longitudinal_error(r.model, i, p, prev, rx, r.rec.samples[i][k].x[core::slot::v]);
         finite = finite && std::isfinite(e);
         sq[i] += e * e;
         if (std::fabs(e) > peak[i]) peak[i] = std::fabs(e), t_peak[i] = t;
@@ -65,6 +71,10 @@ class C7String final : public Claim {
       b.time = t_peak[i];
       b.detail = fmt::format("max |e| AV{} {:.4g} m at t = {:.3f} s, AV{} {:.4g} m at t = {:.3f} s",
                              av - 1, peak[i - 1], t_peak[i - 1], av, peak[i], t_peak[i]);
+      if (i == 1) {
+        a.asserted = b.asserted = false;
+        a.detail += "; reported: AV1's error is to the reference, not a spacing error";
+      }
       out.verdicts.push_back(std::move(a));
       out.verdicts.push_back(std::move(b));
     }

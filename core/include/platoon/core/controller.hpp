@@ -48,16 +48,37 @@ struct NeighbourLink {
   double delta[2] = {0, 0};  // δ_j
 };
 
+class ControllerFamily;
+class PlantModel;
+
+// The linear CACC family's gains (docs/model.md §13).
+struct CaccGains {
+  double k_p = 0.2, k_d = 0.7, h = 0.5;
+  double lane_kp = 1.0, lane_kd = 2.0;
+  bool feedforward = true;  // false: ACC (no u_{i−1} term)
+  double d_r = 0.0;         // standstill distance δ_{i−1,x} − δ_{i,x} [m]
+};
+
 struct VehicleModel {
   int id = 1;  // node id (AV<id>)
+  // The registered implementations this vehicle runs (controller_family.hpp, plant_model.hpp);
+  // build_platoon sets them. nullptr: the paper's (a model built by hand in tests).
+  const ControllerFamily* controller = nullptr;
+  const PlantModel* plant_model = nullptr;
+  int stride = 0;  // entries per axis block; 0: the paper's layout, axis_size(rbf.count)
+  // plant_model is the built-in point-mass (or nullptr): the paper's right-hand side inlines its
+  // two lines instead of two virtual calls per evaluation (~6 % of a `linear` run).
+  bool point_mass = true;
   PlantParams plant;
   ControllerGains gains;
+  CaccGains cacc;
+  int predecessor = -1;  // index into `in` of AV<id−1>'s link (CACC); −1: none
   RbfNetwork rbf;
   double delta[2] = {0, 0};       // δ_i
   double b = 0.0;                 // pinning b_i ∈ {0, 1}
   std::vector<NeighbourLink> in;  // in-neighbours (a_ij = 1)
   double c = 1.0;                 // c_i = Σ_j a_ij + b_i > 0
-  int axis_stride() const noexcept { return axis_size(rbf.count); }
+  int axis_stride() const noexcept { return stride != 0 ? stride : axis_size(rbf.count); }
   int state_size() const noexcept { return kAxes * axis_stride(); }
 };
 
@@ -74,6 +95,10 @@ struct Packet {
 // the newest packet of each in-neighbour (parallel to VehicleModel::in).
 struct HeldInputs {
   double p_meas[2] = {0, 0};
+  // A range sensor's ZOH sample of the gap p_{i−1,x} − p_{i,x} (with the x measurement's noise
+  // and faults) and of the closing speed v_{i−1,x} − v_{i,x}, for families that sense it
+  // (ControllerFamily::senses_gap; docs/model.md §13).
+  double gap = 0, gap_rate = 0;
   double u[2] = {0, 0};
   std::vector<Packet> neighbours;
 };
@@ -134,11 +159,18 @@ class TimeTermsCache {
   // Brings the cache to time t.
   void update(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
               double t) noexcept;
+  // Brings only the disturbance to time t (a family without q, q̇: docs/model.md §13).
+  void update_disturbance(const PlantParams& p, double t) noexcept {
+    if (disturbance_valid_ && t == t_disturbance_) return;
+    rotate_disturbance(p, t);
+    t_disturbance_ = t;
+    disturbance_valid_ = true;
+  }
   double disturbance(int axis) const noexcept { return disturbance_[axis]; }
   const Desired& desired(int axis) const noexcept { return desired_[axis]; }
 
  private:
-  void update_disturbance(const PlantParams& p, double t) noexcept;
+  void rotate_disturbance(const PlantParams& p, double t) noexcept;
   double t_disturbance_ = 0.0, t_desired_ = 0.0;
   bool disturbance_valid_ = false, desired_valid_ = false;
   double disturbance_[2] = {0, 0};

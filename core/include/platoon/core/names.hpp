@@ -50,6 +50,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 // max(2, |got|/3)); empty otherwise.
 std::string closest_name(std::string_view got, const std::vector<std::string_view>& known);
 
+// A number as validation messages print it (12 significant digits, no trailing zeros).
+std::string number_text(double v);
+
 // "must be one of a, b, c, got 'x' (did you mean 'y'?)": the one wording every named choice uses.
 std::string one_of_message(std::string_view got, const std::vector<std::string_view>& known);
 

@@ -23,6 +23,7 @@ struct ForceWindow {
 
 struct PlantParams {
   double mass = 1800.0;           // m_i [kg]
+  double tau = 0.1;               // linear-lag: actuator time constant τ [s] (docs/model.md §13)
   double mass_actuator = 1800.0;  // m̂_i [kg]: F = m̂ u
   double c_r = 0.01;              // rolling resistance coefficient
   double cda = 0.68;              // drag area [m²]

@@ -9,16 +9,22 @@
 namespace platoon::core {
 
 struct SpeedSegment {
-  enum class Kind { hold, quintic };
+  // hold: constant speed; quintic: an S-curve ramp to v_end; sine: v0 + amplitude·sin(omega·τ)
+  // (a leader perturbation for string stability, docs/model.md §2).
+  enum class Kind { hold, quintic, sine };
   Kind kind = Kind::hold;
-  double duration = 0.0;  // s
-  double v_end = 0.0;     // m/s; the speed at the end of a quintic ramp (ignored for hold)
+  double duration = 0.0;   // s
+  double v_end = 0.0;      // m/s; the speed at the end of a quintic ramp (quintic only)
+  double amplitude = 0.0;  // m/s (sine only)
+  double omega = 0.0;      // rad/s (sine only)
   bool operator==(const SpeedSegment&) const = default;
 };
 template <>
 struct EnumNames<SpeedSegment::Kind> {
   static constexpr std::pair<SpeedSegment::Kind, std::string_view> values[] = {
-      {SpeedSegment::Kind::hold, "hold"}, {SpeedSegment::Kind::quintic, "quintic"}};
+      {SpeedSegment::Kind::hold, "hold"},
+      {SpeedSegment::Kind::quintic, "quintic"},
+      {SpeedSegment::Kind::sine, "sine"}};
 };
 
 // One axis: initial position and speed, then segments; after the last segment the speed holds.
@@ -44,7 +50,8 @@ class ReferenceAxis {
  private:
   struct Piece {
     double t0, t1, p0, v0, v1;
-    bool quintic;
+    SpeedSegment::Kind kind;
+    double amplitude, omega;  // sine
   };
   std::vector<Piece> pieces_;  // the last piece extends to +infinity as a hold
 };

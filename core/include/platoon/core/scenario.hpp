@@ -30,6 +30,10 @@ struct VehicleSpec {
 };
 
 struct PlantSpec {
+  // A name in the plant registry (plant_model.hpp): `point-mass` (the paper's, docs/model.md §3)
+  // or `linear-lag` (ṗ = v, v̇ = a, τȧ = −a + u: docs/model.md §13).
+  std::string kind = "point-mass";
+  double tau = 0.1;  // linear-lag: the actuator's time constant τ [s]
   double g = 9.81, rho = 1.225, k_y = 900.0;
   DisturbanceSpec disturbance;
   bool saturate = false;
@@ -68,7 +72,19 @@ struct RbfSpec {
   bool operator==(const RbfSpec&) const = default;
 };
 
+// The linear CACC family's constants (docs/model.md §13; Ploeg et al., IEEE T-ITS 2014).
+struct CaccSpec {
+  double k_p = 0.2, k_d = 0.7;          // spacing-error PD gains [1/s², 1/s]
+  double h = 0.5;                       // time headway [s]; 0: constant spacing
+  double lane_kp = 1.0, lane_kd = 2.0;  // lateral lane-keeping PD [1/s², 1/s]
+  bool operator==(const CaccSpec&) const = default;
+};
+
 struct ControllerSpec {
+  // A name in the controller registry (controller_family.hpp): `paper` (docs/model.md §6–§8),
+  // `cacc` or `acc` (docs/model.md §13).
+  std::string family = "paper";
+  CaccSpec cacc;
   Vec2 K1{1.5, 1.0}, K2{35.0, 5.0};
   double C1 = 8.0, C2 = 8.0;
   double Gamma = 5.0, sigma_W = 0.05, gamma_Theta = 1.0, sigma_Theta = 0.1, epsilon = 0.1;
@@ -195,7 +211,12 @@ struct Scenario {
 // docs/model.md §10.
 Scenario linear_scenario();
 Scenario linear_queue_scenario();
+// `cacc-string` (docs/model.md §13): n vehicles (2..1000) of the linear CACC in a
+// predecessor-following chain, the leader perturbed by a speed sinusoid.
+Scenario cacc_string_scenario(int n = 8);
 std::vector<std::string> builtin_scenario_names();
+// A name builtin_scenario() accepts: one of builtin_scenario_names() or cacc-string-N.
+bool is_builtin_scenario(const std::string& name);
 // Throws InputError naming the known names when `name` is not one.
 Scenario builtin_scenario(const std::string& name);
 

@@ -60,6 +60,9 @@ struct RunRecord {
   const core::Topology& topology;
   const rt::Recording& rec;
   const rt::PlatoonMetrics& metrics;
+  // The leader frequencies [rad/s] of C7-frequency's sweep (`verify --omegas`); empty: its
+  // default grid.
+  std::vector<double> omegas = {};
 };
 
 // Extra numbers a claim reports beside its verdicts (verify.json "details"."<id>"): one record
@@ -97,6 +100,9 @@ class Claim {
   // docs/verification.md reports that the claim fails there: a finding, kept visible, not a
   // test to make pass.
   virtual bool expected_on_random_cases(const RunRecord&) const { return true; }
+  // Whether the claim is about this controller family at all (C4's Lyapunov function is the
+  // paper's); verify skips the claims that do not apply.
+  virtual bool applies_to(const core::ControllerFamily&) const { return true; }
   virtual ClaimResult check(const RunRecord& r) const = 0;
 };
 

@@ -34,7 +34,9 @@ inline constexpr double kMaxRecordingBytes = 4.0 * (1 << 30);
 // Runs the scenario and checks every claim that runs by default, plus those named in `also`
 // (ids of claims that are off by default, e.g. "C3-trend").
 // @throws InputError for a bad scenario or an unknown claim id in `also`.
+// `omegas`: the frequencies of C7-frequency's sweep (empty: its default grid).
 Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts = {},
-                       const std::vector<std::string>& also = {});
+                       const std::vector<std::string>& also = {},
+                       const std::vector<double>& omegas = {});
 
 }  // namespace platoon::proofs

@@ -173,6 +173,7 @@ class Executor {
   std::vector<std::uint32_t> free_packets_;
   const core::TriggerPolicy& policy_;
   const bool policy_needs_udot_, policy_checks_;  // read once: two virtual calls fewer per event
+  const bool senses_gap_;                         // the family's range sensor (docs/model.md §13)
   std::int64_t T_ticks_, duration_ticks_, record_ticks_;
   std::int64_t now_ = 0;
   std::optional<Divergence> divergence_;

@@ -52,14 +52,13 @@ class Integrator {
  protected:
   virtual void do_advance(std::size_t i, const core::VehicleModel& m, VehicleRuntime& v, double t0,
                           double t1) = 0;
-  // dx/dt of vehicle i at t (docs/model.md §3, §6, §8), through its time-terms cache, so that
-  // repeated evaluations at one t (RK4's midpoint stages, CVODE's corrector) share the sines
-  // and the neighbour predictions.
+  // dx/dt of vehicle i at t from its controller family (docs/model.md §3, §6, §8, §13),
+  // through its time-terms cache, so that repeated evaluations at one t (RK4's midpoint
+  // stages, CVODE's corrector) share the sines and the neighbour predictions. m comes from
+  // build_platoon, which always sets m.controller.
   void rhs(std::size_t i, const core::VehicleModel& m, const core::HeldInputs& held, double t,
            const double* x, double* dx) {
-    core::TimeTermsCache& tt = cache_[i];
-    tt.update(m, ref_, held, t);
-    core::vehicle_rhs(m, held, tt, x, dx);
+    m.controller->rhs(m, ref_, held, cache_[i], t, x, dx);
     ++stats_.rhs_evals;
   }
   IntegratorStats stats_;

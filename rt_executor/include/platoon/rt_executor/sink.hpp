@@ -27,15 +27,20 @@ struct RunView {
   const std::vector<VehicleRuntime>& vehicles;
   const core::Scenario& scenario;
 
-  // ū and the shared terms of vehicle index i on one axis, at this view's time.
-  core::AxisTerms terms(std::size_t i, int axis) const {
+  // ū and the shared terms of vehicle index i on both axes, at this view's time, from its
+  // controller family.
+  void terms(std::size_t i, core::AxisTerms out[2]) const {
     const core::VehicleModel& m = model.vehicles[i];
     const VehicleRuntime& v = vehicles[i];
-    return core::axis_terms(m, axis, v.x.data(),
-                            core::desired_trajectory(m, model.reference, v.held, t, axis));
+    core::family_of(m).control(m, model.reference, v.held, t, v.x.data(), out);
   }
   double state(std::size_t i, int axis, int slot) const {
     return vehicles[i].x[static_cast<std::size_t>(axis * model.vehicles[i].axis_stride() + slot)];
+  }
+  // The family's estimate p̂ (which 0) or v̂ (which 1) of vehicle i on one axis (the truth for a
+  // family without an observer).
+  double estimate(std::size_t i, int axis, int which) const {
+    return state(i, axis, core::family_of(model.vehicles[i]).estimate_slot(which));
   }
 };
 

@@ -1,0 +1,104 @@
+#pragma once
+// A controller family: the per-vehicle control law the executor runs between and at events
+// (docs/model.md §8 for the paper's, §13 for the linear CACC). Each family is one file (the
+// built-ins in core/src/controllers/) implementing this interface, registered by name
+// (`controller.family`); docs/extending.md walks through adding one.
+//
+// What a family supplies, and when the executor calls it (rt_executor/executor.hpp):
+//   its state: axis_stride() entries per axis block, after the plant's (plant_model.hpp), set
+//     at t = 0 by initial_state();
+//   between events: rhs() — dx/dt of the whole block (it calls the plant for the plant entries),
+//     with the held values (ZOH measurement, applied input u, newest neighbour packets);
+//   at a trigger t_k: control() — ū(t_k), which the actuator applies and holds, and the terms
+//     the sinks log; control_derivative() — u̇̂(t_k), only when the trigger policy asks;
+//   at a sample: control() again when the policy checks the hold error;
+//   what it broadcasts: the packet's p̂, v̂ come from the slots estimate_slot() names, u is the
+//     applied input; what it reads of its neighbours' packets is its own business in rhs() and
+//     control().
+// Every trigger policy works with every family: a policy sees only u, ū and u̇̂.
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "platoon/core/controller.hpp"
+#include "platoon/core/plant_model.hpp"
+#include "platoon/core/registry.hpp"
+
+namespace platoon::core {
+
+struct PlatoonModel;
+struct Scenario;
+class Topology;
+
+class ControllerFamily {
+ public:
+  virtual ~ControllerFamily() = default;
+  virtual std::string_view name() const noexcept = 0;
+  virtual std::string_view summary() const noexcept = 0;
+
+  // A built-in scenario that runs this family (its name for builtin_scenario): the tests and
+  // benchmarks that iterate the registry start from it.
+  virtual std::string_view example_scenario() const noexcept = 0;
+
+  // Why this family cannot drive `plant` (a message naming plant.kind), or "" when it can.
+  virtual std::string plant_mismatch(const PlantModel& plant) const = 0;
+  // Problems with the scenario that only this family has (its constants, the topology it
+  // needs), each "field: must be ..., got ..."; build_platoon refuses a scenario with any.
+  // `topology` is the scenario's, or nullptr when it is not admissible.
+  virtual std::vector<std::string> validation_errors(const Scenario&, const Topology*) const {
+    return {};
+  }
+  // Copies the family's constants from the scenario into m (after the common fields are set).
+  virtual void configure(const Scenario&, VehicleModel&) const {}
+
+  // Entries per axis block: the plant's, then the family's.
+  virtual int axis_stride(const VehicleModel& m) const noexcept = 0;
+  // Whether the sample instants refresh HeldInputs::gap and gap_rate (a range sensor).
+  virtual bool senses_gap() const noexcept { return false; }
+  // The slots of p̂ and v̂ within an axis block: what the packets carry and the csv/metrics call
+  // the estimate (a family without an observer names the plant's p, v).
+  virtual int estimate_slot(int which /* 0: p̂, 1: v̂ */) const noexcept { return which; }
+  // The constant time headway h of the spacing policy p_{i−1} − p_i = d_r + h v_i (0: constant
+  // spacing); the spacing error of metrics, C3 and C7 subtracts h v_i (platoon.hpp).
+  virtual double headway(const VehicleModel&) const noexcept { return 0.0; }
+  // Whether the state holds the paper's observer, filters, Θ̂ and Ŵ (docs/model.md §6–§8): C3's
+  // bounded-state and C4's Lyapunov checks read them and apply only then.
+  virtual bool adaptive_backstepping() const noexcept { return false; }
+
+  // x(0) of vehicle `index` (the whole state vector, plant entries included).
+  virtual void initial_state(const PlatoonModel& pm, const Scenario& s, int index,
+                             const HeldInputs& held, double* x) const = 0;
+  // dx/dt at t; tt is the vehicle's time-terms cache (the integrator keeps one per vehicle).
+  virtual void rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                   TimeTermsCache& tt, double t, const double* x, double* dx) const noexcept = 0;
+  // ū(t) on both axes and the terms sinks log (z1: the tracking or spacing error, z2: its
+  // rate, d: the desired trajectory).
+  virtual void control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                       double t, const double* x, AxisTerms terms[2]) const noexcept = 0;
+  // u̇̂(t): the derivative of ū along the closed-loop flow with the held values (whose u is the
+  // new one); h is controller.udot_step for families that difference.
+  virtual void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref,
+                                  const HeldInputs& in, double t, const double* x,
+                                  const AxisTerms terms[2], double h,
+                                  double u_dot[2]) const noexcept = 0;
+};
+
+// The registry; the built-ins (paper, cacc, acc) are in it from the start.
+Registry<ControllerFamily>& controller_families();
+
+// @throws InputError("controller.family", ...) naming the known ones.
+inline const ControllerFamily& controller_family(std::string_view name) {
+  return controller_families().get(name, "controller.family");
+}
+
+// The family of a model built by hand (nullptr) is the paper's.
+const ControllerFamily& family_of(const VehicleModel& m) noexcept;
+
+// Registers a family defined outside core from its own file:
+//   PLATOON_REGISTER_CONTROLLER(MyFamily);
+#define PLATOON_REGISTER_CONTROLLER(Type)                                                \
+  static const ::platoon::core::ControllerFamily& platoon_registered_controller_##Type = \
+      ::platoon::core::controller_families().add(std::make_unique<Type>())
+
+}  // namespace platoon::core

@@ -1,0 +1,57 @@
+#pragma once
+// A plant: the vehicle dynamics the executor integrates and the controller never reads except
+// through its sensors (docs/model.md §3, §13). Each plant is one file (the built-ins in
+// core/src/plants/) implementing this interface, registered by name (`plant.kind`);
+// docs/extending.md shows how to add one.
+//
+// State layout: a plant owns the first size() entries of each axis block of a vehicle's state
+// vector, position then velocity first (sinks, metrics and claims read slot::p and slot::v of
+// every plant); the controller family's entries follow.
+#include <memory>
+#include <string_view>
+
+#include "platoon/core/plant.hpp"
+#include "platoon/core/registry.hpp"
+
+namespace platoon::core {
+
+class PlantModel {
+ public:
+  virtual ~PlantModel() = default;
+  virtual std::string_view name() const noexcept = 0;
+  virtual std::string_view summary() const noexcept = 0;
+  // Entries per axis (≥ 2: p, v, then the plant's own).
+  virtual int size() const noexcept = 0;
+  // The slot of the acceleration state, or −1 when the plant has none (a controller that reads
+  // its own acceleration needs one).
+  virtual int acceleration_slot() const noexcept { return -1; }
+  // d(x_a)/dt for the plant entries of one axis block xa, with the held input u and the external
+  // force d [N] (disturbance and fault pulses) on that axis.
+  virtual void rhs(const PlantParams& p, int axis, const double* xa, double u, double d,
+                   double* dxa) const noexcept = 0;
+  // The plant entries of xa at t = 0 from the vehicle's p0, v0 on that axis.
+  virtual void initial_state(double p0, double v0, double* xa) const noexcept {
+    xa[0] = p0;
+    xa[1] = v0;
+  }
+};
+
+// The registry; the built-ins (point-mass, linear-lag) are in it from the start.
+Registry<PlantModel>& plant_models();
+
+// @throws InputError("plant.kind", ...) naming the known ones.
+inline const PlantModel& plant_model(std::string_view name) {
+  return plant_models().get(name, "plant.kind");
+}
+
+// The plant of a model built by hand (nullptr) is the point-mass.
+struct VehicleModel;
+const PlantModel& plant_of(const VehicleModel& m) noexcept;
+
+// Registers a plant defined outside core from its own file:
+//   PLATOON_REGISTER_PLANT(MyPlant);
+#define PLATOON_REGISTER_PLANT(Type)                                          \
+  static const ::platoon::core::PlantModel& platoon_registered_plant_##Type = \
+      ::platoon::core::plant_models().add(std::make_unique<Type>())
+
+}  // namespace platoon::core
