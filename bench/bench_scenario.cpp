@@ -2,7 +2,10 @@
 // vehicles (1 simulated second each, no trajectory recorded).
 #include <benchmark/benchmark.h>
 
+#include <fmt/format.h>
+
 #include "alloc_counter.hpp"
+#include "platoon/core/controller_family.hpp"
 #include "platoon/rt_executor/executor.hpp"
 
 using namespace platoon;
@@ -31,6 +34,37 @@ BENCHMARK(BM_LinearScenario)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
+
+// Whole runs of every registered controller family on its example scenario (`cacc-string` as
+// `cacc-string-100`, 100 vehicles for 100 s: the issue's 2-second target), with the cost per
+// vehicle-sample; rk4, nothing recorded.
+void BM_FamilyRun(benchmark::State& state, const core::ControllerFamily* family) {
+  std::string name(family->example_scenario());
+  if (name == "cacc-string") name = "cacc-string-100";
+  core::Scenario s = core::builtin_scenario(name);
+  s.controller.family = std::string(family->name());
+  for (auto _ : state) {
+    rt::Executor ex(s);
+    rt::Sink none;
+    benchmark::DoNotOptimize(ex.run(none).fingerprint);
+  }
+  const double vehicle_samples =
+      static_cast<double>(s.vehicles.size()) * s.duration / s.measurement.T;
+  state.counters["ns_per_vehicle_sample"] =
+      benchmark::Counter(vehicle_samples * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
+  state.SetLabel(s.name + ", " + std::to_string(s.vehicles.size()) + " vehicles, " +
+                 fmt::format("{:g}", s.duration) + " s");
+}
+const bool kFamiliesRegistered = [] {
+  for (const core::ControllerFamily* f : core::controller_families().all())
+    benchmark::RegisterBenchmark(("BM_FamilyRun/" + std::string(f->name())).c_str(), BM_FamilyRun,
+                                 f)
+        ->Unit(benchmark::kMillisecond)
+        ->MeasureProcessCPUTime()
+        ->UseRealTime();
+  return true;
+}();
 
 // The cost of a CVODE reinitialisation (issue 15 item 7): one vehicle of `linear` advanced in
 // 1 ms segments, with (restart = 1) and without (0) CVODE being restarted before each segment,
