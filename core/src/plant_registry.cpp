@@ -12,8 +12,7 @@ Registry<PlantModel>& plant_models() {
   return registry;
 }
 
-const PlantModel& plant_of(const VehicleModel& m) noexcept {
-  if (m.plant_model) return *m.plant_model;
+const PlantModel& point_mass_plant() noexcept {
   static const PlantModel* const point_mass = plant_models().find("point-mass");
   return *point_mass;
 }

@@ -82,6 +82,14 @@ struct VehicleModel {
   int state_size() const noexcept { return kAxes * axis_stride(); }
 };
 
+// The registered point-mass plant (plant_model.hpp), and a vehicle's plant: its own, or the
+// point-mass for a model built by hand (plant_model nullptr). Inline: the CACC's right-hand side
+// asks for it at every evaluation.
+const PlantModel& point_mass_plant() noexcept;
+inline const PlantModel& plant_of(const VehicleModel& m) noexcept {
+  return m.plant_model ? *m.plant_model : point_mass_plant();
+}
+
 // A broadcast (t_s, p̂_j, v̂_j, u_j) (docs/model.md §5).
 struct Packet {
   double t_s = 0.0;
@@ -162,6 +170,13 @@ class TimeTermsCache {
   // Brings only the disturbance to time t (a family without q, q̇: docs/model.md §13).
   void update_disturbance(const PlantParams& p, double t) noexcept {
     if (disturbance_valid_ && t == t_disturbance_) return;
+    if (p.d.ax1 == 0.0 && p.d.ax2 == 0.0 && p.d.ay == 0.0 && p.pulses.empty()) {
+      // No disturbance (cacc-string, the leader-only experiments): nothing to rotate.
+      disturbance_[0] = disturbance_[1] = 0.0;
+      t_disturbance_ = t;
+      disturbance_valid_ = true;
+      return;
+    }
     rotate_disturbance(p, t);
     t_disturbance_ = t;
     disturbance_valid_ = true;

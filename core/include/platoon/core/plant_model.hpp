@@ -44,9 +44,6 @@ inline const PlantModel& plant_model(std::string_view name) {
   return plant_models().get(name, "plant.kind");
 }
 
-// The plant of a model built by hand (nullptr) is the point-mass.
-struct VehicleModel;
-const PlantModel& plant_of(const VehicleModel& m) noexcept;
 
 // Registers a plant defined outside core from its own file:
 //   PLATOON_REGISTER_PLANT(MyPlant);
