@@ -33,9 +33,20 @@ struct VerifyOptions {
   bool frequency_sweep = false;  // C7-frequency
   std::vector<double> omegas;
   int jobs = 1;
+  bool resume = false;  // --random: continue an interrupted sweep
+};
+
+struct SweepOptions {
+  std::string spec;
+  std::string out;  // default out/<spec name>
+  int jobs = 1;
+  bool resume = false;
+  long long case_index = -1;  // --case K
+  bool quiet = false;
 };
 
 int cmd_run(const RunOptions& o);
+int cmd_sweep(const SweepOptions& o);
 int cmd_show_config(const ShowOptions& o);
 int cmd_scenarios();
 int cmd_plot(const std::string& dir);

@@ -134,6 +134,8 @@ int main(int argc, char** argv) {
                    "Threads for --random (default: all cores; results do not depend on it)")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
+  verify_cmd->add_flag("--resume", verify.resume,
+                       "With --random: continue an interrupted run in --out (docs/sweeps.md)");
   verify_cmd->add_flag("--trend", verify.trend,
                        "Also check C3's trend: 6 more runs with s_sigma and s_D at 2x, 1x, 1/2x");
   verify_cmd->add_flag("--frequency-sweep", verify.frequency_sweep,
@@ -145,6 +147,27 @@ int main(int argc, char** argv) {
                    "--frequency-sweep")
       ->check(CLI::PositiveNumber)
       ->delimiter(',');
+
+  platoon::cli::SweepOptions sweep;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep",
+      "Random or grid stress test: many cases from a spec, in parallel, resumable "
+      "(docs/sweeps.md)");
+  sweep_cmd->add_option("spec", sweep.spec, "Sweep spec YAML (docs/sweeps.md)")->required();
+  sweep_cmd->add_option("--out,-o", sweep.out, "Output directory (default out/<spec name>)");
+  sweep.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  sweep_cmd
+      ->add_option("--jobs,-j", sweep.jobs,
+                   "Threads (default: all cores; results do not depend on it)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  sweep_cmd->add_flag("--resume", sweep.resume,
+                      "Continue an interrupted sweep in --out: run only the cases without a line");
+  sweep_cmd
+      ->add_option("--case", sweep.case_index,
+                   "Run case K alone and print its results line (writes nothing)")
+      ->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress display");
 
   try {
     app.parse(argc, argv);
@@ -158,6 +181,7 @@ int main(int argc, char** argv) {
     if (*list_cmd) return platoon::cli::cmd_scenarios();
     if (*plot_cmd) return platoon::cli::cmd_plot(plot_dir);
     if (*verify_cmd) return platoon::cli::cmd_verify(verify);
+    if (*sweep_cmd) return platoon::cli::cmd_sweep(sweep);
   } catch (const platoon::rt::Interrupted& e) {
     std::cerr << "\nplatoon: stopped by " << (e.signal() == SIGINT ? "SIGINT" : "SIGTERM")
               << ": the run was abandoned and its temporary output folder removed; nothing was "

@@ -1,15 +1,12 @@
-// `platoon verify`: claims C1–C6 on one run, or over random admissible topologies.
+// `platoon verify`: the claims on one run, or (--random, an alias of a sweep) over random
+// admissible topologies.
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
-#include <exception>
 #include <filesystem>
 #include <iostream>
-#include <mutex>
 #include <nlohmann/json.hpp>
-#include <thread>
 #include <type_traits>
 #include <variant>
 
@@ -21,6 +18,7 @@
 #include "platoon/proofs_numeric/random_case.hpp"
 #include "platoon/proofs_numeric/verification.hpp"
 #include "platoon/rt_executor/interrupt.hpp"
+#include "platoon/sweep/runner.hpp"
 #include "run_support.hpp"
 
 namespace platoon::cli {
@@ -143,93 +141,45 @@ int verify_random(const VerifyOptions& o) {
                                     "--duration or fewer --jobs",
                                     std::clamp(o.jobs, 1, 256), hi, o.duration, bytes / (1 << 30)));
   }
-  const fs::path dir = o.out.empty() ? fs::path("out") / "verify-random" : fs::path(o.out);
-  io::OutputDir out(dir, "verify-random.json");
-  std::map<std::string, std::pair<int, int>> tally;  // claim → (asserted passes, asserted cases)
-  std::map<std::string, proofs::Verdict> worst;
-  json cases = json::array();
-  int failing = 0;
-  // Cases are independent: run them on --jobs threads, each case single-threaded and keyed only
-  // by its seed, then fold the results in case order, so every output byte is the same whatever
-  // the thread count.
-  if (o.policy.size()) parse_policy(o.policy);  // bad input fails before any work
-  struct Outcome {
-    core::Scenario scenario;
-    std::vector<proofs::Verdict> verdicts;
-  };
-  std::vector<Outcome> outcomes(static_cast<std::size_t>(o.random));
-  std::atomic<int> next{0}, done{0};
-  std::mutex progress_mutex;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (int c; (c = next++) < o.random;) {
-      try {
-        const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(c);
-        core::Scenario s = proofs::random_case(proofs::draw_case(seed, lo, hi, o.duration));
-        if (!o.policy.empty()) s.trigger.policy = o.policy;
-        outcomes[static_cast<std::size_t>(c)] = {s, proofs::verify_scenario(s).verdicts};
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(progress_mutex);
-        if (!error) error = std::current_exception();
-      }
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      std::cerr << fmt::format("\r[platoon] verify --random: case {}/{}", ++done, o.random)
-                << std::flush;
-    }
-  };
-  const int jobs = std::clamp(o.jobs, 1, 256);
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-  for (int c = 0; c < o.random; ++c) {
-    const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(c);
-    const Outcome& oc = outcomes[static_cast<std::size_t>(c)];
-    const core::Scenario& s = oc.scenario;
-    bool ok = true;
-    for (const auto& v : oc.verdicts) {
-      if (!v.asserted) continue;
-      auto& t = tally[v.claim];
-      ++t.second;
-      if (v.pass) ++t.first;
-      ok = ok && v.pass;
-      auto it = worst.find(v.claim);
-      // Worst margin relative to its bound (margins of different claims have different units).
-      if (std::isfinite(v.margin) && (it == worst.end() || v.margin < it->second.margin))
-        worst[v.claim] = v;
-    }
-    std::string file;
-    if (!ok) {
-      ++failing;
-      file = fmt::format("failing-case-{}.yaml", seed);
-      out.write_file(file, io::to_yaml_string(s));
-    }
-    cases.push_back(
-        {{"seed", seed}, {"vehicles", s.vehicles.size()}, {"pass", ok}, {"yaml", file}});
+  if (!o.policy.empty()) parse_policy(o.policy);  // bad input fails before any work
+  // A thin alias of a sweep (docs/sweeps.md): the same generator, engine and outputs. The spec
+  // it stands for is written to the output folder as sweep.yaml, so `platoon sweep
+  // DIR/sweep.yaml --out DIR --resume` continues it and `--case K` reproduces case K.
+  using R = proofs::RandomRanges;
+  std::string text = fmt::format(
+      "# platoon verify --random {} --vehicles {}..{} --seed {} --duration {}{}\n"
+      "name: verify-random\nbase: linear\ncases: {}\nseed: {}\n"
+      "vehicles: {{count: [{}, {}], extra_edge_probability: {}, pin_probability: {}}}\n"
+      "vary:\n  duration: {{values: [{}]}}\n  metrics.t_settle: {{values: [{}]}}\n"
+      "  trigger.s_sigma: [{}, {}]\n  trigger.s_D: [{}, {}]\n  trigger.s_Lambda: [{}, {}]\n"
+      "  trigger.T_max: [{}, {}]\n",
+      o.random, lo, hi, o.seed, o.duration, o.policy.empty() ? "" : " --policy " + o.policy,
+      o.random, o.seed, lo, hi, R::extra_edge_probability, R::pin_probability, o.duration,
+      o.duration / 2, R::s_sigma_lo, R::s_sigma_hi, R::s_D_lo, R::s_D_hi, R::s_Lambda_lo,
+      R::s_Lambda_hi, R::T_max_lo, R::T_max_hi);
+  if (!o.policy.empty()) text += "  trigger.policy: {values: [\"" + o.policy + "\"]}\n";
+  const sweep::SweepSpec spec = sweep::parse_spec(text, "verify --random");
+  sweep::RunOptions ro;
+  ro.out = o.out.empty() ? fs::path("out") / "verify-random" : fs::path(o.out);
+  ro.jobs = o.jobs;
+  ro.resume = o.resume;
+  const sweep::SweepResult r = sweep::run_sweep(spec, ro);
+  if (r.interrupted) {
+    std::cerr << fmt::format(
+        "platoon: interrupted; continue with the same command and --resume, "
+        "or `platoon sweep {0}/sweep.yaml --out {0} --resume`\n",
+        ro.out.string());
+    return 130;
   }
-  std::cerr << "\n";
-  std::cout << fmt::format(
-      "Random admissible topologies: {} cases, {}..{} vehicles, {} s each, seeds {}..{}\n",
-      o.random, lo, hi, o.duration, o.seed, o.seed + static_cast<std::uint64_t>(o.random) - 1);
-  std::cout << fmt::format("  {:<4} {:>8} {:>8}   {:<60}\n", "id", "passed", "of",
-                           "worst case (margin; vehicle; quantity)");
-  json summary = json::object();
-  for (const auto& [claim, t] : tally) {
-    const auto& wv = worst[claim];
-    std::cout << fmt::format("  {:<4} {:>8} {:>8}   margin {} ({}, {})\n", claim, t.first, t.second,
-                             fmt_num(wv.margin), who(wv.vehicle), wv.what);
-    summary[claim] = {{"passed", t.first}, {"cases", t.second}, {"worst", verdict_json(wv)}};
-  }
-  out.write_file("verify-random.json", json{{"claims", summary}, {"cases", cases}}.dump(2) + "\n");
-  rt::throw_if_interrupted();
-  out.commit();
-  std::cout << fmt::format("wrote {}/verify-random.json{}\n", dir.string(),
-                           failing ? fmt::format(" and {} failing-case-*.yaml (reproduce with "
-                                                 "`platoon verify FILE` or `platoon run FILE`)",
-                                                 failing)
-                                   : "");
-  return failing ? 3 : 0;
+  std::cout << fmt::format("Random admissible topologies: {} cases, {}..{} vehicles, {} s each\n",
+                           o.random, lo, hi, o.duration)
+            << r.summary_text
+            << fmt::format("wrote {}/results.jsonl, summary.json{}\n", ro.out.string(),
+                           r.failed ? fmt::format(" and {} failing-case-*.yaml (reproduce with "
+                                                  "`platoon verify FILE` or `platoon run FILE`)",
+                                                  r.failed)
+                                    : "");
+  return r.failed ? 3 : 0;
 }
 
 }  // namespace

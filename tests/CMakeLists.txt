@@ -20,12 +20,16 @@ target_compile_definitions(test_io PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_
 target_include_directories(test_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
 
 platoon_add_test(test_cli
-  SOURCES cli/test_cli.cpp cli/test_hostile_input.cpp
+  SOURCES cli/test_cli.cpp cli/test_hostile_input.cpp cli/test_sweep_cli.cpp
   LIBS platoon::io nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(test_cli PRIVATE PLATOON_BINARY="$<TARGET_FILE:platoon>" PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli platoon)
 
 add_subdirectory(proofs_numeric)
+
+platoon_add_test(test_sweep
+  SOURCES sweep/test_sweep.cpp
+  LIBS platoon::sweep LABELS sweep)
 
 # scripts/robustness.py (the fault matrix of docs/robustness.md) works end to end: two cells.
 find_package(Python3 COMPONENTS Interpreter)

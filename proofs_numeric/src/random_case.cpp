@@ -4,7 +4,8 @@
 
 namespace platoon::proofs {
 
-RandomCase draw_case(std::uint64_t seed, int n_lo, int n_hi, double duration) {
+RandomCase draw_case(std::uint64_t seed, int n_lo, int n_hi, double duration,
+                     double extra_edge_probability, double pin_probability) {
   using R = RandomRanges;
   std::uint64_t counter = 0;
   auto u01 = [&] {
@@ -22,7 +23,7 @@ RandomCase draw_case(std::uint64_t seed, int n_lo, int n_hi, double duration) {
                 in(-R::dp_hat, R::dp_hat), in(-R::dp_hat, R::dp_hat), in(-R::dv_hat, R::dv_hat)};
   }
   c.edges = core::topology_edges(
-      {core::TopologyKind::random, {}, {R::extra_edge_probability, R::pin_probability, seed}},
+      {core::TopologyKind::random, {}, {extra_edge_probability, pin_probability, seed}},
       static_cast<int>(c.vehicles.size()));
   c.s_sigma = in(R::s_sigma_lo, R::s_sigma_hi);
   c.s_D = in(R::s_D_lo, R::s_D_hi);
@@ -37,11 +38,16 @@ core::Scenario random_case(const RandomCase& c) {
   s.duration = c.duration;
   s.seed = c.seed;
   s.metrics.t_settle = c.duration / 2;
-  s.topology = {core::TopologyKind::explicit_edges, c.edges, {}};
   s.trigger.s_sigma = c.s_sigma;
   s.trigger.s_D = c.s_D;
   s.trigger.s_Lambda = c.s_Lambda;
   s.trigger.T_max = c.T_max;
+  apply_random_platoon(s, c);
+  return s;
+}
+
+void apply_random_platoon(core::Scenario& s, const RandomCase& c) {
+  s.topology = {core::TopologyKind::explicit_edges, c.edges, {}};
   s.vehicles.clear();
   const double x0 = s.reference_x.p0, y0 = s.reference_y.p0, v0 = s.reference_x.v0;
   for (std::size_t i = 0; i < c.vehicles.size(); ++i) {
@@ -57,7 +63,6 @@ core::Scenario random_case(const RandomCase& c) {
     v.v_hat0 = {v.v0[0] + r.offset[5], 0.0};
     s.vehicles.push_back(v);
   }
-  return s;
 }
 
 }  // namespace platoon::proofs

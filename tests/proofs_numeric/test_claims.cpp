@@ -311,7 +311,8 @@ TEST(Verify, CounterexampleYamlReproduces) {
   EXPECT_EQ(j["fingerprint"].get<std::string>().size(), 16u);
 }
 
-// verify --random: the output files are byte-identical whatever the thread count.
+// verify --random (an alias of a sweep, docs/sweeps.md): the output files are byte-identical
+// whatever the thread count.
 TEST(Verify, RandomSweepIndependentOfJobs) {
   const fs::path a = fs::path(testing::TempDir()) / "vr_j1",
                  b = fs::path(testing::TempDir()) / "vr_j2";
@@ -328,9 +329,11 @@ TEST(Verify, RandomSweepIndependentOfJobs) {
     ss << in.rdbuf();
     return ss.str();
   };
-  const std::string ja = slurp(a / "verify-random.json");
-  EXPECT_GT(ja.size(), 100u);
-  EXPECT_EQ(ja, slurp(b / "verify-random.json"));
+  for (const char* f : {"results.jsonl", "summary.json", "sweep.yaml"}) {
+    const std::string ja = slurp(a / f);
+    EXPECT_GT(ja.size(), 100u) << f;
+    EXPECT_EQ(ja, slurp(b / f)) << f;
+  }
 }
 
 namespace {

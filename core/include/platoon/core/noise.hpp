@@ -21,7 +21,8 @@ enum class Stream : std::uint64_t {
   channel = 2,
   topology = 3,
   initial = 4,
-  spikes = 5
+  spikes = 5,
+  sweep = 6  // a sweep's per-case seeds and draws (sweep/case.hpp)
 };
 
 constexpr std::uint64_t counter_hash(std::uint64_t seed, Stream stream, std::uint64_t a,

@@ -39,8 +39,15 @@ struct RandomCase {
   double duration = 10.0;
 };
 
-// Draws a case from `seed` with N uniform in [n_lo, n_hi].
-RandomCase draw_case(std::uint64_t seed, int n_lo, int n_hi, double duration);
+// Draws a case from `seed` with N uniform in [n_lo, n_hi] and the random digraph's extra-edge
+// and pinning probabilities (RandomRanges' by default).
+RandomCase draw_case(std::uint64_t seed, int n_lo, int n_hi, double duration,
+                     double extra_edge_probability = RandomRanges::extra_edge_probability,
+                     double pin_probability = RandomRanges::pin_probability);
+
+// Replaces the vehicles and the topology of `s` with the case's: masses, offsets from the
+// formation δ_i = (−10 (i−1), 0) around s's reference at t = 0, and the case's edges.
+void apply_random_platoon(core::Scenario& s, const RandomCase& c);
 
 // The scenario of a case: the paper's plant, controller and reference, topology `explicit`,
 // t_settle = duration / 2.

@@ -1,0 +1,47 @@
+// `platoon sweep` (docs/sweeps.md): the sweep engine of sweep/runner.hpp behind the CLI.
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "commands.hpp"
+#include "platoon/core/error.hpp"
+#include "platoon/sweep/case.hpp"
+#include "platoon/sweep/outcome.hpp"
+#include "platoon/sweep/runner.hpp"
+
+namespace platoon::cli {
+
+int cmd_sweep(const SweepOptions& o) {
+  const sweep::SweepSpec spec = sweep::load_spec(o.spec);
+  if (o.case_index >= 0) {
+    const auto k = static_cast<std::uint64_t>(o.case_index);
+    if (k >= spec.cases)
+      throw core::InputError("--case",
+                             fmt::format("must be in [0, {}], got {}", spec.cases - 1, k));
+    const sweep::Outcome oc = sweep::run_case(spec, sweep::make_case(spec, k));
+    std::cout << sweep::line_text(oc.line) << "\n";
+    return oc.failed ? 3 : 0;
+  }
+  sweep::RunOptions ro;
+  ro.out = o.out.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(o.out);
+  ro.jobs = o.jobs;
+  ro.resume = o.resume;
+  ro.progress = !o.quiet;
+  const sweep::SweepResult r = sweep::run_sweep(spec, ro);
+  if (r.interrupted) {
+    std::cerr << fmt::format(
+        "platoon: sweep interrupted; the cases with a line in {}/results.jsonl are kept, the "
+        "others are redone by:\n  platoon sweep {} --out {} --resume\n",
+        ro.out.string(), o.spec, ro.out.string());
+    return 130;
+  }
+  std::cout << r.summary_text
+            << fmt::format("wrote {}/results.jsonl, summary.json{}\n", ro.out.string(),
+                           r.failed ? fmt::format(" and failing-case-*.yaml ({} failing; "
+                                                  "reproduce with `platoon verify FILE`)",
+                                                  r.failed)
+                                    : "");
+  return r.failed ? 3 : 0;
+}
+
+}  // namespace platoon::cli

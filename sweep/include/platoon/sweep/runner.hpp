@@ -1,0 +1,32 @@
+#pragma once
+// The sweep engine (docs/sweeps.md): cases on a pool of threads (or, in the MPI build, ranks),
+// each case single-threaded and deterministic; results streamed to DIR/results.jsonl one whole
+// line per case as it finishes, so a sweep killed at any moment resumes with only the cases that
+// have no complete line; at the end results.jsonl is rewritten in index order, and
+// summary.json and a failing-case-<K>.yaml per failing case are written whole.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "platoon/sweep/spec.hpp"
+
+namespace platoon::sweep {
+
+struct RunOptions {
+  std::filesystem::path out;
+  int jobs = 1;
+  bool resume = false;
+  bool progress = true;  // stderr: a bar on a terminal, periodic lines otherwise
+};
+
+struct SweepResult {
+  std::uint64_t cases = 0, done_before = 0, failed = 0;
+  bool interrupted = false;
+  std::string summary_text;  // what the CLI prints
+};
+
+// @throws core::InputError for a bad --out / --resume (naming the option).
+SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o);
+
+}  // namespace platoon::sweep

@@ -1,0 +1,93 @@
+#include "platoon/sweep/outcome.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "platoon/io/report.hpp"
+#include "platoon/proofs_numeric/verification.hpp"
+
+namespace platoon::sweep {
+
+using nlohmann::json;
+
+namespace {
+
+// A drawn value as written: a number when it reads as one, else its text (a policy name).
+json value_json(const std::string& v) {
+  double x = 0;
+  const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+  if (r.ec == std::errc() && r.ptr == v.data() + v.size() && std::isfinite(x)) return x;
+  return v;
+}
+
+}  // namespace
+
+Outcome run_case(const SweepSpec& spec, const Case& c) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::string> also;
+  for (const std::string& id : spec.claims)
+    if (!proofs::claim(id).by_default()) also.push_back(id);
+  const proofs::Report rep = proofs::verify_scenario(c.scenario, {}, also);
+  Outcome o;
+  json& l = o.line;
+  l["index"] = c.index;
+  l["seed"] = io::hex64(c.seed);
+  json params = json::object();
+  for (const auto& [k, v] : c.drawn) params[k] = value_json(v);
+  l["params"] = params;
+  l["fingerprint"] = io::hex64(rep.result.fingerprint);
+  l["events"] = rep.result.events;
+  l["status"] = rep.result.divergence ? "diverged" : "ok";
+  if (rep.result.divergence) l["divergence"] = rep.result.divergence->message();
+  // Per claim: did every asserted verdict pass, and the worst margin (with where).
+  json claims = json::object();
+  std::map<std::string, double> worst;  // the smallest margin so far (NaN counts as −∞)
+  double min_interval = INFINITY, max_long = 0;
+  for (const proofs::Verdict& v : rep.verdicts) {
+    if (!spec.claims.empty() &&
+        std::find(spec.claims.begin(), spec.claims.end(), v.claim) == spec.claims.end())
+      continue;
+    json& cj = claims[v.claim];
+    if (cj.is_null()) cj = {{"pass", true}, {"asserted", 0}, {"failed", 0}};
+    if (v.claim == "C1" && std::isfinite(v.measured))
+      min_interval = std::min(min_interval, v.measured);
+    if (v.claim == "C3" && v.axis == 0 && std::isfinite(v.measured))
+      max_long = std::max(max_long, v.measured);
+    if (!v.asserted) continue;
+    cj["asserted"] = cj["asserted"].get<int>() + 1;
+    if (!v.pass) {
+      cj["failed"] = cj["failed"].get<int>() + 1;
+      cj["pass"] = false;
+      o.failed = true;
+    }
+    const double m = std::isnan(v.margin) ? -INFINITY : v.margin;
+    const auto it = worst.find(v.claim);
+    if (it == worst.end() || m < it->second) {
+      worst[v.claim] = m;
+      cj["worst_margin"] = io::finite_or_null(v.margin);
+      cj["worst_vehicle"] = v.vehicle;
+      cj["worst_what"] = v.what;
+    }
+  }
+  l["claims"] = claims;
+  if (rep.result.divergence) o.failed = true;
+  json ratio = json::array();
+  for (const std::uint64_t n : rep.result.triggers)
+    ratio.push_back(rep.result.total_samples > 0 ? 100.0 * static_cast<double>(n) /
+                                                       static_cast<double>(rep.result.total_samples)
+                                                 : 0.0);
+  l["triggering_ratio_percent"] = ratio;
+  l["min_inter_event_time"] = io::finite_or_null(min_interval);
+  l["max_long_error"] = max_long;
+  o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return o;
+}
+
+std::string line_text(const json& line) {
+  return line.dump();
+}
+
+}  // namespace platoon::sweep

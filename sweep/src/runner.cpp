@@ -1,0 +1,217 @@
+#include "platoon/sweep/runner.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "platoon/core/error.hpp"
+#include "platoon/io/output.hpp"
+#include "platoon/io/scenario_io.hpp"
+#include "platoon/rt_executor/interrupt.hpp"
+#include "platoon/sweep/case.hpp"
+#include "platoon/sweep/outcome.hpp"
+#include "progress.hpp"
+#include "summary.hpp"
+
+namespace platoon::sweep {
+
+namespace fs = std::filesystem;
+using core::InputError;
+using nlohmann::json;
+
+namespace {
+
+// An append-only file written one whole line per write(2) (O_APPEND: a line is never
+// interleaved with another, and a kill leaves at most the last one cut short).
+class LineFile {
+ public:
+  explicit LineFile(const fs::path& p)
+      : fd_(::open(p.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0)
+      throw std::runtime_error("cannot open " + p.string() + ": " + std::strerror(errno));
+  }
+  ~LineFile() { ::close(fd_); }
+  LineFile(const LineFile&) = delete;
+  LineFile& operator=(const LineFile&) = delete;
+  void append(std::string line) {
+    line += '\n';
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const char* p = line.data();
+    std::size_t left = line.size();
+    while (left > 0) {
+      const ssize_t n = ::write(fd_, p, left);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) throw std::runtime_error(std::string("write failed: ") + std::strerror(errno));
+      p += n;
+      left -= static_cast<std::size_t>(n);
+    }
+  }
+
+ private:
+  int fd_;
+  std::mutex mutex_;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The complete lines of results.jsonl, one per case index (the first if repeated): a last line
+// without its newline, cut short by a kill, is dropped and redone.
+std::vector<json> read_results(const fs::path& p, std::uint64_t cases) {
+  std::vector<json> out;
+  std::vector<bool> seen(cases, false);
+  const std::string text = slurp(p);
+  std::size_t start = 0, number = 0;
+  for (std::size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1) {
+    ++number;
+    json l = json::parse(text.begin() + static_cast<std::ptrdiff_t>(start),
+                         text.begin() + static_cast<std::ptrdiff_t>(nl), nullptr, false);
+    if (l.is_discarded() || !l.is_object() || !l.contains("index") ||
+        !l["index"].is_number_unsigned())
+      throw InputError("--resume",
+                       fmt::format("{} line {} is not a sweep result", p.string(), number));
+    const auto k = l["index"].get<std::uint64_t>();
+    if (k >= cases)
+      throw InputError("--resume", fmt::format("{} line {} is case {}, beyond the spec's {} cases",
+                                               p.string(), number, k, cases));
+    if (seen[k]) continue;
+    seen[k] = true;
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+void write_lines(const fs::path& p, const std::vector<json>& lines) {
+  std::string text;
+  for (const json& l : lines) text += line_text(l) + "\n";
+  io::write_file_atomic(p, text);
+}
+
+std::map<std::string, int> failed_claims(const json& line) {
+  std::map<std::string, int> f;
+  if (line.contains("claims"))
+    for (const auto& [id, c] : line["claims"].items())
+      if (!c["pass"].get<bool>()) f[id] = 1;
+  if (line.value("status", "ok") != "ok") f[line.value("status", "?")] = 1;
+  return f;
+}
+
+}  // namespace
+
+SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o) {
+  const fs::path dir = o.out;
+  const fs::path results = dir / "results.jsonl", spec_copy = dir / "sweep.yaml";
+  std::error_code ec;
+  if (o.resume) {
+    if (!fs::exists(spec_copy, ec))
+      throw InputError("--resume",
+                       "'" + dir.string() + "' holds no sweep to resume (no sweep.yaml)");
+    if (slurp(spec_copy) != spec.text)
+      throw InputError("--resume", "the spec differs from the one '" + dir.string() +
+                                       "' was started with (sweep.yaml); resume with that one");
+  } else if (fs::exists(dir, ec)) {
+    if (fs::exists(spec_copy, ec) || fs::exists(results, ec))
+      throw InputError("--out", "'" + dir.string() +
+                                    "' holds a sweep already: --resume continues it, or choose "
+                                    "another --out");
+    if (!fs::is_directory(dir, ec) || !fs::is_empty(dir, ec))
+      throw InputError("--out", "'" + dir.string() + "' exists and is not an empty folder");
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("--out", "cannot create '" + dir.string() + "': " + ec.message());
+  if (!o.resume) io::write_file_atomic(spec_copy, spec.text);
+
+  std::vector<json> done =
+      fs::exists(results) ? read_results(results, spec.cases) : std::vector<json>{};
+  write_lines(results, done);  // without a cut-off last line, so appends start on a fresh line
+  std::vector<bool> have(spec.cases, false);
+  for (const json& l : done) have[l["index"].get<std::uint64_t>()] = true;
+  std::vector<std::uint64_t> todo;
+  for (std::uint64_t k = 0; k < spec.cases; ++k)
+    if (!have[k]) todo.push_back(k);
+
+  SweepResult r;
+  r.cases = spec.cases;
+  r.done_before = done.size();
+  detail::Progress progress(spec.cases, done.size(), o.progress);
+  {
+    LineFile out(results), timing(dir / "timing.jsonl");
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    std::mutex error_mutex;
+    std::exception_ptr error;
+    auto worker = [&](int thread) {
+      for (std::size_t t; !stop && (t = next++) < todo.size();) {
+        if (rt::interrupt_request().load()) {
+          stop = true;
+          break;
+        }
+        const std::uint64_t k = todo[t];
+        try {
+          Outcome oc;
+          try {
+            oc = run_case(spec, make_case(spec, k));
+          } catch (const InputError& e) {  // a drawn combination the scenario refuses
+            oc.line = {{"index", k}, {"status", "invalid"}, {"error", e.what()}};
+            oc.failed = true;
+          }
+          out.append(line_text(oc.line));
+          timing.append(
+              json{{"index", k}, {"wall_seconds", oc.wall_seconds}, {"thread", thread}}.dump());
+          progress.case_done(failed_claims(oc.line));
+        } catch (const rt::Interrupted&) {
+          stop = true;  // this case has no line: --resume runs it again
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+          stop = true;
+        }
+      }
+    };
+    const int jobs = std::clamp(o.jobs, 1, 256);
+    std::vector<std::thread> pool;
+    for (int j = 1; j < jobs; ++j) pool.emplace_back(worker, j);
+    worker(0);
+    for (auto& th : pool) th.join();
+    progress.finish();
+    if (error) std::rethrow_exception(error);
+  }
+  std::vector<json> lines = read_results(results, spec.cases);
+  if (lines.size() < spec.cases) {
+    r.interrupted = true;
+    return r;
+  }
+  // Complete: in index order, so the file is the same whatever the thread count or order.
+  std::sort(lines.begin(), lines.end(), [](const json& a, const json& b) {
+    return a["index"].get<std::uint64_t>() < b["index"].get<std::uint64_t>();
+  });
+  write_lines(results, lines);
+  for (const json& l : lines)
+    if (!failed_claims(l).empty()) {
+      ++r.failed;
+      const std::uint64_t k = l["index"].get<std::uint64_t>();
+      if (l.value("status", "ok") == "invalid") continue;  // no scenario to save
+      io::write_file_atomic(dir / fmt::format("failing-case-{}.yaml", k),
+                            io::to_yaml_string(make_case(spec, k).scenario));
+    }
+  const json summary = detail::summary_json(lines);
+  io::write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
+  r.summary_text = detail::summary_text(summary);
+  return r;
+}
+
+}  // namespace platoon::sweep

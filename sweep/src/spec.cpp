@@ -1,0 +1,205 @@
+#include "platoon/sweep/spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "platoon/core/error.hpp"
+#include "platoon/core/names.hpp"
+#include "platoon/io/scenario_io.hpp"
+#include "platoon/proofs_numeric/claim.hpp"
+#include "platoon/sweep/case.hpp"
+
+namespace platoon::sweep {
+
+namespace {
+
+using core::InputError;
+
+// Refuses keys of `node` that are not in `known`, with the closest one suggested.
+void only_known(const YAML::Node& node, const std::string& where,
+                const std::vector<std::string_view>& known) {
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (std::find(known.begin(), known.end(), k) != known.end()) continue;
+    const std::string best = core::closest_name(k, known);
+    throw InputError(where.empty() ? k : where + "." + k,
+                     "unknown field" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
+                         "; known fields here: " + core::join_names(known));
+  }
+}
+
+template <class T>
+T scalar(const YAML::Node& n, const std::string& field, const char* what) {
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    throw InputError(field, std::string("expected ") + what);
+  }
+}
+
+double finite(const YAML::Node& n, const std::string& field) {
+  const double v = scalar<double>(n, field, "a number");
+  if (!std::isfinite(v)) throw InputError(field, "must be a finite number");
+  return v;
+}
+
+Dimension dimension(const std::string& key, const YAML::Node& n) {
+  const std::string f = "vary." + key;
+  Dimension d;
+  d.key = key;
+  if (n.IsSequence()) {  // [lo, hi]
+    if (n.size() != 2)
+      throw InputError(f, "a range is [lo, hi] (two numbers), got " + std::to_string(n.size()) +
+                              " entries; a set of values is {values: [...]}");
+    d.lo = finite(n[0], f + "[0]");
+    d.hi = finite(n[1], f + "[1]");
+    if (!(d.lo <= d.hi))
+      throw InputError(
+          f, "empty range: lo " + core::number_text(d.lo) + " > hi " + core::number_text(d.hi));
+    return d;
+  }
+  if (!n.IsMap()) throw InputError(f, "expected a range [lo, hi] or {values: [...]}");
+  only_known(n, f, {"values"});
+  const YAML::Node v = n["values"];
+  if (!v || !v.IsSequence()) throw InputError(f + ".values", "expected a list of values");
+  if (v.size() == 0) throw InputError(f + ".values", "empty: list at least one value");
+  d.range = false;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (!v[k].IsScalar())
+      throw InputError(f + ".values[" + std::to_string(k) + "]", "expected a scalar value");
+    d.values.push_back(v[k].Scalar());
+  }
+  return d;
+}
+
+}  // namespace
+
+SweepSpec parse_spec(const std::string& text, const std::string& origin,
+                     const std::string& folder) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(
+        origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
+        "malformed YAML: " + e.msg);
+  }
+  if (!doc.IsMap()) throw InputError(origin, "a sweep spec must be a YAML mapping");
+  only_known(doc, "", {"name", "base", "seed", "cases", "grid", "vehicles", "vary", "claims"});
+  SweepSpec s;
+  s.text = text;
+  if (doc["name"]) s.name = scalar<std::string>(doc["name"], "name", "a name");
+  if (s.name.empty() || s.name.size() > 80 ||
+      s.name.find_first_not_of(
+          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._+-") !=
+          std::string::npos)
+    throw InputError("name", "must be 1 to 80 of A-Z a-z 0-9 . _ + - (it names the cases' files)");
+  if (doc["base"]) s.base = scalar<std::string>(doc["base"], "base", "a scenario name or file");
+  {
+    std::string base = s.base;
+    if (!core::is_builtin_scenario(base) && !std::filesystem::path(base).is_absolute())
+      base = (std::filesystem::path(folder) / base).string();
+    try {
+      s.base_scenario = io::load_scenario(base);
+    } catch (const InputError& e) {
+      throw InputError("base", e.what());
+    }
+  }
+  if (doc["seed"]) s.seed = scalar<std::uint64_t>(doc["seed"], "seed", "a whole number >= 0");
+  if (doc["grid"]) s.grid = scalar<bool>(doc["grid"], "grid", "true or false");
+  if (const YAML::Node v = doc["vehicles"]) {
+    if (!v.IsMap()) throw InputError("vehicles", "expected {count: [lo, hi], ...}");
+    only_known(v, "vehicles", {"count", "extra_edge_probability", "pin_probability"});
+    s.vehicles.enabled = true;
+    const YAML::Node c = v["count"];
+    if (!c) throw InputError("vehicles.count", "missing field");
+    if (c.IsSequence() && c.size() == 2) {
+      s.vehicles.lo = scalar<int>(c[0], "vehicles.count[0]", "a whole number");
+      s.vehicles.hi = scalar<int>(c[1], "vehicles.count[1]", "a whole number");
+    } else {
+      s.vehicles.lo = s.vehicles.hi = scalar<int>(c, "vehicles.count", "N or [lo, hi]");
+    }
+    if (s.vehicles.lo < 1 || s.vehicles.hi > 1000 || s.vehicles.lo > s.vehicles.hi)
+      throw InputError("vehicles.count", "must satisfy 1 <= lo <= hi <= 1000, got [" +
+                                             std::to_string(s.vehicles.lo) + ", " +
+                                             std::to_string(s.vehicles.hi) + "]");
+    for (const char* p : {"extra_edge_probability", "pin_probability"})
+      if (v[p]) {
+        const double x = finite(v[p], std::string("vehicles.") + p);
+        if (x < 0 || x > 1) throw InputError(std::string("vehicles.") + p, "must be in [0, 1]");
+        (std::string(p) == "pin_probability" ? s.vehicles.pin_probability
+                                             : s.vehicles.extra_edge_probability) = x;
+      }
+  }
+  if (const YAML::Node v = doc["vary"]) {
+    if (!v.IsMap()) throw InputError("vary", "expected a mapping of scenario key paths to ranges");
+    for (auto it = v.begin(); it != v.end(); ++it)
+      s.vary.push_back(dimension(it->first.Scalar(), it->second));
+  }
+  if (const YAML::Node c = doc["claims"]) {
+    if (!c.IsSequence()) throw InputError("claims", "expected a list of claim ids");
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const std::string id = scalar<std::string>(c[k], "claims", "a claim id");
+      proofs::claims().get(id, "claims[" + std::to_string(k) + "]");
+      s.claims.push_back(id);
+    }
+  }
+  if (s.grid) {
+    std::uint64_t n = 1;
+    for (const Dimension& d : s.vary) {
+      if (d.range)
+        throw InputError("vary." + d.key, "a grid steps through value sets: give {values: [...]}");
+      n *= d.values.size();
+      if (n > 10000000) throw InputError("vary", "the grid has more than 10^7 cases");
+    }
+    if (doc["cases"] && scalar<std::uint64_t>(doc["cases"], "cases", "a whole number") != n)
+      throw InputError("cases", "a grid has the product of its value sets: " + std::to_string(n) +
+                                    " (leave cases out)");
+    s.cases = n;
+  } else {
+    if (!doc["cases"]) throw InputError("cases", "missing field (the number of random cases)");
+    const long long n = scalar<long long>(doc["cases"], "cases", "a whole number");
+    if (n < 1 || n > 10000000) throw InputError("cases", "must be in [1, 10^7]");
+    s.cases = static_cast<std::uint64_t>(n);
+  }
+  // Every dimension's extremes (a range's ends, every value of a set), with the others as case 0
+  // draws them, must make a valid scenario: a misspelt key or an out-of-range value fails here,
+  // naming vary.<key>.
+  for (std::size_t k = 0; k < s.vary.size(); ++k) {
+    const Dimension d = s.vary[k];
+    const std::vector<std::string> probe =
+        d.range ? std::vector<std::string>{core::number_text(d.lo), core::number_text(d.hi)}
+                : d.values;
+    for (const std::string& value : probe) {
+      SweepSpec one = s;  // the other dimensions as case 0 draws them
+      one.grid = false;
+      one.vary[k] = Dimension{d.key, false, 0, 0, {value}};
+      try {
+        make_case(one, 0);
+      } catch (const InputError& e) {
+        throw InputError("vary." + d.key, "with " + value + ": " + e.what());
+      }
+    }
+  }
+  make_case(s, 0);  // and the dimensions together
+  return s;
+}
+
+SweepSpec load_spec(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError("spec", "'" + path + "' is not a readable file");
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  return parse_spec(ss.str(), path, folder.empty() ? "." : folder);
+}
+
+}  // namespace platoon::sweep

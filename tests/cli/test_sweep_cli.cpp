@@ -1,0 +1,81 @@
+// `platoon sweep` end to end (docs/sweeps.md): a sweep killed with SIGKILL part-way and resumed
+// gives exactly the lines of an uninterrupted one; bad specs exit 2 naming the field.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int run(const std::string& args) {
+  const int st =
+      std::system((std::string(PLATOON_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+std::size_t lines_in(const fs::path& p) {
+  const std::string s = slurp(p);
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+}  // namespace
+
+TEST(SweepCli, KilledAndResumedEqualsUninterrupted) {
+  const fs::path dir = fs::path(testing::TempDir()) / "sweep_cli";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path spec = dir / "spec.yaml";
+  std::ofstream(spec) << "name: k\ncases: 40\nseed: 3\nvehicles: {count: [2, 4]}\n"
+                         "vary:\n  duration: {values: [2]}\n  metrics.t_settle: {values: [1]}\n"
+                         "  trigger.s_D: [0.03, 0.1]\n";
+  ASSERT_EQ(run("sweep " + spec.string() + " -q -j 2 --out " + (dir / "whole").string()), 3);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(PLATOON_BINARY, PLATOON_BINARY, "sweep", spec.c_str(), "-q", "-j", "2", "--out",
+          (dir / "cut").c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill it once some cases are written, mid-sweep (a generous wait; no timing is asserted).
+  for (int i = 0; i < 600 && lines_in(dir / "cut" / "results.jsonl") < 8; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(pid, SIGKILL);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  const std::size_t kept = lines_in(dir / "cut" / "results.jsonl");
+  EXPECT_GE(kept, 8u);
+  EXPECT_LT(kept, 40u) << "the sweep finished before it was killed: nothing was tested";
+  EXPECT_FALSE(fs::exists(dir / "cut" / "summary.json"));  // nothing looks complete
+  EXPECT_EQ(run("sweep " + spec.string() + " -q --out " + (dir / "cut").string()), 2);
+  EXPECT_EQ(
+      run("sweep " + spec.string() + " -q -j 1 --out " + (dir / "cut").string() + " --resume"), 3);
+  EXPECT_EQ(slurp(dir / "cut" / "results.jsonl"), slurp(dir / "whole" / "results.jsonl"));
+  EXPECT_EQ(slurp(dir / "cut" / "summary.json"), slurp(dir / "whole" / "summary.json"));
+}
+
+TEST(SweepCli, BadSpecExitsTwo) {
+  const fs::path dir = fs::path(testing::TempDir()) / "sweep_cli_bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "cases: 3\nvary: {trigger.s_D: [1, 0]}\n";
+  EXPECT_EQ(run("sweep " + (dir / "bad.yaml").string()), 2);
+  EXPECT_EQ(run("sweep " + (dir / "missing.yaml").string()), 2);
+  EXPECT_EQ(run("sweep " + (dir / "bad.yaml").string() + " --case 9"), 2);
+}

@@ -1,0 +1,151 @@
+// The sweep engine (docs/sweeps.md): specs validated by name, cases a function of (seed, index)
+// alone, results independent of the thread count, loss-free resume, `--case K`.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "platoon/core/error.hpp"
+#include "platoon/sweep/case.hpp"
+#include "platoon/sweep/outcome.hpp"
+#include "platoon/sweep/runner.hpp"
+
+using namespace platoon;
+namespace fs = std::filesystem;
+
+namespace {
+
+// 12 short random platoons of 2..5 vehicles under three policies, 2 s each.
+const char* const kSpec = R"(name: t
+base: linear
+cases: 12
+seed: 5
+vehicles: {count: [2, 5]}
+vary:
+  duration: {values: [2]}
+  metrics.t_settle: {values: [1]}
+  trigger.s_sigma: [0.05, 0.2]
+  trigger.policy: {values: [self, event, self+guard]}
+)";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::path(testing::TempDir()) / ("sweep_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    sweep::parse_spec(text, "t.yaml");
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+sweep::SweepResult run(const sweep::SweepSpec& spec, const fs::path& out, int jobs,
+                       bool resume = false) {
+  sweep::RunOptions o;
+  o.out = out;
+  o.jobs = jobs;
+  o.resume = resume;
+  o.progress = false;
+  return sweep::run_sweep(spec, o);
+}
+
+}  // namespace
+
+// Each kind of bad spec names its field (the CLI turns these into exit 2).
+TEST(Sweep, BadSpecsNameTheField) {
+  const struct {
+    const char* text;
+    const char* names;
+  } cases[] = {
+      {"cases: 3\nvehicels: {count: 3}\n", "did you mean 'vehicles'"},
+      {"cases: 0\n", "cases: must be in [1, 10^7]"},
+      {"vary: {trigger.s_sigma: [0.1, 0.2]}\n", "cases: missing field"},
+      {"cases: 2\nvehicles: {count: [0, 3]}\n", "vehicles.count: must satisfy 1 <= lo"},
+      {"cases: 2\nvary: {trigger.s_sigma: [0.3, 0.2]}\n", "vary.trigger.s_sigma: empty range"},
+      {"cases: 2\nvary: {trigger.s_sigma: {values: []}}\n", "vary.trigger.s_sigma.values: empty"},
+      {"cases: 2\nvary: {trigger.s_sigmaa: [0.1, 0.2]}\n", "vary.trigger.s_sigmaa"},
+      {"cases: 2\nvary: {trigger.s_sigma: [0.1, 2]}\n", "vary.trigger.s_sigma: with 2"},
+      {"cases: 2\nclaims: [C9]\n", "claims[0]"},
+      {"grid: true\nvary: {trigger.s_sigma: [0.1, 0.2]}\n", "a grid steps through value sets"},
+      {"cases: 2\nbase: nowhere.yaml\n", "base:"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = error_of(c.text);
+    EXPECT_NE(e.find(c.names), std::string::npos) << c.text << "\n-> " << e;
+  }
+  EXPECT_EQ(error_of(kSpec), "");
+}
+
+// A grid enumerates the product of its value sets, the first dimension fastest.
+TEST(Sweep, GridEnumeratesEveryCombination) {
+  const sweep::SweepSpec s = sweep::parse_spec(
+      "grid: true\nvary:\n  trigger.policy: {values: [self, event]}\n"
+      "  trigger.s_D: {values: [0.04, 0.05, 0.06]}\n",
+      "g.yaml");
+  ASSERT_EQ(s.cases, 6u);
+  const sweep::Case c = sweep::make_case(s, 3);  // (3 % 2, 3 / 2) = (event, 0.05)
+  EXPECT_EQ(c.scenario.trigger.policy, "event");
+  EXPECT_EQ(c.scenario.trigger.s_D, 0.05);
+}
+
+// The same results.jsonl and summary.json with 1 and 2 threads, and case K alone gives line K.
+TEST(Sweep, ResultsIndependentOfThreadsAndCaseReproduces) {
+  const sweep::SweepSpec spec = sweep::parse_spec(kSpec, "t.yaml");
+  const fs::path a = fresh("j1"), b = fresh("j2");
+  EXPECT_FALSE(run(spec, a, 1).interrupted);
+  EXPECT_FALSE(run(spec, b, 2).interrupted);
+  EXPECT_EQ(slurp(a / "results.jsonl"), slurp(b / "results.jsonl"));
+  EXPECT_EQ(slurp(a / "summary.json"), slurp(b / "summary.json"));
+  std::istringstream lines(slurp(a / "results.jsonl"));
+  std::string line;
+  for (int k = 0; k <= 7; ++k) std::getline(lines, line);
+  const sweep::Outcome o = sweep::run_case(spec, sweep::make_case(spec, 7));
+  EXPECT_EQ(sweep::line_text(o.line), line);
+}
+
+// Resume after a kill: the cases with a complete line are kept, a line cut short is redone,
+// nothing is lost or duplicated; and a folder holding a sweep is not overwritten.
+TEST(Sweep, ResumeRedoesOnlyWhatIsMissing) {
+  const sweep::SweepSpec spec = sweep::parse_spec(kSpec, "t.yaml");
+  const fs::path whole = fresh("whole"), cut = fresh("cut");
+  run(spec, whole, 2);
+  const std::string all = slurp(whole / "results.jsonl");
+  // A folder as a kill -9 leaves it: 5 complete lines, in another order, and half a sixth.
+  std::vector<std::string> l;
+  std::istringstream in(all);
+  for (std::string x; std::getline(in, x);) l.push_back(x);
+  ASSERT_EQ(l.size(), 12u);
+  fs::create_directories(cut);
+  std::ofstream(cut / "sweep.yaml") << kSpec;
+  std::ofstream(cut / "results.jsonl") << l[3] << "\n"
+                                       << l[0] << "\n"
+                                       << l[9] << "\n"
+                                       << l[4] << "\n"
+                                       << l[11] << "\n"
+                                       << l[6].substr(0, l[6].size() / 2);
+  EXPECT_THROW(run(spec, cut, 2), core::InputError);  // not without --resume
+  const sweep::SweepResult r = run(spec, cut, 2, true);
+  EXPECT_EQ(r.done_before, 5u);
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_EQ(slurp(cut / "results.jsonl"), all);
+  // A different spec does not resume this folder.
+  sweep::SweepSpec other = spec;
+  other.text += "# changed\n";
+  EXPECT_THROW(run(other, cut, 1, true), core::InputError);
+}
