@@ -6,13 +6,19 @@
 #include "commands.hpp"
 #include "platoon/core/error.hpp"
 #include "platoon/sweep/case.hpp"
+#include "platoon/sweep/mpi.hpp"
 #include "platoon/sweep/outcome.hpp"
 #include "platoon/sweep/runner.hpp"
 
 namespace platoon::cli {
 
 int cmd_sweep(const SweepOptions& o) {
-  const sweep::SweepSpec spec = sweep::load_spec(o.spec);
+  sweep::MpiSession mpi;  // one rank unless built with MPI and started by mpirun
+  const sweep::SweepSpec spec = sweep::load_spec(o.spec);  // every rank: a bad spec fails alike
+  if (mpi.rank() > 0) {                                    // a worker: rank 0 writes and prints
+    if (o.case_index < 0) sweep::mpi_worker(spec);
+    return 0;
+  }
   if (o.case_index >= 0) {
     const auto k = static_cast<std::uint64_t>(o.case_index);
     if (k >= spec.cases)
@@ -27,7 +33,14 @@ int cmd_sweep(const SweepOptions& o) {
   ro.jobs = o.jobs;
   ro.resume = o.resume;
   ro.progress = !o.quiet;
-  const sweep::SweepResult r = sweep::run_sweep(spec, ro);
+  ro.mpi = mpi.size() > 1;
+  sweep::SweepResult r;
+  try {
+    r = sweep::run_sweep(spec, ro);
+  } catch (...) {
+    mpi.release_workers();  // a bad --out or --resume: the workers are waiting for cases
+    throw;
+  }
   if (r.interrupted) {
     std::cerr << fmt::format(
         "platoon: sweep interrupted; the cases with a line in {}/results.jsonl are kept, the "

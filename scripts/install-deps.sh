@@ -19,6 +19,7 @@ packages=(
   gnuplot-nox              # plots (optional at run time)
   clang-14 libclang-rt-14-dev  # fuzz/: libFuzzer targets (scripts/fuzz.sh)
   python3                  # scripts/robustness.py (the fault matrix)
+  libopenmpi-dev openmpi-bin  # the optional MPI sweep build (-DPLATOON_MPI=ON, scripts/mpi_smoke.sh)
 )
 
 missing=()

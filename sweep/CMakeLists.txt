@@ -1,3 +1,13 @@
 platoon_add_library(sweep
   SOURCES src/spec.cpp src/case.cpp src/outcome.cpp src/progress.cpp src/summary.cpp src/runner.cpp
+          src/mpi.cpp
   DEPS platoon::io platoon::proofs_numeric yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+
+# -DPLATOON_MPI=ON: `mpirun -n R platoon sweep ...` shares the cases across ranks (docs/sweeps.md),
+# with Debian's OpenMPI.
+option(PLATOON_MPI "Build platoon sweep with MPI (OpenMPI)" OFF)
+if(PLATOON_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(platoon_sweep PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(platoon_sweep PRIVATE PLATOON_MPI=1)
+endif()

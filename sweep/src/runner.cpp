@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "execution.hpp"
 #include "platoon/core/error.hpp"
 #include "platoon/io/output.hpp"
 #include "platoon/io/scenario_io.hpp"
@@ -112,6 +113,48 @@ std::map<std::string, int> failed_claims(const json& line) {
 
 }  // namespace
 
+namespace detail {
+
+Outcome outcome_of(const SweepSpec& spec, std::uint64_t k) {
+  try {
+    return run_case(spec, make_case(spec, k));
+  } catch (const InputError& e) {  // a drawn combination the scenario refuses
+    Outcome oc;
+    oc.line = {{"index", k}, {"status", "invalid"}, {"error", e.what()}};
+    oc.failed = true;
+    return oc;
+  }
+}
+
+void run_threads(const SweepSpec& spec, const std::vector<std::uint64_t>& todo, int jobs,
+                 const Record& record, std::atomic<std::size_t>* shared_next) {
+  std::atomic<std::size_t> own_next{0};
+  std::atomic<std::size_t>& next = shared_next ? *shared_next : own_next;
+  std::atomic<bool> stop{false};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto worker = [&](int thread) {
+    for (std::size_t t; !stop && !rt::interrupt_request().load() && (t = next++) < todo.size();) {
+      try {
+        record(outcome_of(spec, todo[t]), thread);
+      } catch (const rt::Interrupted&) {
+        stop = true;  // this case has no line: --resume runs it again
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker, j);
+  worker(0);
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace detail
+
 SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o) {
   const fs::path dir = o.out;
   const fs::path results = dir / "results.jsonl", spec_copy = dir / "sweep.yaml";
@@ -150,45 +193,19 @@ SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o) {
   detail::Progress progress(spec.cases, done.size(), o.progress);
   {
     LineFile out(results), timing(dir / "timing.jsonl");
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> stop{false};
-    std::mutex error_mutex;
-    std::exception_ptr error;
-    auto worker = [&](int thread) {
-      for (std::size_t t; !stop && (t = next++) < todo.size();) {
-        if (rt::interrupt_request().load()) {
-          stop = true;
-          break;
-        }
-        const std::uint64_t k = todo[t];
-        try {
-          Outcome oc;
-          try {
-            oc = run_case(spec, make_case(spec, k));
-          } catch (const InputError& e) {  // a drawn combination the scenario refuses
-            oc.line = {{"index", k}, {"status", "invalid"}, {"error", e.what()}};
-            oc.failed = true;
-          }
-          out.append(line_text(oc.line));
-          timing.append(
-              json{{"index", k}, {"wall_seconds", oc.wall_seconds}, {"thread", thread}}.dump());
-          progress.case_done(failed_claims(oc.line));
-        } catch (const rt::Interrupted&) {
-          stop = true;  // this case has no line: --resume runs it again
-        } catch (...) {
-          const std::lock_guard<std::mutex> lock(error_mutex);
-          if (!error) error = std::current_exception();
-          stop = true;
-        }
-      }
+    const detail::Record record = [&](const Outcome& oc, int worker) {
+      out.append(line_text(oc.line));
+      timing.append(
+          json{{"index", oc.line["index"]}, {"wall_seconds", oc.wall_seconds}, {"worker", worker}}
+              .dump());
+      progress.case_done(failed_claims(oc.line));
     };
     const int jobs = std::clamp(o.jobs, 1, 256);
-    std::vector<std::thread> pool;
-    for (int j = 1; j < jobs; ++j) pool.emplace_back(worker, j);
-    worker(0);
-    for (auto& th : pool) th.join();
+    if (o.mpi)
+      detail::run_mpi(spec, todo, jobs, record);
+    else
+      detail::run_threads(spec, todo, jobs, record);
     progress.finish();
-    if (error) std::rethrow_exception(error);
   }
   std::vector<json> lines = read_results(results, spec.cases);
   if (lines.size() < spec.cases) {

@@ -18,6 +18,9 @@ struct RunOptions {
   int jobs = 1;
   bool resume = false;
   bool progress = true;  // stderr: a bar on a terminal, periodic lines otherwise
+  // Distribute the cases over the MPI ranks too (rank 0 calls run_sweep, the others
+  // mpi_worker; sweep/mpi.hpp). Only in a -DPLATOON_MPI=ON build.
+  bool mpi = false;
 };
 
 struct SweepResult {
