@@ -153,7 +153,9 @@ int main(int argc, char** argv) {
       "sweep",
       "Random or grid stress test: many cases from a spec, in parallel, resumable "
       "(docs/sweeps.md)");
-  sweep_cmd->add_option("spec", sweep.spec, "Sweep spec YAML (docs/sweeps.md)")->required();
+  sweep_cmd->add_option("spec", sweep.spec, "Sweep spec YAML (docs/sweeps.md)");
+  sweep_cmd->add_option("--report", sweep.report,
+                        "Instead: draw the figures and report.html of the finished sweep in DIR");
   sweep_cmd->add_option("--out,-o", sweep.out, "Output directory (default out/<spec name>)");
   sweep.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   sweep_cmd

@@ -8,11 +8,19 @@
 #include "platoon/sweep/case.hpp"
 #include "platoon/sweep/mpi.hpp"
 #include "platoon/sweep/outcome.hpp"
+#include "platoon/sweep/report.hpp"
 #include "platoon/sweep/runner.hpp"
 
 namespace platoon::cli {
 
 int cmd_sweep(const SweepOptions& o) {
+  if (!o.report.empty()) {
+    const auto files = sweep::write_report(o.report);
+    std::cout << fmt::format("wrote {}/report.html ({} files)\n", o.report, files.size());
+    return 0;
+  }
+  if (o.spec.empty())
+    throw core::InputError("spec", "a sweep spec file is required (or --report DIR)");
   sweep::MpiSession mpi;  // one rank unless built with MPI and started by mpirun
   const sweep::SweepSpec spec = sweep::load_spec(o.spec);  // every rank: a bad spec fails alike
   if (mpi.rank() > 0) {                                    // a worker: rank 0 writes and prints

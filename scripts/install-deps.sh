@@ -20,6 +20,7 @@ packages=(
   clang-14 libclang-rt-14-dev  # fuzz/: libFuzzer targets (scripts/fuzz.sh)
   python3                  # scripts/robustness.py (the fault matrix)
   libopenmpi-dev openmpi-bin  # the optional MPI sweep build (-DPLATOON_MPI=ON, scripts/mpi_smoke.sh)
+  chromium-headless-shell  # renders the sweep report in a test (SweepCli.ReportRendersAndIsNotBlank)
 )
 
 missing=()

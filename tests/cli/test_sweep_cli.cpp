@@ -79,3 +79,44 @@ TEST(SweepCli, BadSpecExitsTwo) {
   EXPECT_EQ(run("sweep " + (dir / "missing.yaml").string()), 2);
   EXPECT_EQ(run("sweep " + (dir / "bad.yaml").string() + " --case 9"), 2);
 }
+
+// `--report DIR`: the figures and a self-contained report.html, rendered by headless Chromium to
+// a PNG that is not blank (far larger than a blank page's screenshot at the same size).
+TEST(SweepCli, ReportRendersAndIsNotBlank) {
+  const fs::path dir = fs::path(testing::TempDir()) / "sweep_cli_report";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "spec.yaml")
+      << "name: r\ncases: 12\nseed: 4\nvehicles: {count: [2, 6]}\n"
+         "vary:\n  duration: {values: [2]}\n"
+         "  metrics.t_settle: {values: [1]}\n"
+         "  trigger.s_sigma: [0.05, 0.3]\n  trigger.s_D: [0.02, 0.2]\n";
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run("sweep " + (dir / "spec.yaml").string() + " -q --out " + out.string()), 3);
+  EXPECT_EQ(run("sweep --report " + (dir / "nowhere").string()), 2);
+  ASSERT_EQ(run("sweep --report " + out.string()), 0);
+  const std::string html = slurp(out / "report.html");
+  EXPECT_NE(html.find("Pass rate"), std::string::npos);
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gnuplot is not installed: report.html has no figures to render";
+  std::size_t svgs = 0;
+  for (std::size_t at = 0; (at = html.find("<svg", at)) != std::string::npos; ++at) ++svgs;
+  EXPECT_EQ(svgs, 5u);  // pass rate, ratio vs s_sigma, vs s_D, min interval, trade-off
+  EXPECT_TRUE(fs::exists(out / "report_tradeoff.png"));
+  if (std::system("command -v chromium-headless-shell >/dev/null 2>&1") != 0)
+    GTEST_SKIP()
+        << "chromium-headless-shell is not installed (scripts/install-deps.sh installs it)";
+  std::ofstream(dir / "blank.html") << "<!DOCTYPE html><html><body></body></html>\n";
+  auto shot = [&](const fs::path& page, const fs::path& png) {
+    return std::system(("chromium-headless-shell --no-sandbox --headless --disable-gpu "
+                        "--window-size=1100,3000 --screenshot=" +
+                        png.string() + " file://" + page.string() + " >/dev/null 2>&1")
+                           .c_str()) == 0 &&
+           fs::exists(png);
+  };
+  if (!shot(dir / "blank.html", dir / "blank.png"))
+    GTEST_SKIP() << "headless Chromium cannot start here (it needs --no-sandbox as root)";
+  ASSERT_TRUE(shot(out / "report.html", dir / "report.png"));
+  EXPECT_GT(fs::file_size(dir / "report.png"), 10 * fs::file_size(dir / "blank.png"))
+      << "report.png is about as small as a blank page";
+}

@@ -1,0 +1,250 @@
+#include "platoon/sweep/report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "platoon/core/error.hpp"
+#include "platoon/io/output.hpp"
+#include "platoon/io/plot.hpp"
+
+namespace platoon::sweep {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct Point {
+  std::uint64_t index = 0;
+  double n = NAN, s_sigma = NAN, s_D = NAN, ratio = NAN, error = NAN, interval = NAN;
+  std::map<std::string, bool> pass;
+  bool pareto = false;
+};
+
+double param(const json& l, const char* key) {
+  if (!l.contains("params") || !l["params"].contains(key) || !l["params"][key].is_number())
+    return NAN;
+  return l["params"][key].get<double>();
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (const char c : s) {
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
+  }
+  return o;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The cases no other case beats on both triggering ratio and tracking error (lower is better).
+void mark_pareto(std::vector<Point>& pts) {
+  for (Point& p : pts) {
+    if (!std::isfinite(p.ratio) || !std::isfinite(p.error)) continue;
+    p.pareto = std::none_of(pts.begin(), pts.end(), [&](const Point& q) {
+      return std::isfinite(q.ratio) && std::isfinite(q.error) && q.ratio <= p.ratio &&
+             q.error <= p.error && (q.ratio < p.ratio || q.error < p.error);
+    });
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> write_report(const fs::path& dir) {
+  if (!fs::exists(dir / "summary.json") || !fs::exists(dir / "results.jsonl"))
+    throw core::InputError("--report", "'" + dir.string() +
+                                           "' holds no finished sweep (summary.json and "
+                                           "results.jsonl are written when every case is done)");
+  const json summary = json::parse(slurp(dir / "summary.json"));
+  std::vector<Point> pts;
+  std::istringstream lines(slurp(dir / "results.jsonl"));
+  for (std::string text; std::getline(lines, text);) {
+    const json l = json::parse(text);
+    Point p;
+    p.index = l["index"].get<std::uint64_t>();
+    p.n = param(l, "vehicles");
+    if (l.contains("triggering_ratio_percent")) {
+      const auto& r = l["triggering_ratio_percent"];
+      if (!std::isfinite(p.n)) p.n = static_cast<double>(r.size());
+      double sum = 0;
+      for (const auto& x : r) sum += x.get<double>();
+      if (!r.empty()) p.ratio = sum / static_cast<double>(r.size());
+    }
+    p.s_sigma = param(l, "trigger.s_sigma");
+    p.s_D = param(l, "trigger.s_D");
+    if (l.contains("max_long_error") && l["max_long_error"].is_number())
+      p.error = l["max_long_error"].get<double>();
+    if (l.contains("min_inter_event_time") && l["min_inter_event_time"].is_number())
+      p.interval = l["min_inter_event_time"].get<double>();
+    if (l.contains("claims"))
+      for (const auto& [id, c] : l["claims"].items())
+        if (c["asserted"].get<int>() > 0) p.pass[id] = c["pass"].get<bool>();
+    pts.push_back(std::move(p));
+  }
+  mark_pareto(pts);
+  std::vector<std::string> written;
+  auto nan = [](double x) {
+    return std::isfinite(x) ? fmt::format("{:.9g}", x) : std::string("NaN");
+  };
+  {  // one row per case
+    std::string t =
+        "# index N s_sigma s_D mean_triggering_ratio_percent max_long_error_m "
+        "min_inter_event_s pareto\n";
+    for (const Point& p : pts)
+      t += fmt::format("{} {} {} {} {} {} {} {}\n", p.index, nan(p.n), nan(p.s_sigma), nan(p.s_D),
+                       nan(p.ratio), nan(p.error), nan(p.interval), p.pareto ? 1 : 0);
+    io::write_file_atomic(dir / "report_cases.dat", t);
+    written.push_back("report_cases.dat");
+  }
+  std::set<std::string> claim_ids;
+  for (const Point& p : pts)
+    for (const auto& [id, ok] : p.pass) claim_ids.insert(id);
+  {  // pass rate per claim per N: one block per claim
+    std::string t;
+    for (const std::string& id : claim_ids) {
+      std::map<double, std::pair<int, int>> by_n;
+      for (const Point& p : pts)
+        if (const auto it = p.pass.find(id); it != p.pass.end() && std::isfinite(p.n)) {
+          ++by_n[p.n].second;
+          by_n[p.n].first += it->second;
+        }
+      t += "# " + id + "\n";
+      for (const auto& [n, c] : by_n) t += fmt::format("{} {}\n", n, 100.0 * c.first / c.second);
+      t += "\n\n";
+    }
+    io::write_file_atomic(dir / "report_passrate.dat", t);
+    written.push_back("report_passrate.dat");
+  }
+  const bool varied_sigma =
+      std::any_of(pts.begin(), pts.end(), [](const Point& p) { return std::isfinite(p.s_sigma); });
+  const bool varied_D =
+      std::any_of(pts.begin(), pts.end(), [](const Point& p) { return std::isfinite(p.s_D); });
+  std::vector<std::pair<std::string, std::string>> figures;  // (name, caption)
+  if (io::gnuplot_available()) {
+    std::string gp = "set grid\nset key outside right\n";
+    auto figure = [&](const std::string& name, const std::string& caption,
+                      const std::string& body) {
+      for (const char* ext : {"png", "svg"}) {
+        gp += std::string(ext) == "png" ? "set terminal pngcairo size 1000,600 font ',11'\n"
+                                        : "set terminal svg size 1000,600 font 'sans,11'\n";
+        gp += fmt::format("set output '{}.{}'\n{}set output\n", name, ext, body);
+        written.push_back(name + "." + ext);
+      }
+      figures.emplace_back(name, caption);
+    };
+    std::string pr =
+        "set title 'Pass rate per claim against the number of vehicles'\nset xlabel "
+        "'vehicles N'\nset ylabel 'cases passed [%]'\nset yrange [-5:105]\nplot ";
+    int block = 0;
+    for (const std::string& id : claim_ids)
+      pr += fmt::format("{}'report_passrate.dat' index {} using 1:2 with linespoints title '{}'",
+                        block ? ", " : "", block, id),
+          ++block;
+    figure("report_pass_rate_vs_n", "Pass rate per claim against N",
+           (block ? pr : "plot 0 notitle") + "\nset autoscale y\n");
+    if (varied_sigma)
+      figure("report_ratio_vs_s_sigma", "Triggering ratio against s_sigma",
+             "set title 'Mean triggering ratio per case against s_sigma'\nset xlabel 's_sigma'\n"
+             "set ylabel 'triggers [% of samples]'\nplot 'report_cases.dat' using 3:5 with points "
+             "pt 7 ps 0.6 notitle\n");
+    if (varied_D)
+      figure("report_ratio_vs_s_d", "Triggering ratio against s_D",
+             "set title 'Mean triggering ratio per case against s_D'\nset xlabel 's_D [m/s^2]'\n"
+             "set ylabel 'triggers [% of samples]'\nplot 'report_cases.dat' using 4:5 with points "
+             "pt 7 ps 0.6 notitle\n");
+    figure("report_min_interval_vs_n", "Min inter-event time against N",
+           "set title 'Minimum inter-event time per case against N'\nset xlabel 'vehicles N'\n"
+           "set ylabel 'min inter-event time [s]'\nset logscale y\nplot 'report_cases.dat' using "
+           "2:7 with points pt 7 ps 0.6 notitle\nunset logscale y\n");
+    figure("report_tradeoff", "Triggering ratio against tracking error, Pareto front marked",
+           "set title 'Trade-off: triggering ratio against tracking error'\nset xlabel 'mean "
+           "triggering ratio [% of samples]'\nset ylabel 'max ultimate longitudinal error [m]'\n"
+           "plot 'report_cases.dat' using 5:6 with points pt 7 ps 0.5 lc 'gray60' title 'case', "
+           "'' using ($8 == 1 ? $5 : 1/0):6 with points pt 6 ps 1.4 lw 2 lc 'red' title "
+           "'Pareto-optimal'\n");
+    io::write_file_atomic(dir / "report.gp", gp);
+    written.push_back("report.gp");
+    const std::string cmd = "cd '" + dir.string() + "' && gnuplot report.gp 2> report.gp.log";
+    if (std::system(cmd.c_str()) != 0)
+      throw std::runtime_error("gnuplot failed on " + (dir / "report.gp").string() +
+                               " (see report.gp.log)");
+  }
+  // report.html: self-contained (the SVGs inline).
+  std::string h =
+      "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>platoon sweep report</title>\n"
+      "<style>body{font-family:sans-serif;margin:2em;max-width:1100px}"
+      "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #999;"
+      "padding:4px 10px;text-align:right}th{background:#eee}td.l{text-align:left}"
+      "figure{margin:2em 0}</style></head><body>\n";
+  h += fmt::format(
+      "<h1>Sweep report: {}</h1>\n<p>{} cases: {} failing, {} diverged, {} invalid.</p>\n",
+      html_escape(dir.filename().string()), summary["cases"].get<std::size_t>(),
+      summary["failing_cases"].get<int>(), summary["diverged"].get<int>(),
+      summary["invalid"].get<int>());
+  h += "<h2>Claims</h2>\n<table><tr><th>claim</th><th>cases</th><th>passed</th><th>pass rate</th>"
+       "<th>worst margin</th><th>worst case</th><th class='l'>quantity</th></tr>\n";
+  for (const auto& [id, c] : summary["claims"].items()) {
+    const json& w = c["worst"];
+    h += fmt::format(
+        "<tr><td class='l'>{}</td><td>{}</td><td>{}</td><td>{:.1f} %</td><td>{}</td>"
+        "<td>{}</td><td class='l'>{}</td></tr>\n",
+        html_escape(id), c["cases"].get<int>(), c["passed"].get<int>(),
+        100.0 * c["pass_rate"].get<double>(),
+        w["margin"].is_number() ? fmt::format("{:.4g}", w["margin"].get<double>()) : "n/a",
+        w["index"].get<std::uint64_t>(), html_escape(w["what"].get<std::string>()));
+  }
+  h += "</table>\n<h2>Distributions</h2>\n<table><tr><th class='l'>quantity</th><th>min</th>"
+       "<th>5 %</th><th>median</th><th>95 %</th><th>max</th></tr>\n";
+  for (const auto& [key, label] :
+       {std::pair{"triggering_ratio_percent", "triggering ratio [% of samples, per vehicle]"},
+        std::pair{"min_inter_event_time", "min inter-event time [s, per case]"}}) {
+    const json& q = summary[key];
+    if (q.is_null()) continue;
+    h += fmt::format(
+        "<tr><td class='l'>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td>"
+        "<td>{:.4g}</td><td>{:.4g}</td></tr>\n",
+        label, q["min"].get<double>(), q["p05"].get<double>(), q["median"].get<double>(),
+        q["p95"].get<double>(), q["max"].get<double>());
+  }
+  h += "</table>\n";
+  const auto pareto =
+      std::count_if(pts.begin(), pts.end(), [](const Point& p) { return p.pareto; });
+  h += fmt::format(
+      "<p>{} Pareto-optimal cases (no other case has both a lower triggering ratio "
+      "and a lower tracking error): ",
+      pareto);
+  for (const Point& p : pts)
+    if (p.pareto) h += fmt::format("{} ", p.index);
+  h += "</p>\n<h2>Figures</h2>\n";
+  if (figures.empty()) h += "<p>gnuplot is not installed: no figures.</p>\n";
+  for (const auto& [name, caption] : figures) {
+    std::string svg = slurp(dir / (name + ".svg"));
+    if (const auto at = svg.find("<svg"); at != std::string::npos) svg = svg.substr(at);
+    h += "<figure>" + svg + "<figcaption>" + html_escape(caption) + "</figcaption></figure>\n";
+  }
+  h += "</body></html>\n";
+  io::write_file_atomic(dir / "report.html", h);
+  written.push_back("report.html");
+  return written;
+}
+
+}  // namespace platoon::sweep
