@@ -90,6 +90,10 @@ core::Scenario finish(YAML::Node merged, const std::vector<std::string>& overrid
 
 }  // namespace
 
+core::Scenario with_overrides(const core::Scenario& s, const std::vector<std::string>& overrides) {
+  return finish(to_node(s), overrides);
+}
+
 std::string to_yaml_string(const core::Scenario& s) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);

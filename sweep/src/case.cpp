@@ -45,8 +45,12 @@ Case make_case(const SweepSpec& spec, std::uint64_t index) {
     c.drawn.emplace_back(d.key, value);
     overrides.push_back(d.key + "=" + value);
   }
-  c.scenario = overrides.empty() ? s : io::parse_scenario(io::to_yaml_string(s), s.name, overrides);
-  core::validate(c.scenario);
+  if (overrides.empty()) {
+    core::validate(s);
+    c.scenario = std::move(s);
+  } else {
+    c.scenario = io::with_overrides(s, overrides);
+  }
   return c;
 }
 

@@ -140,3 +140,14 @@ TEST(ScenarioIo, FaultsRoundTripAndAreOptional) {
   EXPECT_EQ(o.faults.sensor_dropouts.size(), 1u);
   EXPECT_TRUE(o.faults.radio_outages.empty());
 }
+
+// with_overrides (the sweep's case builder) is parse_scenario(to_yaml_string(s)) without the
+// text: the same scenario for the same overrides, and the same errors.
+TEST(ScenarioIo, WithOverridesEqualsTheTextRoundTrip) {
+  core::Scenario base = core::cacc_string_scenario(5);
+  base.trigger.s_D = 0.0731;
+  const std::vector<std::string> set = {"trigger.policy=event", "controller.cacc.h=0.37",
+                                        "vehicles[2].mass=1700", "channel.delay=0.03"};
+  EXPECT_EQ(io::with_overrides(base, set), io::parse_scenario(io::to_yaml_string(base), "t", set));
+  EXPECT_THROW(io::with_overrides(base, {"controller.cacc.h=-1"}), core::InputError);
+}

@@ -14,6 +14,11 @@ namespace platoon::io {
 core::Scenario load_scenario(const std::string& name_or_path,
                              const std::vector<std::string>& overrides = {});
 
+// `s` with `key.path=value` overrides applied in order (as `--set`), then validated; the same
+// as parsing to_yaml_string(s) with them, without the YAML text (a sweep builds every case so:
+// the text round trip was 92 % of a short case's cost).
+core::Scenario with_overrides(const core::Scenario& s, const std::vector<std::string>& overrides);
+
 // The effective scenario as YAML; parsing it back gives an equal Scenario.
 std::string to_yaml_string(const core::Scenario& s);
 
