@@ -7,6 +7,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -111,6 +113,13 @@ void OutputDir::commit() {
     fs::remove_all(tmp_, ec);  // now the old contents
   }
   committed_ = true;
+}
+
+std::string read_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 void write_file_atomic(const fs::path& file, const std::string& content) {

@@ -49,21 +49,23 @@ std::string html_escape(const std::string& s) {
   return o;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// The cases no other case beats on both triggering ratio and tracking error (lower is better).
+// The cases no other case beats on both triggering ratio and tracking error (lower is better):
+// in order of ratio (then error), a case is on the front when its error is below every error
+// seen before it. O(n log n): a sweep may have 10^7 cases.
 void mark_pareto(std::vector<Point>& pts) {
-  for (Point& p : pts) {
-    if (!std::isfinite(p.ratio) || !std::isfinite(p.error)) continue;
-    p.pareto = std::none_of(pts.begin(), pts.end(), [&](const Point& q) {
-      return std::isfinite(q.ratio) && std::isfinite(q.error) && q.ratio <= p.ratio &&
-             q.error <= p.error && (q.ratio < p.ratio || q.error < p.error);
-    });
+  std::vector<Point*> order;
+  for (Point& p : pts)
+    if (std::isfinite(p.ratio) && std::isfinite(p.error)) order.push_back(&p);
+  std::sort(order.begin(), order.end(), [](const Point* a, const Point* b) {
+    return a->ratio != b->ratio ? a->ratio < b->ratio : a->error < b->error;
+  });
+  double best = INFINITY;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    Point& p = *order[k];
+    // Equal (ratio, error) pairs do not dominate each other: both stay on the front.
+    const bool tie = k > 0 && order[k - 1]->ratio == p.ratio && order[k - 1]->error == p.error;
+    p.pareto = p.error < best || (tie && order[k - 1]->pareto);
+    best = std::min(best, p.error);
   }
 }
 
@@ -74,9 +76,9 @@ std::vector<std::string> write_report(const fs::path& dir) {
     throw core::InputError("--report", "'" + dir.string() +
                                            "' holds no finished sweep (summary.json and "
                                            "results.jsonl are written when every case is done)");
-  const json summary = json::parse(slurp(dir / "summary.json"));
+  const json summary = json::parse(io::read_file(dir / "summary.json"));
   std::vector<Point> pts;
-  std::istringstream lines(slurp(dir / "results.jsonl"));
+  std::istringstream lines(io::read_file(dir / "results.jsonl"));
   for (std::string text; std::getline(lines, text);) {
     const json l = json::parse(text);
     Point p;
@@ -237,7 +239,7 @@ std::vector<std::string> write_report(const fs::path& dir) {
   h += "</p>\n<h2>Figures</h2>\n";
   if (figures.empty()) h += "<p>gnuplot is not installed: no figures.</p>\n";
   for (const auto& [name, caption] : figures) {
-    std::string svg = slurp(dir / (name + ".svg"));
+    std::string svg = io::read_file(dir / (name + ".svg"));
     if (const auto at = svg.find("<svg"); at != std::string::npos) svg = svg.substr(at);
     h += "<figure>" + svg + "<figcaption>" + html_escape(caption) + "</figcaption></figure>\n";
   }

@@ -63,19 +63,12 @@ class LineFile {
   std::mutex mutex_;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // The complete lines of results.jsonl, one per case index (the first if repeated): a last line
 // without its newline, cut short by a kill, is dropped and redone.
 std::vector<json> read_results(const fs::path& p, std::uint64_t cases) {
   std::vector<json> out;
   std::vector<bool> seen(cases, false);
-  const std::string text = slurp(p);
+  const std::string text = io::read_file(p);
   std::size_t start = 0, number = 0;
   for (std::size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1) {
     ++number;
@@ -163,7 +156,7 @@ SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o) {
     if (!fs::exists(spec_copy, ec))
       throw InputError("--resume",
                        "'" + dir.string() + "' holds no sweep to resume (no sweep.yaml)");
-    if (slurp(spec_copy) != spec.text)
+    if (io::read_file(spec_copy) != spec.text)
       throw InputError("--resume", "the spec differs from the one '" + dir.string() +
                                        "' was started with (sweep.yaml); resume with that one");
   } else if (fs::exists(dir, ec)) {

@@ -10,6 +10,7 @@
 
 #include "platoon/core/error.hpp"
 #include "platoon/core/names.hpp"
+#include "platoon/io/output.hpp"
 #include "platoon/io/scenario_io.hpp"
 #include "platoon/proofs_numeric/claim.hpp"
 #include "platoon/sweep/case.hpp"
@@ -195,11 +196,8 @@ SweepSpec load_spec(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError("spec", "'" + path + "' is not a readable file");
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
   const std::string folder = std::filesystem::path(path).parent_path().string();
-  return parse_spec(ss.str(), path, folder.empty() ? "." : folder);
+  return parse_spec(io::read_file(path), path, folder.empty() ? "." : folder);
 }
 
 }  // namespace platoon::sweep

@@ -23,10 +23,6 @@ namespace platoon::core {
 
 namespace {
 
-std::string num(double v) {
-  return number_text(v);
-}
-
 class Cacc final : public ControllerFamily {
  public:
   explicit Cacc(bool feedforward) : feedforward_(feedforward) {}
@@ -51,7 +47,7 @@ class Cacc final : public ControllerFamily {
     auto range = [&](const char* f, double v, double lo, bool open, double hi) {
       if (std::isfinite(v) && (open ? v > lo : v >= lo) && v <= hi) return;
       errors.push_back(std::string("controller.cacc.") + f + ": must be in " + (open ? "(" : "[") +
-                       num(lo) + ", " + num(hi) + "], got " + num(v));
+                       number_text(lo) + ", " + number_text(hi) + "], got " + number_text(v));
     };
     range("k_p", c.k_p, 0, true, 1e3);
     range("k_d", c.k_d, 0, false, 1e3);
@@ -62,13 +58,15 @@ class Cacc final : public ControllerFamily {
     const double tau = s.plant.tau;
     if (errors.empty() && std::isfinite(tau) && tau > 0) {
       if (!(c.k_d > tau * c.k_p))
-        errors.push_back("controller.cacc.k_d: must exceed plant.tau * k_p = " + num(tau * c.k_p) +
-                         " (AV1's loop tau s^3 + s^2 + k_d s + k_p is unstable otherwise), got " +
-                         num(c.k_d));
-      if (!(c.lane_kd > tau * c.lane_kp))
         errors.push_back(
-            "controller.cacc.lane_kd: must exceed plant.tau * lane_kp = " + num(tau * c.lane_kp) +
-            " (the lateral loop is unstable otherwise), got " + num(c.lane_kd));
+            "controller.cacc.k_d: must exceed plant.tau * k_p = " + number_text(tau * c.k_p) +
+            " (AV1's loop tau s^3 + s^2 + k_d s + k_p is unstable otherwise), got " +
+            number_text(c.k_d));
+      if (!(c.lane_kd > tau * c.lane_kp))
+        errors.push_back("controller.cacc.lane_kd: must exceed plant.tau * lane_kp = " +
+                         number_text(tau * c.lane_kp) +
+                         " (the lateral loop is unstable otherwise), got " +
+                         number_text(c.lane_kd));
     }
     if (feedforward_ && topology) {
       const auto& edges = topology->edges();
@@ -111,7 +109,7 @@ class Cacc final : public ControllerFamily {
     }
   }
 
-  void rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+  void rhs(const VehicleModel& m, const ReferenceTrajectory&, const HeldInputs& in,
            TimeTermsCache& tt, double t, const double* x, double* dx) const noexcept override {
     tt.update_disturbance(m.plant, t);
     const PlantModel& plant = plant_of(m);
@@ -124,7 +122,6 @@ class Cacc final : public ControllerFamily {
       const Law l = follower_law(m, in, x);
       dx[stride - 1] = (l.target - x[stride - 1]) / m.cacc.h;
     }
-    (void)ref;
   }
 
   void control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,

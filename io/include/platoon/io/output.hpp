@@ -47,5 +47,7 @@ std::filesystem::path normalised_out(const std::filesystem::path& p);
 
 // Writes `content` to `file` through `file.tmp-<pid>` and a rename.
 void write_file_atomic(const std::filesystem::path& file, const std::string& content);
+// The whole file as bytes ("" when it cannot be read).
+std::string read_file(const std::filesystem::path& file);
 
 }  // namespace platoon::io
