@@ -6,7 +6,10 @@
 
 #include "alloc_counter.hpp"
 #include "platoon/core/controller_family.hpp"
+#include "platoon/io/report.hpp"
+#include "platoon/io/scenario_io.hpp"
 #include "platoon/rt_executor/executor.hpp"
+#include "platoon/rt_executor/metrics.hpp"
 
 using namespace platoon;
 
@@ -34,6 +37,21 @@ BENCHMARK(BM_LinearScenario)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
+
+// `linear`/rk4 as `platoon run` computes it and `platoon.run(s, record=False)` returns it
+// (docs/python.md): the metrics sink and summary.json, no files. The Python module's overhead is
+// measured against this (scripts/bench_python.py).
+void BM_LinearRunWithSummary(benchmark::State& state) {
+  const core::Scenario s = core::linear_scenario();
+  for (auto _ : state) {
+    rt::Executor ex(s);
+    rt::MetricsSink metrics;
+    const rt::RunResult r = ex.run(metrics);
+    benchmark::DoNotOptimize(
+        io::summary_json(s, io::to_yaml_string(s), r, metrics.metrics()).size());
+  }
+}
+BENCHMARK(BM_LinearRunWithSummary)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Whole runs of every registered controller family on its example scenario (`cacc-string` as
 // `cacc-string-100`, 100 vehicles for 100 s: the 2-second target), with the cost per

@@ -21,6 +21,8 @@ packages=(
   python3                  # scripts/robustness.py (the fault matrix)
   libopenmpi-dev openmpi-bin  # the optional MPI sweep build (-DPLATOON_MPI=ON, scripts/mpi_smoke.sh)
   chromium-headless-shell  # renders the sweep report in a test (SweepCli.ReportRendersAndIsNotBlank)
+  python3-dev pybind11-dev  # the Python module (python/, docs/python.md)
+  python3-numpy python3-pytest python3-matplotlib python3-pandas  # its tests and examples
 )
 
 missing=()

@@ -1,6 +1,6 @@
 platoon_add_library(sweep
   SOURCES src/spec.cpp src/case.cpp src/outcome.cpp src/progress.cpp src/summary.cpp src/runner.cpp
-          src/mpi.cpp src/report.cpp
+          src/mpi.cpp src/report.cpp src/stream.cpp
   DEPS platoon::io platoon::proofs_numeric yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 
 # -DPLATOON_MPI=ON: `mpirun -n R platoon sweep ...` shares the cases across ranks (docs/sweeps.md),

@@ -51,6 +51,8 @@ target_compile_definitions(test_fuzz_replay PRIVATE PLATOON_SOURCE_DIR="${PROJEC
 add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work "-DSANITIZE=${PLATOON_SANITIZE}"
+          "-DPYTHON=$<$<TARGET_EXISTS:platoon_python>:${Python3_EXECUTABLE}>"
+          "-DPYTHON_SITE=$<$<TARGET_EXISTS:platoon_python>:${PLATOON_PYTHON_INSTALL_DIR}>"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 300)
 
@@ -61,3 +63,24 @@ platoon_add_test(test_examples
 target_compile_definitions(test_examples PRIVATE PLATOON_BINARY="$<TARGET_FILE:platoon>"
                            PLATOON_EXAMPLES_BINARY="$<TARGET_FILE:platoon_examples>")
 add_dependencies(test_examples platoon platoon_examples)
+
+# The Python module (python/, docs/python.md): its pytest suite and the two examples, headless.
+if(TARGET platoon_python)
+  set(_py_env "PYTHONPATH=${PLATOON_PYTHON_DIR}" "PLATOON_BINARY=$<TARGET_FILE:platoon>"
+              "PLATOON_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "MPLBACKEND=Agg")
+  add_test(NAME python_tests
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  add_test(NAME python_example_table1_fig3
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/table1_fig3.py
+            --out ${CMAKE_CURRENT_BINARY_DIR}/py-table1-fig3)
+  add_test(NAME python_example_sweep_tradeoff
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/sweep_tradeoff.py
+            --out ${CMAKE_CURRENT_BINARY_DIR}/py-sweep-tradeoff --jobs 2)
+  set_tests_properties(python_tests python_example_table1_fig3 python_example_sweep_tradeoff
+    PROPERTIES LABELS python ENVIRONMENT "${_py_env}" TIMEOUT 300)
+  # The examples must say they wrote their figures (each exits non-zero on any error).
+  set_tests_properties(python_example_table1_fig3 PROPERTIES
+    PASS_REGULAR_EXPRESSION "wrote .*fig3.png")
+  set_tests_properties(python_example_sweep_tradeoff PROPERTIES
+    PASS_REGULAR_EXPRESSION "wrote .*tradeoff.png")
+endif()

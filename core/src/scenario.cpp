@@ -444,7 +444,7 @@ void validate(const Scenario& s, std::optional<Topology>* topology) {
                         : "invalid scenario (" + std::to_string(errors.size()) + " problems):";
   for (const auto& e : errors) msg += "\n  " + e;
   // The first field is kept for programmatic use; the message lists them all.
-  throw InputError("", msg);
+  throw InputError::verbatim(errors.front().substr(0, errors.front().find(": ")), msg);
 }
 
 }  // namespace platoon::core

@@ -9,29 +9,22 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "platoon/rt_executor/rows.hpp"
+
 namespace platoon::io {
 
-using core::slot::p;
-
 void FormationCsvSink::on_start(const rt::RunView& v) {
-  out_ << "t,r_x,r_y";
-  for (std::size_t i = 1; i <= v.vehicles.size(); ++i)
-    out_ << fmt::format(",p_x_{0},p_y_{0},e_long_{0},e_lat_{0},dist_{0}", i);
+  const auto columns = rt::formation_columns(v.vehicles.size());
+  for (std::size_t c = 0; c < columns.size(); ++c) out_ << (c ? "," : "") << columns[c];
   out_ << "\n";
 }
 
 void FormationCsvSink::on_record(const rt::RunView& v) {
+  row_.clear();
+  rt::formation_row(v, row_);
   fmt::memory_buffer b;
-  const double rx = v.model.reference.at(v.t, 0).p, ry = v.model.reference.at(v.t, 1).p;
-  fmt::format_to(std::back_inserter(b), "{:.6f},{:.9g},{:.9g}", v.t, rx, ry);
-  for (std::size_t i = 0; i < v.vehicles.size(); ++i) {
-    const double px = v.state(i, 0, p), py = v.state(i, 1, p);
-    const double qx = i > 0 ? v.state(i - 1, 0, p) : 0.0, qy = i > 0 ? v.state(i - 1, 1, p) : 0.0;
-    const double dist = i > 0 ? std::hypot(qx - px, qy - py) : 0.0;
-    fmt::format_to(std::back_inserter(b), ",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", px, py,
-                   core::longitudinal_error(v.model, i, px, qx, rx, v.state(i, 0, core::slot::v)),
-                   core::lateral_error(v.model, i, py, ry), dist);
-  }
+  fmt::format_to(std::back_inserter(b), "{:.6f}", v.t);
+  for (double x : row_) fmt::format_to(std::back_inserter(b), ",{:.9g}", x);
   b.push_back('\n');
   out_.write(b.data(), static_cast<std::streamsize>(b.size()));
 }

@@ -23,3 +23,13 @@ execute_process(COMMAND ${WORK_DIR}/build/consumer RESULT_VARIABLE r)
 if(r)
   message(FATAL_ERROR "consumer run failed: ${r}")
 endif()
+# The installed Python package imports and runs from the prefix's site-packages (docs/python.md).
+if(PYTHON AND PYTHON_SITE)
+  execute_process(
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${WORK_DIR}/prefix/${PYTHON_SITE} ${PYTHON} -c
+            "import platoon; r = platoon.run(platoon.scenario('linear', duration=1, metrics__t_settle=0.5), record=False); assert len(r.fingerprint) == 16 and platoon.__file__.startswith('${WORK_DIR}/prefix')"
+    RESULT_VARIABLE r)
+  if(r)
+    message(FATAL_ERROR "the installed Python package failed: ${r}")
+  endif()
+endif()

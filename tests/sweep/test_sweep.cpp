@@ -14,6 +14,7 @@
 #include "platoon/sweep/case.hpp"
 #include "platoon/sweep/outcome.hpp"
 #include "platoon/sweep/runner.hpp"
+#include "platoon/sweep/stream.hpp"
 
 using namespace platoon;
 namespace fs = std::filesystem;
@@ -117,6 +118,26 @@ TEST(Sweep, ResultsIndependentOfThreadsAndCaseReproduces) {
   for (int k = 0; k <= 7; ++k) std::getline(lines, line);
   const sweep::Outcome o = sweep::run_case(spec, sweep::make_case(spec, 7));
   EXPECT_EQ(sweep::line_text(o.line), line);
+}
+
+// The stream (the Python iterator) hands out exactly results.jsonl's lines, in index order, with
+// 1 or 3 threads; stopped early it ends without hanging.
+TEST(Sweep, StreamGivesTheResultsLinesInOrder) {
+  const sweep::SweepSpec spec = sweep::parse_spec(kSpec, "t.yaml");
+  const fs::path a = fresh("stream");
+  ASSERT_FALSE(run(spec, a, 2).interrupted);
+  std::string expected = slurp(a / "results.jsonl");
+  for (int jobs : {1, 3}) {
+    sweep::CaseStream stream(spec, jobs);
+    std::string got;
+    sweep::Outcome o;
+    for (sweep::CaseStream::Status st; (st = stream.next(o, std::chrono::milliseconds(50))) !=
+                                       sweep::CaseStream::Status::finished;)
+      if (st == sweep::CaseStream::Status::ready) got += sweep::line_text(o.line) + "\n";
+    EXPECT_EQ(got, expected) << jobs << " threads";
+  }
+  sweep::CaseStream early(spec, 2);
+  early.stop();  // the destructor joins the workers
 }
 
 // Resume after a kill: the cases with a complete line are kept, a line cut short is redone,

@@ -22,6 +22,7 @@ class FormationCsvSink final : public rt::Sink {
 
  private:
   std::ostream& out_;
+  std::vector<double> row_;  // reused: no allocation per record
 };
 
 bool gnuplot_available();

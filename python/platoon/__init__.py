@@ -1,0 +1,188 @@
+"""platoon from Python: scenarios, runs, claim checks and sweeps over the C++ core.
+
+The same runs as the ``platoon`` command line, with the same fingerprints (docs/python.md)::
+
+    import platoon
+    s = platoon.scenario("linear", trigger__s_sigma=0.2)   # or {"trigger.s_sigma": 0.2}
+    r = platoon.run(s)
+    r.fingerprint, r.summary["table1"], r.trajectories["p_x"]
+    [v for v in platoon.verify(s) if not v["passed"]]
+    for case in platoon.sweep("scenarios/sweeps/small.yaml", jobs=2): ...
+
+Bad input raises :class:`InputError` (a ``ValueError``) naming the field and its allowed range,
+as the CLI prints it; internal failures raise ``RuntimeError``; a failed claim is data (a
+verdict with ``passed`` False), not an exception. C++ runs without the GIL, and Ctrl-C stops it
+(``KeyboardInterrupt``), leaving nothing half-written.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Union
+
+from . import _platoon
+from ._platoon import (
+    InputError,
+    Scenario,
+    claims,
+    controllers,
+    plants,
+    policies,
+    scenarios,
+    trigger_terms,
+)
+
+__all__ = [
+    "InputError",
+    "Result",
+    "Scenario",
+    "Verdicts",
+    "claims",
+    "controllers",
+    "plants",
+    "policies",
+    "run",
+    "scenario",
+    "scenarios",
+    "sweep",
+    "sweep_to",
+    "trigger_terms",
+    "verify",
+]
+__version__ = "0.1.0"
+
+InputError.__doc__ = (
+    "Bad input (scenario field, override, option): a ValueError whose message names the field "
+    "and its allowed range; .field is the field alone."
+)
+
+_TERMS = _platoon.trigger_terms()
+
+
+def scenario(name_or_path: Union[str, os.PathLike] = "linear",
+             overrides: Optional[Mapping[str, Any]] = None, **kw: Any) -> Scenario:
+    """A built-in scenario (``platoon.scenarios()``) or a YAML file, with overrides applied.
+
+    Overrides use the key paths of ``--set`` (docs/scenario-format.md), given as a dict
+    ``{"trigger.s_sigma": 0.2}`` or as keywords with ``__`` for the dots
+    (``trigger__s_sigma=0.2``). Raises InputError naming the field for any bad value.
+    """
+    return _platoon.scenario(os.fspath(name_or_path), overrides, **kw)
+
+
+class Result:
+    """One run: what ``platoon run`` writes, as Python objects.
+
+    summary       dict, the content of summary.json
+    fingerprint   str, the run fingerprint (hex, as the CLI prints it)
+    diverged      bool; divergence: the message, or None
+    trajectories  dict of 1-D NumPy arrays, trajectories.csv's columns (record=True)
+    events        dict of 1-D arrays, events.csv's columns; term/next_term as str arrays
+    formation     dict of 1-D arrays, formation.csv's columns
+    arrays        the three tables as structured arrays (the columns are views into them;
+                  events' term columns there are codes into platoon.trigger_terms())
+    realtime      dict (realtime.json) for a paced run, else None
+    """
+
+    def __init__(self, raw: Dict[str, Any]):
+        self.summary: Dict[str, Any] = raw["summary"]
+        self.fingerprint: str = raw["fingerprint"]
+        self.diverged: bool = raw["diverged"]
+        self.divergence: Optional[str] = raw["divergence"]
+        self.wall_seconds: float = raw["wall_seconds"]
+        self.realtime: Optional[Dict[str, Any]] = raw["realtime"]
+        # Each table is one structured NumPy array (the C++ rows, not copied); its columns
+        # are views into it.
+        self.arrays: Dict[str, Any] = {}
+        for table in ("trajectories", "events", "formation"):
+            if table in raw:
+                self.arrays[table] = raw[table].pop("_table")
+        self.trajectories: Optional[Dict[str, Any]] = raw.get("trajectories")
+        self.formation: Optional[Dict[str, Any]] = raw.get("formation")
+        self.events: Optional[Dict[str, Any]] = None
+        if "events" in raw:
+            import numpy as np
+
+            # An object array of the shared names: 8 bytes per event, not a copy of the text.
+            names = np.array(_TERMS, dtype=object)
+            self.events = dict(raw["events"])
+            for column in ("term", "next_term"):
+                self.events[column] = names[self.events[column]]
+
+    def to_pandas(self, table: str = "trajectories"):
+        """One table (trajectories, events or formation) as a pandas DataFrame."""
+        if table not in ("trajectories", "events", "formation"):
+            raise ValueError(f"table: must be trajectories, events or formation, got {table!r}")
+        columns = getattr(self, table)
+        if columns is None:
+            raise ValueError("table: this run was not recorded (run with record=True)")
+        import pandas as pd
+
+        return pd.DataFrame(columns)
+
+    def __repr__(self) -> str:
+        status = "diverged" if self.diverged else "ok"
+        return (f"<platoon.Result {self.summary['scenario']} ({self.summary['policy']}): "
+                f"fingerprint {self.fingerprint}, {status}>")
+
+
+def run(scenario: Scenario, record: bool = True,
+        realtime: Union[None, float, Mapping[str, Any]] = None) -> Result:
+    """Runs the scenario, as ``platoon run`` does (the same fingerprint and summary).
+
+    record    keep the trajectories, events and formation tables as NumPy arrays
+              (False: the summary and fingerprint only, the fastest)
+    realtime  None (as fast as possible), a speed factor (1.0 = real time), or a dict with
+              speed, rt_priority (SCHED_FIFO 1..99), mlock, cpu, spin_us, as the CLI's
+              --realtime, --rt-priority, --mlock, --cpu, --spin-us
+    """
+    return Result(_platoon.run(scenario, record, realtime))
+
+
+class Verdicts(list):
+    """The verdicts of ``verify``: a list of dicts (claim, quantity, vehicle, axis, measured,
+    bound, margin, passed, asserted, time, detail), with the run's ``fingerprint`` and
+    ``all_asserted_pass``."""
+
+    fingerprint: str
+    all_asserted_pass: bool
+
+    def failed(self) -> List[Dict[str, Any]]:
+        """The asserted verdicts that failed."""
+        return [v for v in self if v["asserted"] and not v["passed"]]
+
+
+def verify(scenario: Scenario, policy: Optional[str] = None, also: Sequence[str] = (),
+           omegas: Sequence[float] = ()) -> Verdicts:
+    """Runs the scenario and checks every claim that applies (docs/claims.md), as
+    ``platoon verify``. ``policy`` overrides trigger.policy; ``also`` adds claims that are off
+    by default (e.g. "C3-trend", "C7-frequency"); ``omegas`` are C7-frequency's frequencies."""
+    raw = _platoon.verify(scenario, policy or "", list(also), list(omegas))
+    out = Verdicts(raw["verdicts"])
+    out.fingerprint = raw["fingerprint"]
+    out.all_asserted_pass = raw["all_asserted_pass"]
+    return out
+
+
+SweepSpec = Union[str, os.PathLike, Mapping[str, Any]]
+
+
+def sweep(spec: SweepSpec, jobs: Optional[int] = None) -> Iterator[Dict[str, Any]]:
+    """The cases of a sweep (docs/sweeps.md), one dict per case in index order, each the same
+    record as the CLI's results.jsonl line. ``spec``: a spec file, YAML text or a dict. ``jobs``
+    threads (default: the core count) run ahead of the loop; breaking out stops them."""
+    return _platoon.sweep(spec, jobs)
+
+
+def sweep_to(dir: Union[str, os.PathLike], spec: SweepSpec, jobs: Optional[int] = None,
+             resume: bool = False, progress: bool = False) -> Dict[str, Any]:
+    """Runs a sweep into ``dir`` exactly as ``platoon sweep SPEC --out DIR`` (results.jsonl,
+    summary.json, failing-case-K.yaml, ...). Returns cases, done_before, failed, summary_text
+    and summary (summary.json). Interrupted, it raises KeyboardInterrupt and the folder resumes
+    with ``resume=True``."""
+    out = _platoon.sweep_to(os.fspath(dir), spec, jobs, resume, progress)
+    import json
+
+    with open(os.path.join(os.fspath(dir), "summary.json"), encoding="utf-8") as f:
+        out["summary"] = json.load(f)
+    return out

@@ -1,0 +1,361 @@
+// The `platoon._platoon` extension (docs/python.md): scenarios, run, verify and sweep bound
+// over the C++ libraries. The Pythonic surface (Result, verdict lists, the iterator's
+// docstrings) is python/platoon/__init__.py; type hints are in python/platoon/_platoon.pyi.
+#include <pybind11/operators.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "columns.hpp"
+#include "convert.hpp"
+#include "off_gil.hpp"
+#include "platoon/core/controller_family.hpp"
+#include "platoon/core/error.hpp"
+#include "platoon/core/plant_model.hpp"
+#include "platoon/core/scenario.hpp"
+#include "platoon/core/trigger_policy.hpp"
+#include "platoon/io/report.hpp"
+#include "platoon/io/scenario_io.hpp"
+#include "platoon/proofs_numeric/verification.hpp"
+#include "platoon/rt_executor/executor.hpp"
+#include "platoon/rt_executor/interrupt.hpp"
+#include "platoon/rt_executor/metrics.hpp"
+#include "platoon/sweep/runner.hpp"
+#include "platoon/sweep/stream.hpp"
+
+namespace py = pybind11;
+using namespace platoon;
+
+namespace {
+
+// `key=value` texts from a dict of key paths (and, from keyword arguments, `a__b` for `a.b`).
+std::vector<std::string> override_texts(const py::object& overrides, const py::kwargs& kw) {
+  std::vector<std::string> out;
+  auto add = [&](std::string key, const py::handle& value) {
+    out.push_back(key + "=" + python::override_text(key, value));
+  };
+  if (!overrides.is_none()) {
+    if (!py::isinstance<py::dict>(overrides))
+      throw core::InputError("overrides",
+                             "expected a dict of key paths, e.g. "
+                             "{\"trigger.s_sigma\": 0.2}");
+    for (const auto& [k, v] : overrides.cast<py::dict>()) add(py::str(k).cast<std::string>(), v);
+  }
+  for (const auto& [k, v] : kw) {
+    const std::string name = py::str(k).cast<std::string>();
+    std::string key;
+    for (std::size_t i = 0; i < name.size(); ++i) {
+      const bool dot = name[i] == '_' && i + 1 < name.size() && name[i + 1] == '_';
+      key += dot ? '.' : name[i];
+      i += dot ? 1 : 0;
+    }
+    add(key, v);
+  }
+  return out;
+}
+
+rt::RealtimeOptions realtime_options(const py::object& realtime) {
+  rt::RealtimeOptions o;
+  if (realtime.is_none()) return o;
+  auto positive_speed = [](double speed) {
+    if (!(speed > 0 && speed <= 1e6))
+      throw core::InputError("realtime", fmt::format("speed must be in (0, 1e6], got {}", speed));
+    return speed;
+  };
+  if (!py::isinstance<py::dict>(realtime)) {
+    o.speed = positive_speed(realtime.cast<double>());
+    return o;
+  }
+  const py::dict d = realtime.cast<py::dict>();
+  const int cpus = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  for (const auto& [k, v] : d) {
+    const std::string key = py::str(k).cast<std::string>();
+    if (key == "speed") {
+      o.speed = positive_speed(v.cast<double>());
+    } else if (key == "rt_priority") {
+      o.priority = v.cast<int>();
+      if (o.priority < 1 || o.priority > 99)
+        throw core::InputError("realtime.rt_priority", "must be in [1, 99] (SCHED_FIFO)");
+    } else if (key == "mlock") {
+      o.lock_memory = v.cast<bool>();
+    } else if (key == "cpu") {
+      o.cpu = v.cast<int>();
+      if (o.cpu < 0 || o.cpu >= cpus)
+        throw core::InputError("realtime.cpu", fmt::format("must be in [0, {}]", cpus - 1));
+    } else if (key == "spin_us") {
+      o.spin_us = v.cast<double>();
+      if (!(o.spin_us >= 0 && o.spin_us <= 10000))
+        throw core::InputError("realtime.spin_us", "must be in [0, 10000] µs");
+    } else {
+      throw core::InputError("realtime." + key,
+                             "unknown option (known: speed, rt_priority, mlock, cpu, spin_us)");
+    }
+  }
+  if (o.speed <= 0) throw core::InputError("realtime.speed", "missing (e.g. {\"speed\": 1.0})");
+  return o;
+}
+
+// platoon.run: the same run, summary and fingerprint as `platoon run`; with `record`, the
+// three tables as NumPy columns.
+py::dict run(const core::Scenario& s, bool record, const py::object& realtime) {
+  rt::ExecutorOptions opts;
+  opts.realtime = realtime_options(realtime);
+  struct Out {
+    rt::RunResult result;
+    nlohmann::json summary;
+  };
+  python::ColumnSink columns;
+  const Out out = python::off_gil([&] {
+    rt::MetricsSink metrics;
+    rt::SinkList sinks;
+    sinks.add(metrics);
+    if (record) sinks.add(columns);
+    rt::Executor ex(s, opts);
+    Out o{ex.run(sinks), {}};
+    o.summary = io::summary_json(s, io::to_yaml_string(s), o.result, metrics.metrics());
+    return o;
+  });
+  py::dict d;
+  d["summary"] = python::to_python(out.summary);
+  d["fingerprint"] = io::hex64(out.result.fingerprint);
+  d["diverged"] = out.result.divergence.has_value();
+  d["divergence"] = out.result.divergence ? py::object(py::str(out.result.divergence->message()))
+                                          : py::object(py::none());
+  d["wall_seconds"] = out.result.wall_seconds;
+  d["realtime"] = out.result.realtime.enabled
+                      ? python::to_python(io::realtime_json(out.result.realtime))
+                      : py::object(py::none());
+  if (record) d.attr("update")(columns.take());
+  return d;
+}
+
+py::object finite_or_none(double v) {
+  return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none());
+}
+
+py::dict verify(const core::Scenario& base, const std::string& policy,
+                const std::vector<std::string>& also, const std::vector<double>& omegas) {
+  core::Scenario s = base;
+  if (!policy.empty())
+    s.trigger.policy = std::string(core::trigger_policies().get(policy, "policy").name());
+  const proofs::Report rep =
+      python::off_gil([&] { return proofs::verify_scenario(s, {}, also, omegas); });
+  py::list verdicts;
+  for (const proofs::Verdict& v : rep.verdicts) {
+    py::dict d;
+    d["claim"] = v.claim;
+    d["quantity"] = v.what;
+    d["vehicle"] = v.vehicle ? py::object(py::int_(v.vehicle)) : py::object(py::none());
+    d["axis"] = v.axis < 0 ? py::object(py::none()) : py::object(py::str(v.axis == 0 ? "x" : "y"));
+    d["measured"] = finite_or_none(v.measured);
+    d["bound"] = finite_or_none(v.bound);
+    d["margin"] = finite_or_none(v.margin);
+    d["passed"] = v.pass;
+    d["asserted"] = v.asserted;
+    d["time"] = finite_or_none(v.time);
+    d["detail"] = v.detail;
+    verdicts.append(d);
+  }
+  py::dict out;
+  out["verdicts"] = verdicts;
+  out["fingerprint"] = io::hex64(rep.result.fingerprint);
+  out["all_asserted_pass"] = rep.all_asserted_pass();
+  return out;
+}
+
+// A spec from a file path, YAML text, or a dict (as JSON, which YAML reads).
+sweep::SweepSpec spec_of(const py::object& spec) {
+  if (py::isinstance<py::dict>(spec))
+    return sweep::parse_spec(py::module_::import("json").attr("dumps")(spec).cast<std::string>(),
+                             "<dict>");
+  if (!py::isinstance<py::str>(spec) && !py::hasattr(spec, "__fspath__"))
+    throw core::InputError("spec", "expected a file path, YAML text or a dict");
+  const std::string text = py::str(py::module_::import("os").attr("fspath")(spec));
+  if (text.find('\n') != std::string::npos) return sweep::parse_spec(text, "<string>");
+  return sweep::load_spec(text);
+}
+
+int jobs_of(const py::object& jobs) {
+  if (jobs.is_none()) return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int j = jobs.cast<int>();
+  if (j < 1 || j > 256) throw core::InputError("jobs", "must be in [1, 256]");
+  return j;
+}
+
+// platoon.sweep's iterator: the cases' records in index order while `jobs` threads run ahead.
+class SweepIterator {
+ public:
+  SweepIterator(sweep::SweepSpec spec, int jobs)
+      : cases_(spec.cases), stream_(std::make_unique<sweep::CaseStream>(std::move(spec), jobs)) {}
+  py::object next() {
+    if (!stream_) throw py::stop_iteration();
+    sweep::Outcome oc;
+    for (;;) {
+      sweep::CaseStream::Status st;
+      {
+        py::gil_scoped_release nogil;
+        st = stream_->next(oc, std::chrono::milliseconds(20));
+      }
+      if (st == sweep::CaseStream::Status::ready) return python::to_python(oc.line);
+      if (st == sweep::CaseStream::Status::finished) {
+        close();
+        throw py::stop_iteration();
+      }
+      if (PyErr_CheckSignals() != 0) {
+        const py::error_already_set raised;
+        rt::interrupt_request().store(SIGINT);  // the running cases abandon their runs
+        close();
+        rt::interrupt_request().store(0);
+        throw raised;
+      }
+    }
+  }
+  void close() {
+    if (!stream_) return;
+    py::gil_scoped_release nogil;
+    stream_->stop();
+    stream_.reset();  // joins the workers
+  }
+  std::uint64_t cases() const noexcept { return cases_; }
+
+ private:
+  std::uint64_t cases_;
+  std::unique_ptr<sweep::CaseStream> stream_;
+};
+
+py::dict sweep_to(const std::string& dir, const py::object& spec_arg, const py::object& jobs,
+                  bool resume, bool progress) {
+  const sweep::SweepSpec spec = spec_of(spec_arg);
+  sweep::RunOptions o;
+  o.out = dir;
+  o.jobs = jobs_of(jobs);
+  o.resume = resume;
+  o.progress = progress;
+  const sweep::SweepResult r = python::off_gil([&] { return sweep::run_sweep(spec, o); });
+  if (r.interrupted) {
+    PyErr_SetString(PyExc_KeyboardInterrupt,
+                    ("sweep interrupted; continue it with resume=True (" + dir + ")").c_str());
+    throw py::error_already_set();
+  }
+  py::dict d;
+  d["cases"] = r.cases;
+  d["done_before"] = r.done_before;
+  d["failed"] = r.failed;
+  d["summary_text"] = r.summary_text;
+  return d;
+}
+
+template <class T>
+std::vector<std::string> names_of(const core::Registry<T>& r) {
+  std::vector<std::string> out;
+  for (std::string_view n : r.names()) out.emplace_back(n);
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_platoon, m) {
+  m.doc() = "platoon's C++ core (docs/python.md); use the `platoon` package, not this module.";
+
+  // InputError: a ValueError whose message names the field and its allowed range, as the CLI
+  // prints it; `.field` is the field alone.
+  static py::exception<core::InputError> input_error(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const core::InputError& e) {
+      py::object err = py::reinterpret_borrow<py::object>(input_error)(e.what());
+      err.attr("field") = e.field();
+      PyErr_SetObject(input_error.ptr(), err.ptr());
+    } catch (const rt::Interrupted& e) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
+    }
+  });
+
+  py::class_<core::Scenario>(m, "Scenario")
+      .def_static(
+          "from_yaml",
+          [](const std::string& text, const std::string& origin) {
+            return io::parse_scenario(text, origin);
+          },
+          py::arg("text"), py::arg("origin") = "<string>")
+      .def("to_yaml", [](const core::Scenario& s) { return io::to_yaml_string(s); })
+      .def("to_dict",
+           [](const core::Scenario& s) { return python::yaml_to_python(io::to_yaml_string(s)); })
+      .def(
+          "set",
+          [](core::Scenario& s, const std::string& key, const py::handle& value) {
+            s = io::with_overrides(s, {key + "=" + python::override_text(key, value)});
+          },
+          py::arg("key"), py::arg("value"))
+      .def(
+          "with_",
+          [](const core::Scenario& s, const py::object& overrides, const py::kwargs& kw) {
+            return io::with_overrides(s, override_texts(overrides, kw));
+          },
+          py::arg("overrides") = py::none())
+      .def("copy", [](const core::Scenario& s) { return s; })
+      .def("__copy__", [](const core::Scenario& s) { return s; })
+      .def("__deepcopy__", [](const core::Scenario& s, const py::dict&) { return s; })
+      .def(py::self == py::self)
+      .def(py::pickle([](const core::Scenario& s) { return io::to_yaml_string(s); },
+                      [](const std::string& yaml) { return io::parse_scenario(yaml, "<pickle>"); }))
+      .def_property_readonly("name", [](const core::Scenario& s) { return s.name; })
+      .def_property_readonly("duration", [](const core::Scenario& s) { return s.duration; })
+      .def_property_readonly("seed", [](const core::Scenario& s) { return s.seed; })
+      .def_property_readonly("vehicles", [](const core::Scenario& s) { return s.vehicles.size(); })
+      .def_property_readonly("policy", [](const core::Scenario& s) { return s.trigger.policy; })
+      .def_property_readonly("controller",
+                             [](const core::Scenario& s) { return s.controller.family; })
+      .def_property_readonly("plant", [](const core::Scenario& s) { return s.plant.kind; })
+      .def("__repr__", [](const core::Scenario& s) {
+        return fmt::format("<platoon.Scenario '{}': {} vehicles, {} s, controller {}, policy {}>",
+                           s.name, s.vehicles.size(), s.duration, s.controller.family,
+                           s.trigger.policy);
+      });
+
+  m.def(
+      "scenario",
+      [](const std::string& name, const py::object& overrides, const py::kwargs& kw) {
+        return io::load_scenario(name, override_texts(overrides, kw));
+      },
+      py::arg("name_or_path") = "linear", py::arg("overrides") = py::none());
+  m.def("scenarios", &core::builtin_scenario_names);
+  m.def("policies", [] { return names_of(core::trigger_policies()); });
+  m.def("claims", [] { return names_of(proofs::claims()); });
+  m.def("controllers", [] { return names_of(core::controller_families()); });
+  m.def("plants", [] { return names_of(core::plant_models()); });
+  m.def("trigger_terms", [] {
+    // Indexed by the codes of events["term"] and events["next_term"].
+    std::vector<std::string> out(std::size(core::EnumNames<core::TriggerTerm>::values));
+    for (const auto& [term, name] : core::EnumNames<core::TriggerTerm>::values)
+      out.at(static_cast<std::size_t>(term)) = name;
+    return out;
+  });
+
+  m.def("run", &run, py::arg("scenario"), py::arg("record") = true,
+        py::arg("realtime") = py::none());
+  m.def("verify", &verify, py::arg("scenario"), py::arg("policy") = "",
+        py::arg("also") = std::vector<std::string>{}, py::arg("omegas") = std::vector<double>{});
+
+  py::class_<SweepIterator>(m, "SweepIterator")
+      .def("__iter__", [](SweepIterator& it) -> SweepIterator& { return it; })
+      .def("__next__", &SweepIterator::next)
+      .def("close", &SweepIterator::close)
+      .def_property_readonly("cases", &SweepIterator::cases);
+  m.def(
+      "sweep",
+      [](const py::object& spec, const py::object& jobs) {
+        return std::make_unique<SweepIterator>(spec_of(spec), jobs_of(jobs));
+      },
+      py::arg("spec"), py::arg("jobs") = py::none());
+  m.def("sweep_to", &sweep_to, py::arg("dir"), py::arg("spec"), py::arg("jobs") = py::none(),
+        py::arg("resume") = false, py::arg("progress") = false);
+}

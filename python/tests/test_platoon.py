@@ -1,0 +1,273 @@
+"""The Python module against the CLI (docs/python.md): the same runs, fingerprints, tables,
+verdicts, sweep records and error messages; Ctrl-C; the GIL released.
+
+Run by ctest (python_tests) with PYTHONPATH at the build tree's python/ folder, PLATOON_BINARY
+the CLI and PLATOON_SOURCE_DIR the repository.
+"""
+
+import csv
+import json
+import os
+import pathlib
+import pickle
+import signal
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import platoon
+
+BINARY = os.environ.get("PLATOON_BINARY", "platoon")
+SOURCE = pathlib.Path(os.environ.get("PLATOON_SOURCE_DIR", pathlib.Path(__file__).parents[2]))
+
+
+def short(duration, name="linear"):
+    """`name` cut to `duration` seconds (t_settle, which must be less, at half of it)."""
+    return platoon.scenario(name, duration=duration, metrics__t_settle=duration / 2)
+
+
+def cli(*args, check=True):
+    p = subprocess.run([BINARY, *args], capture_output=True, text=True)
+    if check and p.returncode != 0:
+        raise AssertionError(f"{args}: exit {p.returncode}\n{p.stderr}")
+    return p
+
+
+def cli_run(tmp_path, name, *sets):
+    out = tmp_path / ("cli-" + name)
+    args = ["run", name, "--out", str(out), "-q"]
+    for s in sets:
+        args += ["--set", s]
+    cli(*args)
+    return out
+
+
+@pytest.mark.parametrize("name", ["linear", "linear-queue"])
+def test_fingerprint_and_summary_equal_the_cli(tmp_path, name):
+    out = cli_run(tmp_path, name)
+    summary = json.loads((out / "summary.json").read_text())
+    r = platoon.run(platoon.scenario(name), record=False)
+    assert r.fingerprint == summary["fingerprint"]
+    assert not r.diverged
+    # The whole summary, but the wall time, is the same document.
+    for d in (summary, r.summary):
+        d.pop("wall_seconds", None)
+        d.get("run", {}).pop("wall_seconds", None)
+    assert json.dumps(r.summary, sort_keys=True) == json.dumps(summary, sort_keys=True)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def printed(value, column):
+    """A number as the CSV prints it (fmt's {:.6f} for t, {:.9g} otherwise; NaN empty)."""
+    if column == "t":
+        return f"{value:.6f}"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if np.isnan(value):
+        return ""
+    text = f"{value:.9g}"
+    return text
+
+
+def assert_table_equals_csv(columns, path, time_format="{:.6f}"):
+    header, rows = read_csv(path)
+    assert list(columns) == header
+    n = len(rows)
+    for name in header:
+        assert len(columns[name]) == n, name
+    for j, name in enumerate(header):
+        col = columns[name]
+        for k in range(n):
+            v = col[k]
+            if isinstance(v, str):
+                got = v
+            elif name == "t":
+                got = time_format.format(v)
+            else:
+                got = printed(v, name)
+            assert got == rows[k][j], f"{path.name} row {k + 1} column {name}: {got} != {rows[k][j]}"
+
+
+def test_tables_equal_the_csv_files_to_the_last_digit(tmp_path):
+    out = cli_run(tmp_path, "linear", "duration=3", "metrics.t_settle=1.5")
+    r = platoon.run(short(3))
+    assert_table_equals_csv(r.trajectories, out / "trajectories.csv")
+    assert_table_equals_csv(r.formation, out / "formation.csv")
+    assert_table_equals_csv(r.events, out / "events.csv", time_format="{:.9f}")
+    assert r.trajectories["vehicle"].dtype == np.int32
+    # The arrays own no copy: their memory is the C++ columns', kept alive by a capsule.
+    assert not r.trajectories["p_x"].flags.owndata
+
+
+def test_bad_overrides_raise_naming_the_field_as_the_cli_prints_it():
+    cases = [
+        ({"trigger.s_sigma": -1}, "trigger.s_sigma=-1", "trigger.s_sigma"),
+        ({"trigger.policy": "slef"}, "trigger.policy=slef", "trigger.policy"),
+        ({"trigger.s_sigmaa": 0.1}, "trigger.s_sigmaa=0.1", "trigger.s_sigmaa"),
+        ({"duration": "NaN"}, "duration=NaN", "duration"),
+    ]
+    for overrides, text, field in cases:
+        with pytest.raises(platoon.InputError) as e:
+            platoon.scenario("linear", overrides)
+        p = cli("show-config", "linear", "--set", text, check=False)
+        assert p.returncode == 2
+        assert p.stderr.strip() == f"platoon: error: {e.value}"
+        assert field in str(e.value)
+        assert e.value.field == field
+        assert isinstance(e.value, ValueError)
+    with pytest.raises(ValueError, match="trigger.s_sigma"):
+        platoon.scenario("linear", trigger__s_sigma=-1)
+    with pytest.raises(platoon.InputError, match="linear-qeue"):
+        platoon.scenario("linear-qeue")
+    with pytest.raises(platoon.InputError, match="realtime.rt_priority"):
+        platoon.run(short(1), realtime={"speed": 1, "rt_priority": 0})
+    with pytest.raises(platoon.InputError, match="did you mean"):
+        platoon.verify(short(1), policy="slef")
+
+
+def test_scenario_api_round_trips():
+    s = platoon.scenario("linear")
+    assert s.name == "linear" and s.vehicles == 4 and s.policy == "self"
+    t = s.with_({"trigger.s_sigma": 0.2}, trigger__policy="event")
+    assert t.policy == "event" and s.policy == "self"  # with_ copies
+    assert t.to_dict()["trigger"]["s_sigma"] == 0.2
+    s.set("trigger.s_sigma", 0.2)
+    s.set("trigger.policy", "event")
+    assert s == t
+    assert platoon.Scenario.from_yaml(t.to_yaml()) == t
+    assert pickle.loads(pickle.dumps(t)) == t
+    assert "linear" in platoon.scenarios() and "self" in platoon.policies()
+    assert "C1" in platoon.claims() and "cacc" in platoon.controllers()
+    assert "point-mass" in platoon.plants()
+    with pytest.raises(platoon.InputError, match="Python type 'object'"):
+        s.set("trigger.s_sigma", object())
+
+
+def test_verify_equals_the_cli(tmp_path):
+    s = platoon.scenario("linear", duration=8, metrics__t_settle=4)
+    vs = platoon.verify(s)
+    p = cli("verify", "linear", "--set", "duration=8", "--set", "metrics.t_settle=4", "--json",
+            str(tmp_path / "v.json"), check=False)
+    assert p.returncode in (0, 3)
+    ref = json.loads((tmp_path / "v.json").read_text())
+    assert vs.fingerprint == ref["fingerprint"]
+    assert vs.all_asserted_pass == ref["all_asserted_pass"]
+    assert len(vs) == len(ref["verdicts"])
+    for got, want in zip(vs, ref["verdicts"]):
+        assert got["claim"] == want["claim"] and got["quantity"] == want["quantity"]
+        assert got["passed"] == want["pass"] and got["asserted"] == want["asserted"]
+        assert got["measured"] == want["measured"] and got["margin"] == want["margin"]
+        assert (f"AV{got['vehicle']}" if got["vehicle"] else "all") == want["vehicle"]
+    # A failed claim is data: C4 fails on linear (docs/verification.md), and nothing raised.
+    assert any(v["claim"] == "C4" and not v["passed"] for v in vs.failed())
+
+
+def test_sweep_iterator_and_sweep_to_equal_the_cli(tmp_path):
+    spec = SOURCE / "examples" / "sweeps" / "tradeoff.yaml"
+    cli("sweep", str(spec), "--out", str(tmp_path / "cli"), "-j", "2", "-q", check=False)
+    want = (tmp_path / "cli" / "results.jsonl").read_text().splitlines()
+    got = [json.dumps(line, sort_keys=True, separators=(",", ":")) for line in
+           platoon.sweep(spec, jobs=2)]
+    assert [json.loads(g) for g in got] == [json.loads(w) for w in want]
+    assert [c["index"] for c in map(json.loads, got)] == list(range(len(want)))
+    out = platoon.sweep_to(tmp_path / "py", spec, jobs=1)
+    assert (tmp_path / "py" / "results.jsonl").read_text() == "\n".join(want) + "\n"
+    assert out["cases"] == len(want) and out["summary"]["cases"] == len(want)
+    # A dict spec is the same spec; breaking out of the loop early stops the workers.
+    it = platoon.sweep({"name": "d", "base": "linear", "cases": 6, "seed": 2,
+                        "vary": {"duration": {"values": [1]}, "metrics.t_settle":
+                                 {"values": [0.5]}}}, jobs=2)
+    first = next(it)
+    assert first["index"] == 0 and it.cases == 6
+    it.close()
+    with pytest.raises(StopIteration):
+        next(it)
+    with pytest.raises(platoon.InputError, match="did you mean"):
+        platoon.sweep({"name": "d", "cases": 2, "vehicels": {"count": 3}})
+
+
+def test_to_pandas():
+    pd = pytest.importorskip("pandas")
+    r = platoon.run(short(1))
+    df = r.to_pandas()
+    assert isinstance(df, pd.DataFrame) and list(df.columns)[:3] == ["t", "vehicle", "p_x"]
+    assert len(r.to_pandas("events")) == len(r.events["t"])
+    with pytest.raises(ValueError, match="not recorded"):
+        platoon.run(short(1), record=False).to_pandas()
+
+
+def test_realtime_run_reports_its_lateness():
+    r = platoon.run(short(0.2), record=False, realtime=10.0)
+    assert r.realtime is not None and r.realtime["speed"] == 10.0
+    assert r.fingerprint == platoon.run(short(0.2)).fingerprint
+
+
+def test_the_gil_is_released_while_cpp_runs():
+    s = short(20)
+    done = threading.Event()
+    ticks = 0
+
+    def work():
+        platoon.run(s, record=False)
+        done.set()
+
+    t = threading.Thread(target=work)
+    t.start()
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0.001)
+    t.join()
+    # Held for the whole run, the loop would not have run at all until it ended.
+    assert ticks > 20
+
+
+def interrupt_after(seconds):
+    sent = {}
+
+    def fire():
+        sent["t"] = time.perf_counter()
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Timer(seconds, fire)
+    timer.start()
+    return sent, timer
+
+
+def test_ctrl_c_interrupts_a_long_run_cleanly():
+    s = short(2000)  # ~8 s of work
+    sent, timer = interrupt_after(0.5)
+    with pytest.raises(KeyboardInterrupt):
+        platoon.run(s, record=True)
+    latency = time.perf_counter() - sent["t"]
+    timer.join()
+    print(f"KeyboardInterrupt {latency * 1e3:.1f} ms after SIGINT")
+    assert latency < 1.0  # generous: the issue's goal is 100 ms; docs/python.md has the figure
+    # The interrupt request was cleared: the next run runs.
+    assert platoon.run(short(1), record=False).fingerprint
+
+
+def test_ctrl_c_during_a_sweep_leaves_it_resumable(tmp_path):
+    spec = {"name": "long", "base": "linear", "cases": 60, "seed": 1,
+            "vary": {"duration": {"values": [10]}, "metrics.t_settle": {"values": [5]}}}
+    sent, timer = interrupt_after(0.8)
+    with pytest.raises(KeyboardInterrupt):
+        platoon.sweep_to(tmp_path / "s", spec, jobs=2)
+    timer.join()
+    lines = (tmp_path / "s" / "results.jsonl").read_text().splitlines()
+    assert 0 < len(lines) < 60
+    assert not (tmp_path / "s" / "summary.json").exists()  # nothing that looks complete
+    out = platoon.sweep_to(tmp_path / "s", spec, jobs=2, resume=True)
+    assert out["done_before"] == len(lines) and out["cases"] == 60
+    sent, timer = interrupt_after(0.5)
+    with pytest.raises(KeyboardInterrupt):
+        for _ in platoon.sweep(spec, jobs=2):
+            pass
+    timer.join()
