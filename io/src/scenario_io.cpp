@@ -15,6 +15,7 @@
 #include "scenario_merge.hpp"
 #include "yaml_reader.hpp"
 #include "yaml_schema.hpp"
+#include "yaml_setter.hpp"
 #include "yaml_writer.hpp"
 
 namespace platoon::io {
@@ -91,7 +92,25 @@ core::Scenario finish(YAML::Node merged, const std::vector<std::string>& overrid
 }  // namespace
 
 core::Scenario with_overrides(const core::Scenario& s, const std::vector<std::string>& overrides) {
-  return finish(to_node(s), overrides);
+  // Fields outside lists are set on a copy of the struct (yaml_setter.hpp); the first
+  // assignment it cannot place sends them all through the YAML tree, which gives the errors.
+  core::Scenario out = s;
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) return finish(to_node(s), overrides);
+    const std::vector<std::string> parts = split_key_path(o.substr(0, eq));
+    const YAML::Node value = override_value(o.substr(eq + 1));
+    Setter setter{parts, value};
+    try {
+      visit_scenario(setter, out);
+    } catch (const InputError&) {
+      setter.done = false;  // a bad value: the tree route reports it, in its order
+    }
+    if (!setter.done) return finish(to_node(s), overrides);
+  }
+  core::validate(out);
+  rt::integrator_type(out.integrator.kind);  // as finish() does
+  return out;
 }
 
 std::string to_yaml_string(const core::Scenario& s) {

@@ -59,6 +59,15 @@ std::vector<std::string> split_key_path(const std::string& path) {
   return parts;
 }
 
+YAML::Node override_value(const std::string& value) {
+  if (value.empty()) return YAML::Node("");
+  try {
+    return YAML::Load(value);
+  } catch (const YAML::Exception&) {
+    return YAML::Node(value);
+  }
+}
+
 void apply_override(YAML::Node& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -66,13 +75,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   const std::string path = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
   const std::vector<std::string> parts = split_key_path(path);
-  YAML::Node value_node;
-  try {
-    value_node = YAML::Load(value);
-  } catch (const YAML::Exception&) {
-    value_node = YAML::Node(value);
-  }
-  if (value.empty()) value_node = YAML::Node("");
+  const YAML::Node value_node = override_value(value);
   std::function<void(YAML::Node, std::size_t, const std::string&)> set =
       [&](YAML::Node node, std::size_t k, const std::string& shown_path) {
         const std::string& key = parts[k];

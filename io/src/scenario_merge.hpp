@@ -14,6 +14,9 @@ YAML::Node merge(const YAML::Node& base, const YAML::Node& over);
 // `a.b[2].c` → {a, b, 2, c}. @throws InputError("--set", ...) for a malformed path.
 std::vector<std::string> split_key_path(const std::string& path);
 
+// The right-hand side of `key=value` as the node it sets: YAML when it parses, else the text.
+YAML::Node override_value(const std::string& value);
+
 // `a.b[2].c=value` or `a.b.2.c=value`: sets one node in the tree. Unknown keys are left for the
 // strict reader, which names them with suggestions. @throws InputError("--set", ...).
 void apply_override(YAML::Node& root, const std::string& assignment);

@@ -39,7 +39,7 @@ struct Reader {
   }
 
   template <class T>
-  void convert(const YAML::Node& n, const std::string& path, T& out) {
+  static void convert(const YAML::Node& n, const std::string& path, T& out) {
     if constexpr (core::NamedEnum<T>) {
       if (n.IsScalar())
         if (const auto e = core::from_string<T>(n.Scalar())) {

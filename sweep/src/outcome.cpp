@@ -8,6 +8,8 @@
 
 #include "platoon/io/report.hpp"
 #include "platoon/proofs_numeric/verification.hpp"
+#include "platoon/rt_executor/executor.hpp"
+#include "platoon/rt_executor/metrics.hpp"
 
 namespace platoon::sweep {
 
@@ -23,25 +25,63 @@ json value_json(const std::string& v) {
   return v;
 }
 
-}  // namespace
-
-Outcome run_case(const SweepSpec& spec, const Case& c) {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::string> also;
-  for (const std::string& id : spec.claims)
-    if (!proofs::claim(id).by_default()) also.push_back(id);
-  const proofs::Report rep = proofs::verify_scenario(c.scenario, {}, also);
-  Outcome o;
-  json& l = o.line;
+// What every line holds: the case, its draws and the run (claims are added by the caller).
+json run_line(const Case& c, const rt::RunResult& r) {
+  json l;
   l["index"] = c.index;
   l["seed"] = io::hex64(c.seed);
   json params = json::object();
   for (const auto& [k, v] : c.drawn) params[k] = value_json(v);
   l["params"] = params;
-  l["fingerprint"] = io::hex64(rep.result.fingerprint);
-  l["events"] = rep.result.events;
-  l["status"] = rep.result.divergence ? "diverged" : "ok";
-  if (rep.result.divergence) l["divergence"] = rep.result.divergence->message();
+  l["fingerprint"] = io::hex64(r.fingerprint);
+  l["events"] = r.events;
+  l["status"] = r.divergence ? "diverged" : "ok";
+  if (r.divergence) l["divergence"] = r.divergence->message();
+  json ratio = json::array();
+  for (const std::uint64_t n : r.triggers)
+    ratio.push_back(r.total_samples > 0
+                        ? 100.0 * static_cast<double>(n) / static_cast<double>(r.total_samples)
+                        : 0.0);
+  l["triggering_ratio_percent"] = ratio;
+  return l;
+}
+
+// `mode: metrics`: the run with the metrics sink alone. min_inter_event_time and max_long_error
+// are the metrics' (the same numbers C1 and C3 measure from the recording: tested).
+Outcome metrics_case(const Case& c) {
+  rt::Executor ex(c.scenario);
+  rt::MetricsSink sink;
+  const rt::RunResult r = ex.run(sink);
+  Outcome o;
+  o.line = run_line(c, r);
+  double min_interval = INFINITY, max_long = 0;
+  for (const rt::VehicleMetrics& v : sink.metrics().vehicles) {
+    min_interval = std::min(min_interval, v.min_interval);
+    max_long = std::max(max_long, v.max_long_error);
+  }
+  o.line["claims"] = json::object();
+  o.line["min_inter_event_time"] = io::finite_or_null(min_interval);
+  o.line["max_long_error"] = max_long;
+  o.failed = r.divergence.has_value();
+  return o;
+}
+
+}  // namespace
+
+Outcome run_case(const SweepSpec& spec, const Case& c) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (spec.metrics_only) {
+    Outcome o = metrics_case(c);
+    o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return o;
+  }
+  std::vector<std::string> also;
+  for (const std::string& id : spec.claims)
+    if (!proofs::claim(id).by_default()) also.push_back(id);
+  const proofs::Report rep = proofs::verify_scenario(c.scenario, {}, also);
+  Outcome o;
+  o.line = run_line(c, rep.result);
+  json& l = o.line;
   // Per claim: did every asserted verdict pass, and the worst margin (with where).
   json claims = json::object();
   std::map<std::string, double> worst;  // the smallest margin so far (NaN counts as −∞)
@@ -74,12 +114,6 @@ Outcome run_case(const SweepSpec& spec, const Case& c) {
   }
   l["claims"] = claims;
   if (rep.result.divergence) o.failed = true;
-  json ratio = json::array();
-  for (const std::uint64_t n : rep.result.triggers)
-    ratio.push_back(rep.result.total_samples > 0 ? 100.0 * static_cast<double>(n) /
-                                                       static_cast<double>(rep.result.total_samples)
-                                                 : 0.0);
-  l["triggering_ratio_percent"] = ratio;
   l["min_inter_event_time"] = io::finite_or_null(min_interval);
   l["max_long_error"] = max_long;
   o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -92,7 +92,8 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
         "malformed YAML: " + e.msg);
   }
   if (!doc.IsMap()) throw InputError(origin, "a sweep spec must be a YAML mapping");
-  only_known(doc, "", {"name", "base", "seed", "cases", "grid", "vehicles", "vary", "claims"});
+  only_known(doc, "",
+             {"name", "base", "seed", "cases", "grid", "vehicles", "vary", "claims", "mode"});
   SweepSpec s;
   s.text = text;
   if (doc["name"]) s.name = scalar<std::string>(doc["name"], "name", "a name");
@@ -150,6 +151,17 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
       proofs::claims().get(id, "claims[" + std::to_string(k) + "]");
       s.claims.push_back(id);
     }
+  }
+  if (const YAML::Node m = doc["mode"]) {
+    const std::string mode = scalar<std::string>(m, "mode", "claims or metrics");
+    if (mode != "claims" && mode != "metrics")
+      throw InputError("mode",
+                       "must be claims (run and check the claims, the default) or "
+                       "metrics (run with the metrics only), got '" +
+                           mode + "'");
+    s.metrics_only = mode == "metrics";
+    if (s.metrics_only && doc["claims"])
+      throw InputError("claims", "mode: metrics checks no claims; leave claims out");
   }
   if (s.grid) {
     std::uint64_t n = 1;

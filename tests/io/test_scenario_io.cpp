@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
+#include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "platoon/core/error.hpp"
+#include "platoon/core/names.hpp"
 #include "platoon/io/scenario_io.hpp"
 
 using namespace platoon;
@@ -150,4 +154,65 @@ TEST(ScenarioIo, WithOverridesEqualsTheTextRoundTrip) {
                                         "vehicles[2].mass=1700", "channel.delay=0.03"};
   EXPECT_EQ(io::with_overrides(base, set), io::parse_scenario(io::to_yaml_string(base), "t", set));
   EXPECT_THROW(io::with_overrides(base, {"controller.cacc.h=-1"}), core::InputError);
+}
+
+namespace {
+
+// Every scalar leaf outside lists of a scenario's YAML ("trigger.s_sigma", "faults.x" ...).
+void leaf_paths(const YAML::Node& n, const std::string& path,
+                std::vector<std::pair<std::string, std::string>>& out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n)
+      leaf_paths(kv.second, path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar(), out);
+  } else if (n.IsScalar()) {
+    out.emplace_back(path, n.Scalar());
+  }
+}
+
+// The scenario, or the error's message.
+std::string outcome(const std::function<core::Scenario()>& f) {
+  try {
+    return io::to_yaml_string(f());
+  } catch (const core::InputError& e) {
+    return std::string("error: ") + e.what();
+  }
+}
+
+}  // namespace
+
+// with_overrides sets fields outside lists on the struct directly (yaml_setter.hpp) and sends
+// everything else through the YAML tree: for every leaf of two scenarios, set to its own value,
+// a changed number, a flipped bool, a word, nothing and a mapping, both routes agree exactly —
+// the same scenario or the same message. Lists, unknown keys and groups go the tree route.
+TEST(ScenarioIo, StructSetterEqualsTheTreeRouteOnEveryLeaf) {
+  std::size_t compared = 0, differ_from_base = 0;
+  for (const core::Scenario& base : {core::linear_scenario(), core::cacc_string_scenario(3)}) {
+    const std::string yaml = io::to_yaml_string(base);
+    std::vector<std::pair<std::string, std::string>> leaves;
+    leaf_paths(YAML::Load(yaml), "", leaves);
+    leaves.emplace_back("trigger.s_sigmaa", "0.1");   // unknown: the tree route's suggestion
+    leaves.emplace_back("trigger", "3");              // a group set to a value
+    leaves.emplace_back("vehicles[1].mass", "1500");  // a list
+    for (const auto& [key, text] : leaves) {
+      std::vector<std::string> values = {text, "abc", "", "{a: 1}", "true", "false"};
+      char* end = nullptr;
+      const double x = std::strtod(text.c_str(), &end);
+      if (!text.empty() && end && *end == '\0') {
+        values.push_back(core::number_text(x * 1.5 + 0.1));
+        values.push_back(core::number_text(-x - 1));
+        values.push_back("3");
+      }
+      for (const std::string& v : values) {
+        const std::vector<std::string> set = {key + "=" + v};
+        const std::string fast = outcome([&] { return io::with_overrides(base, set); });
+        const std::string tree = outcome([&] { return io::parse_scenario(yaml, "t", set); });
+        EXPECT_EQ(fast, tree) << key << "=" << v;
+        ++compared;
+        differ_from_base += fast != yaml && fast.rfind("error", 0) != 0;
+      }
+    }
+  }
+  // The comparison is not vacuous: many assignments changed the scenario.
+  EXPECT_GT(compared, 1000u);
+  EXPECT_GT(differ_from_base, 200u);
 }

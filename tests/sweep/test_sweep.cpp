@@ -140,6 +140,28 @@ TEST(Sweep, StreamGivesTheResultsLinesInOrder) {
   early.stop();  // the destructor joins the workers
 }
 
+// `mode: metrics` runs the same cases without the recording and the claims: the same
+// fingerprints, triggering ratios, and the same minimum inter-event time and tracking error as
+// C1 and C3 measure from the recording; and it refuses a claims list.
+TEST(Sweep, MetricsModeMeasuresWhatTheClaimsMeasure) {
+  const sweep::SweepSpec full = sweep::parse_spec(kSpec, "t.yaml");
+  const sweep::SweepSpec lean = sweep::parse_spec(std::string(kSpec) + "mode: metrics\n", "t.yaml");
+  EXPECT_TRUE(lean.metrics_only);
+  for (std::uint64_t k = 0; k < full.cases; ++k) {
+    const nlohmann::json a = sweep::run_case(full, sweep::make_case(full, k)).line;
+    const nlohmann::json b = sweep::run_case(lean, sweep::make_case(lean, k)).line;
+    EXPECT_FALSE(a["claims"].empty());
+    EXPECT_TRUE(b["claims"].empty());
+    for (const char* key : {"fingerprint", "events", "params", "triggering_ratio_percent",
+                            "min_inter_event_time", "max_long_error", "status"})
+      EXPECT_EQ(a[key], b[key]) << "case " << k << " " << key;
+  }
+  EXPECT_NE(error_of(std::string(kSpec) + "mode: metrics\nclaims: [C1]\n").find("claims:"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kSpec) + "mode: fast\n").find("mode: must be claims"),
+            std::string::npos);
+}
+
 // Resume after a kill: the cases with a complete line are kept, a line cut short is redone,
 // nothing is lost or duplicated; and a folder holding a sweep is not overwritten.
 TEST(Sweep, ResumeRedoesOnlyWhatIsMissing) {

@@ -38,7 +38,10 @@ struct SweepSpec {
   RandomPlatoon vehicles;
   std::vector<Dimension> vary;
   std::vector<std::string> claims;  // empty: every claim that runs by default
-  std::string text;                 // the spec as read (resume checks it is unchanged)
+  // `mode: metrics`: each case is run with the metrics sink only — no recording, no claims —
+  // for throughput (docs/sweeps.md "Throughput"); the lines carry no claim verdicts.
+  bool metrics_only = false;
+  std::string text;  // the spec as read (resume checks it is unchanged)
 };
 
 // Reads and validates a spec file. @throws core::InputError naming the field.
