@@ -41,6 +41,8 @@ void MetricsSink::on_sample(const RunView& v) {
       vm.max_lateral_error = std::max(vm.max_lateral_error, std::fabs(e_lat));
       vm.max_observer_error = std::max(vm.max_observer_error, eo);
     }
+    ++vm.samples;
+    if (!hold_error_) continue;
     // C2: the hold error at this sample instant (ū is continuous across the sample itself).
     double rho = 0;
     core::AxisTerms terms[2];
@@ -50,7 +52,6 @@ void MetricsSink::on_sample(const RunView& v) {
       const double u = v.vehicles[i].held.u[a];
       rho = std::max(rho, std::fabs(u - ub) / core::hold_threshold(v.model.trigger, u));
     }
-    ++vm.samples;
     if (rho > 1.0) ++vm.rho_violations;
     if (rho > vm.max_rho) vm.max_rho = rho, vm.max_rho_time = t;
   }

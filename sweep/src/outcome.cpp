@@ -50,7 +50,7 @@ json run_line(const Case& c, const rt::RunResult& r) {
 // are the metrics' (the same numbers C1 and C3 measure from the recording: tested).
 Outcome metrics_case(const Case& c) {
   rt::Executor ex(c.scenario);
-  rt::MetricsSink sink;
+  rt::MetricsSink sink(/*hold_error=*/false);
   const rt::RunResult r = ex.run(sink);
   Outcome o;
   o.line = run_line(c, r);

@@ -246,3 +246,24 @@ TEST(Executor, PredecessorInnovationSamplesThePrecedingVehicle) {
   EXPECT_EQ(pred.worst_reference, 0.0);
   EXPECT_GT(pred.worst_own, 5.0);
 }
+
+// MetricsSink(false) (a sweep's mode: metrics) skips the hold-error ratio and nothing else.
+TEST(Executor, MetricsWithoutHoldErrorChangeNothingElse) {
+  core::Scenario s = core::linear_scenario();
+  s.duration = 3;
+  s.metrics.t_settle = 1;
+  rt::MetricsSink full, lean(false);
+  rt::Executor a(s), b(s);
+  EXPECT_EQ(a.run(full).fingerprint, b.run(lean).fingerprint);
+  for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
+    const rt::VehicleMetrics &f = full.metrics().vehicles[i], &l = lean.metrics().vehicles[i];
+    EXPECT_GT(f.max_rho, 0.0);
+    EXPECT_EQ(l.max_rho, 0.0);
+    EXPECT_EQ(l.rho_violations, 0u);
+    EXPECT_EQ(f.samples, l.samples);
+    EXPECT_EQ(f.triggers, l.triggers);
+    EXPECT_EQ(f.min_interval, l.min_interval);
+    EXPECT_EQ(f.max_long_error, l.max_long_error);
+    EXPECT_EQ(f.rms_long_error, l.rms_long_error);
+  }
+}

@@ -51,6 +51,10 @@ struct PlatoonMetrics {
 
 class MetricsSink final : public Sink {
  public:
+  // hold_error false: the hold-error ratio ρ (max_rho, rho_violations) is not measured — it
+  // needs ū of every vehicle at every sample instant, ~17 % of a `linear` run — for a sweep's
+  // `mode: metrics`, which does not report it.
+  explicit MetricsSink(bool hold_error = true) : hold_error_(hold_error) {}
   bool wants_samples() const override { return true; }
   void on_start(const RunView& v) override;
   void on_sample(const RunView& v) override;
@@ -61,6 +65,7 @@ class MetricsSink final : public Sink {
  private:
   PlatoonMetrics m_;
   double t_settle_ = 0, lateral_uub_ = 0;
+  bool hold_error_ = true;
 };
 
 }  // namespace platoon::rt
