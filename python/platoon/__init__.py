@@ -59,6 +59,31 @@ InputError.__doc__ = (
 _TERMS = _platoon.trigger_terms()
 
 
+def _scenario_get(self: Scenario, key: str) -> Any:
+    """A field by its ``--set`` key path: ``s.get("trigger.s_sigma")``,
+    ``s.get("vehicles[1].mass")`` or ``s.get("vehicles.1.mass")``. Raises InputError naming the
+    path when there is no such field."""
+    node: Any = self.to_dict()
+    shown = ""
+    for part in key.replace("[", ".").replace("]", "").split("."):
+        if isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        elif isinstance(node, dict) and part in node:
+            node = node[part]
+        else:
+            known = list(node) if isinstance(node, dict) else f"0..{len(node) - 1}" \
+                if isinstance(node, list) else "nothing (a value)"
+            error = InputError(f"{key}: no field '{part}' under '{shown or '(top)'}' "
+                               f"(known: {known})")
+            error.field = key
+            raise error
+        shown = f"{shown}.{part}" if shown else part
+    return node
+
+
+Scenario.get = _scenario_get
+
+
 def scenario(name_or_path: Union[str, os.PathLike] = "linear",
              overrides: Optional[Mapping[str, Any]] = None, **kw: Any) -> Scenario:
     """A built-in scenario (``platoon.scenarios()``) or a YAML file, with overrides applied.

@@ -139,6 +139,9 @@ def test_scenario_api_round_trips():
     t = s.with_({"trigger.s_sigma": 0.2}, trigger__policy="event")
     assert t.policy == "event" and s.policy == "self"  # with_ copies
     assert t.to_dict()["trigger"]["s_sigma"] == 0.2
+    assert t.get("trigger.s_sigma") == 0.2 and t.get("vehicles[1].mass") == s.get("vehicles.1.mass")
+    with pytest.raises(platoon.InputError, match="no field 's_sigmaa'"):
+        t.get("trigger.s_sigmaa")
     s.set("trigger.s_sigma", 0.2)
     s.set("trigger.policy", "event")
     assert s == t
