@@ -26,8 +26,10 @@ if(NOT Python3_EXECUTABLE)
     endif()
   endforeach()
 endif()
-find_package(Python3 COMPONENTS Interpreter Development.Module)
-find_package(pybind11 CONFIG QUIET)
+# GLOBAL: platoon_add_python_module is called from other folders (examples/), which need the
+# imported targets too.
+find_package(Python3 COMPONENTS Interpreter Development.Module GLOBAL)
+find_package(pybind11 CONFIG QUIET GLOBAL)
 if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   message(STATUS "platoon: Python module not built (needs python3-dev and pybind11-dev: "
                  "scripts/install-deps.sh)")
@@ -35,18 +37,36 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 message(STATUS "platoon: Python module for ${Python3_EXECUTABLE}")
 
-pybind11_add_module(platoon_python MODULE NO_EXTRAS src/module.cpp src/columns.cpp src/convert.cpp)
-target_link_libraries(platoon_python PRIVATE platoon::sweep platoon::io platoon::proofs_numeric)
-platoon_warnings(platoon_python)
+set(PLATOON_PYTHON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/module.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/columns.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/convert.cpp
+    CACHE INTERNAL "")
+set(_platoon_py_files platoon/__init__.py platoon/_platoon.pyi platoon/py.typed)
+set(PLATOON_PYTHON_FILES "" CACHE INTERNAL "")
+foreach(f IN LISTS _platoon_py_files)
+  set(PLATOON_PYTHON_FILES ${PLATOON_PYTHON_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/${f} CACHE INTERNAL "")
+endforeach()
+
+# platoon_add_python_module(target dir [sources...]): the `platoon` package in dir/platoon with
+# extra sources linked in, as platoon_add_cli does for the command: a user's own trigger
+# policies, claims, controller families and integrators register themselves from their files
+# and appear in platoon.policies(), scenarios and verify (docs/python.md "Your own code").
+function(platoon_add_python_module target dir)
+  pybind11_add_module(${target} MODULE NO_EXTRAS ${PLATOON_PYTHON_SOURCES} ${ARGN})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/python/src)
+  target_link_libraries(${target} PRIVATE platoon::sweep platoon::io platoon::proofs_numeric)
+  platoon_warnings(${target})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME _platoon
+                        LIBRARY_OUTPUT_DIRECTORY ${dir}/platoon)
+  foreach(f IN LISTS PLATOON_PYTHON_FILES)
+    get_filename_component(name ${f} NAME)
+    configure_file(${f} ${dir}/platoon/${name} COPYONLY)
+  endforeach()
+endfunction()
+
 # The package in the build tree: build/<preset>/python/platoon/{__init__.py, _platoon*.so, ...},
 # so `PYTHONPATH=build/release/python python3 -c "import platoon"` works without installing.
 set(PLATOON_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
-set_target_properties(platoon_python PROPERTIES OUTPUT_NAME _platoon
-                      LIBRARY_OUTPUT_DIRECTORY ${PLATOON_PYTHON_DIR}/platoon)
-set(_platoon_py_files platoon/__init__.py platoon/_platoon.pyi platoon/py.typed)
-foreach(f IN LISTS _platoon_py_files)
-  configure_file(${f} ${PLATOON_PYTHON_DIR}/${f} COPYONLY)
-endforeach()
+platoon_add_python_module(platoon_python ${PLATOON_PYTHON_DIR})
 
 # `cmake --install`: into the interpreter's site-packages for this prefix (with the default
 # /usr/local on Debian, /usr/local/lib/python3.X/dist-packages, which is on sys.path).
@@ -57,4 +77,4 @@ execute_process(
 set(PLATOON_PYTHON_INSTALL_DIR ${_platoon_site} CACHE STRING
     "Where `cmake --install` puts the platoon package, relative to the prefix")
 install(TARGETS platoon_python LIBRARY DESTINATION ${PLATOON_PYTHON_INSTALL_DIR}/platoon)
-install(FILES ${_platoon_py_files} DESTINATION ${PLATOON_PYTHON_INSTALL_DIR}/platoon)
+install(FILES ${PLATOON_PYTHON_FILES} DESTINATION ${PLATOON_PYTHON_INSTALL_DIR}/platoon)

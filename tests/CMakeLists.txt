@@ -78,6 +78,22 @@ if(TARGET platoon_python)
             --out ${CMAKE_CURRENT_BINARY_DIR}/py-sweep-tradeoff --jobs 2)
   set_tests_properties(python_tests python_example_table1_fig3 python_example_sweep_tradeoff
     PROPERTIES LABELS python ENVIRONMENT "${_py_env}" TIMEOUT 300)
+  # A user's own policy linked into their package (examples/CMakeLists.txt): listed, run, and
+  # the same run as the example CLI's.
+  add_test(NAME python_example_own_policy
+    COMMAND ${Python3_EXECUTABLE} -c "
+import json, subprocess, sys, tempfile, platoon
+assert 'relative-threshold' in platoon.policies(), platoon.policies()
+s = platoon.scenario('linear', duration=4, metrics__t_settle=2, trigger__policy='relative-threshold')
+r = platoon.run(s, record=False)
+out = tempfile.mkdtemp() + '/run'
+subprocess.run([sys.argv[1], 'run', 'linear', '--set', 'duration=4', '--set', 'metrics.t_settle=2',
+                '--set', 'trigger.policy=relative-threshold', '--out', out, '-q'], check=True)
+assert r.fingerprint == json.load(open(out + '/summary.json'))['fingerprint']
+print('own policy from Python: fingerprint', r.fingerprint)
+" $<TARGET_FILE:platoon_examples>)
+  set_tests_properties(python_example_own_policy PROPERTIES LABELS python TIMEOUT 120
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/examples/python")
   # The examples must say they wrote their figures (each exits non-zero on any error).
   set_tests_properties(python_example_table1_fig3 PROPERTIES
     PASS_REGULAR_EXPRESSION "wrote .*fig3.png")
