@@ -151,8 +151,44 @@ class Result:
                 f"fingerprint {self.fingerprint}, {status}>")
 
 
+class _ProgressLine:
+    """The CLI's progress line on stderr: silent for the first 2 s of wall time, then one line
+    per 10 % of the run (rewritten in place on a terminal)."""
+
+    def __init__(self, label: str):
+        import sys
+        import time
+
+        self._label, self._sys, self._time = label, sys, time
+        self._start, self._decile, self._shown = time.monotonic(), -1, False
+
+    def __call__(self, t: float, duration: float) -> None:
+        wall = self._time.monotonic() - self._start
+        decile = int(10 * t / duration)
+        if wall < 2.0 or decile == self._decile:
+            return
+        self._decile = decile
+        tty = self._sys.stderr.isatty()
+        self._shown = self._shown or tty
+        self._sys.stderr.write(f"{chr(13) if tty else ''}[platoon] {self._label}: t = {t:.0f} / "
+                               f"{duration:.0f} s ({100 * t / duration:.0f}%), {wall:.1f} s wall"
+                               f"{'' if tty else chr(10)}")
+        self._sys.stderr.flush()
+
+    def close(self) -> None:
+        if self._shown:
+            self._sys.stderr.write("\n")
+
+
+def _progress_of(progress: Any, label: str) -> Any:
+    if progress is True:
+        return _ProgressLine(label)
+    return None if progress is False else progress
+
+
 def run(scenario: Scenario, record: bool = True,
-        realtime: Union[None, float, Mapping[str, Any]] = None) -> Result:
+        realtime: Union[None, float, Mapping[str, Any]] = None,
+        progress: Any = None) -> Result:
     """Runs the scenario, as ``platoon run`` does (the same fingerprint and summary).
 
     record    keep the trajectories, events and formation tables as NumPy arrays
@@ -160,8 +196,15 @@ def run(scenario: Scenario, record: bool = True,
     realtime  None (as fast as possible), a speed factor (1.0 = real time), or a dict with
               speed, rt_priority (SCHED_FIFO 1..99), mlock, cpu, spin_us, as the CLI's
               --realtime, --rt-priority, --mlock, --cpu, --spin-us
+    progress  None; True: the CLI's progress line on stderr (runs over 2 s of wall time); or a
+              callable(t, duration), called about once per simulated second
     """
-    return Result(_platoon.run(scenario, record, realtime))
+    p = _progress_of(progress, scenario.name)
+    try:
+        return Result(_platoon.run(scenario, record, realtime, p))
+    finally:
+        if isinstance(p, _ProgressLine):
+            p.close()
 
 
 class Verdicts(list):
@@ -178,11 +221,17 @@ class Verdicts(list):
 
 
 def verify(scenario: Scenario, policy: Optional[str] = None, also: Sequence[str] = (),
-           omegas: Sequence[float] = ()) -> Verdicts:
+           omegas: Sequence[float] = (), progress: Any = None) -> Verdicts:
     """Runs the scenario and checks every claim that applies (docs/claims.md), as
     ``platoon verify``. ``policy`` overrides trigger.policy; ``also`` adds claims that are off
-    by default (e.g. "C3-trend", "C7-frequency"); ``omegas`` are C7-frequency's frequencies."""
-    raw = _platoon.verify(scenario, policy or "", list(also), list(omegas))
+    by default (e.g. "C3-trend", "C7-frequency"); ``omegas`` are C7-frequency's frequencies;
+    ``progress`` as for ``run`` (the main run's)."""
+    p = _progress_of(progress, scenario.name + " verify")
+    try:
+        raw = _platoon.verify(scenario, policy or "", list(also), list(omegas), p)
+    finally:
+        if isinstance(p, _ProgressLine):
+            p.close()
     out = Verdicts(raw["verdicts"])
     out.fingerprint = raw["fingerprint"]
     out.all_asserted_pass = raw["all_asserted_pass"]

@@ -102,11 +102,28 @@ rt::RealtimeOptions realtime_options(const py::object& realtime) {
   return o;
 }
 
+// A Python callable(t, duration) as the executor's progress callback: called from the run's
+// thread about once per simulated second, with the GIL taken for the call. The callable is held
+// by a shared_ptr, so the executor's copies of the callback never touch its reference count
+// off the GIL; the last reference goes with `opts`, on the calling thread.
+void set_progress(rt::ExecutorOptions& opts, const py::object& progress) {
+  if (progress.is_none()) return;
+  if (!PyCallable_Check(progress.ptr()))
+    throw core::InputError("progress", "must be None or a callable(t, duration)");
+  auto fn = std::make_shared<py::object>(progress);
+  opts.progress = [fn](double t, double duration) {
+    py::gil_scoped_acquire gil;
+    (*fn)(t, duration);
+  };
+}
+
 // platoon.run: the same run, summary and fingerprint as `platoon run`; with `record`, the
 // three tables as NumPy columns.
-py::dict run(const core::Scenario& s, bool record, const py::object& realtime) {
+py::dict run(const core::Scenario& s, bool record, const py::object& realtime,
+             const py::object& progress) {
   rt::ExecutorOptions opts;
   opts.realtime = realtime_options(realtime);
+  set_progress(opts, progress);
   struct Out {
     rt::RunResult result;
     nlohmann::json summary;
@@ -141,12 +158,15 @@ py::object finite_or_none(double v) {
 }
 
 py::dict verify(const core::Scenario& base, const std::string& policy,
-                const std::vector<std::string>& also, const std::vector<double>& omegas) {
+                const std::vector<std::string>& also, const std::vector<double>& omegas,
+                const py::object& progress) {
+  rt::ExecutorOptions opts;
+  set_progress(opts, progress);
   core::Scenario s = base;
   if (!policy.empty())
     s.trigger.policy = std::string(core::trigger_policies().get(policy, "policy").name());
   const proofs::Report rep =
-      python::off_gil([&] { return proofs::verify_scenario(s, {}, also, omegas); });
+      python::off_gil([&] { return proofs::verify_scenario(s, opts, also, omegas); });
   py::list verdicts;
   for (const proofs::Verdict& v : rep.verdicts) {
     py::dict d;
@@ -341,9 +361,10 @@ PYBIND11_MODULE(_platoon, m) {
   });
 
   m.def("run", &run, py::arg("scenario"), py::arg("record") = true,
-        py::arg("realtime") = py::none());
+        py::arg("realtime") = py::none(), py::arg("progress") = py::none());
   m.def("verify", &verify, py::arg("scenario"), py::arg("policy") = "",
-        py::arg("also") = std::vector<std::string>{}, py::arg("omegas") = std::vector<double>{});
+        py::arg("also") = std::vector<std::string>{}, py::arg("omegas") = std::vector<double>{},
+        py::arg("progress") = py::none());
 
   py::class_<SweepIterator>(m, "SweepIterator")
       .def("__iter__", [](SweepIterator& it) -> SweepIterator& { return it; })

@@ -274,3 +274,20 @@ def test_ctrl_c_during_a_sweep_leaves_it_resumable(tmp_path):
         for _ in platoon.sweep(spec, jobs=2):
             pass
     timer.join()
+
+
+def test_progress_callback_and_its_errors():
+    seen = []
+    r = platoon.run(short(5), record=False, progress=lambda t, d: seen.append((t, d)))
+    assert [round(t) for t, _ in seen] == [1, 2, 3, 4] and all(d == 5 for _, d in seen)
+    assert r.fingerprint == platoon.run(short(5), record=False).fingerprint
+
+    def boom(t, d):
+        raise ZeroDivisionError("from the callback")
+
+    with pytest.raises(ZeroDivisionError, match="from the callback"):
+        platoon.run(short(5), record=False, progress=boom)
+    with pytest.raises(platoon.InputError, match="progress"):
+        platoon.run(short(1), progress=3)
+    vs = platoon.verify(short(3), progress=lambda t, d: seen.append(t))
+    assert len(vs) > 0
