@@ -180,16 +180,29 @@ class _ProgressLine:
             self._sys.stderr.write("\n")
 
 
+def _as_scenario(s: Any) -> Scenario:
+    """A Scenario, or a built-in name / YAML file loaded as one."""
+    if isinstance(s, Scenario):
+        return s
+    if isinstance(s, (str, os.PathLike)):
+        return scenario(s)
+    error = InputError(f"scenario: expected a platoon.Scenario, a built-in name or a YAML file, "
+                       f"got {type(s).__name__}")
+    error.field = "scenario"
+    raise error
+
+
 def _progress_of(progress: Any, label: str) -> Any:
     if progress is True:
         return _ProgressLine(label)
     return None if progress is False else progress
 
 
-def run(scenario: Scenario, record: bool = True,
+def run(scenario: Union[Scenario, str, os.PathLike], record: bool = True,
         realtime: Union[None, float, Mapping[str, Any]] = None,
         progress: Any = None) -> Result:
-    """Runs the scenario, as ``platoon run`` does (the same fingerprint and summary).
+    """Runs the scenario (a Scenario, or a name or file loaded as one), as ``platoon run``
+    does (the same fingerprint and summary).
 
     record    keep the trajectories, events and formation tables as NumPy arrays
               (False: the summary and fingerprint only, the fastest)
@@ -199,9 +212,10 @@ def run(scenario: Scenario, record: bool = True,
     progress  None; True: the CLI's progress line on stderr (runs over 2 s of wall time); or a
               callable(t, duration), called about once per simulated second
     """
+    scenario = _as_scenario(scenario)
     p = _progress_of(progress, scenario.name)
     try:
-        return Result(_platoon.run(scenario, record, realtime, p))
+        return Result(_platoon.run(scenario, bool(record), realtime, p))
     finally:
         if isinstance(p, _ProgressLine):
             p.close()
@@ -220,12 +234,13 @@ class Verdicts(list):
         return [v for v in self if v["asserted"] and not v["passed"]]
 
 
-def verify(scenario: Scenario, policy: Optional[str] = None, also: Sequence[str] = (),
+def verify(scenario: Union[Scenario, str, os.PathLike], policy: Optional[str] = None, also: Sequence[str] = (),
            omegas: Sequence[float] = (), progress: Any = None) -> Verdicts:
     """Runs the scenario and checks every claim that applies (docs/claims.md), as
     ``platoon verify``. ``policy`` overrides trigger.policy; ``also`` adds claims that are off
     by default (e.g. "C3-trend", "C7-frequency"); ``omegas`` are C7-frequency's frequencies;
     ``progress`` as for ``run`` (the main run's)."""
+    scenario = _as_scenario(scenario)
     p = _progress_of(progress, scenario.name + " verify")
     try:
         raw = _platoon.verify(scenario, policy or "", list(also), list(omegas), p)

@@ -12,13 +12,23 @@ namespace py = pybind11;
 
 std::string override_text(const std::string& key, const py::handle& value) {
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value))
-    return py::repr(value).cast<std::string>();
+  // Through the exact Python type: a subclass's repr (NumPy 2's `np.float64(0.2)`) is not
+  // YAML.
+  if (py::isinstance<py::int_>(value))
+    return py::repr(py::int_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
+  if (py::isinstance<py::float_>(value))
+    return py::repr(py::float_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) ||
       py::isinstance<py::dict>(value))
     return py::module_::import("json").attr("dumps")(value).cast<std::string>();
-  // NumPy scalars and other numbers: through float().
+  // NumPy scalars and other numbers: integers through int() (an integer field must not get
+  // "3.0"), NumPy's bool_ as a bool, the rest through float().
+  if (py::hasattr(value, "dtype") && py::str(value.attr("dtype")).cast<std::string>() == "bool")
+    return value.cast<bool>() ? "true" : "false";
+  if (py::hasattr(value, "__index__"))
+    return py::repr(py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr())))
+        .cast<std::string>();
   if (py::hasattr(value, "__float__"))
     return py::repr(py::float_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
   throw core::InputError(key, "cannot set a value of Python type '" +

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 #include <thread>
+#include <type_traits>
 
 #include "columns.hpp"
 #include "convert.hpp"
@@ -61,6 +62,29 @@ std::vector<std::string> override_texts(const py::object& overrides, const py::k
   return out;
 }
 
+// `value` as T, or an InputError naming `field` and what it expects (not pybind11's
+// RuntimeError for a str where a number belongs).
+template <class T>
+T typed(const py::handle& value, const std::string& field, const char* expected) {
+  const bool is_bool = py::isinstance<py::bool_>(value);
+  bool ok;
+  if constexpr (std::is_same_v<T, bool>)
+    ok = is_bool;
+  else if constexpr (std::is_integral_v<T>)
+    ok = !is_bool && py::hasattr(value, "__index__");  // int, NumPy integers
+  else
+    ok = !is_bool && !py::isinstance<py::str>(value) && py::hasattr(value, "__float__");
+  if (!ok)
+    throw core::InputError(field, std::string("expected ") + expected + ", got " +
+                                      py::repr(value).cast<std::string>());
+  if constexpr (std::is_same_v<T, bool>)
+    return value.cast<bool>();
+  else if constexpr (std::is_integral_v<T>)
+    return py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr())).cast<T>();
+  else
+    return py::float_(py::reinterpret_borrow<py::object>(value)).cast<T>();
+}
+
 rt::RealtimeOptions realtime_options(const py::object& realtime) {
   rt::RealtimeOptions o;
   if (realtime.is_none()) return o;
@@ -70,7 +94,7 @@ rt::RealtimeOptions realtime_options(const py::object& realtime) {
     return speed;
   };
   if (!py::isinstance<py::dict>(realtime)) {
-    o.speed = positive_speed(realtime.cast<double>());
+    o.speed = positive_speed(typed<double>(realtime, "realtime", "None, a speed factor or a dict"));
     return o;
   }
   const py::dict d = realtime.cast<py::dict>();
@@ -78,19 +102,19 @@ rt::RealtimeOptions realtime_options(const py::object& realtime) {
   for (const auto& [k, v] : d) {
     const std::string key = py::str(k).cast<std::string>();
     if (key == "speed") {
-      o.speed = positive_speed(v.cast<double>());
+      o.speed = positive_speed(typed<double>(v, "realtime.speed", "a number"));
     } else if (key == "rt_priority") {
-      o.priority = v.cast<int>();
+      o.priority = typed<int>(v, "realtime.rt_priority", "an integer");
       if (o.priority < 1 || o.priority > 99)
         throw core::InputError("realtime.rt_priority", "must be in [1, 99] (SCHED_FIFO)");
     } else if (key == "mlock") {
-      o.lock_memory = v.cast<bool>();
+      o.lock_memory = typed<bool>(v, "realtime.mlock", "True or False");
     } else if (key == "cpu") {
-      o.cpu = v.cast<int>();
+      o.cpu = typed<int>(v, "realtime.cpu", "an integer");
       if (o.cpu < 0 || o.cpu >= cpus)
         throw core::InputError("realtime.cpu", fmt::format("must be in [0, {}]", cpus - 1));
     } else if (key == "spin_us") {
-      o.spin_us = v.cast<double>();
+      o.spin_us = typed<double>(v, "realtime.spin_us", "a number");
       if (!(o.spin_us >= 0 && o.spin_us <= 10000))
         throw core::InputError("realtime.spin_us", "must be in [0, 10000] µs");
     } else {
@@ -204,7 +228,7 @@ sweep::SweepSpec spec_of(const py::object& spec) {
 
 int jobs_of(const py::object& jobs) {
   if (jobs.is_none()) return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const int j = jobs.cast<int>();
+  const int j = typed<int>(jobs, "jobs", "None or an integer");
   if (j < 1 || j > 256) throw core::InputError("jobs", "must be in [1, 256]");
   return j;
 }

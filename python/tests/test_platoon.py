@@ -131,6 +131,18 @@ def test_bad_overrides_raise_naming_the_field_as_the_cli_prints_it():
         platoon.run(short(1), realtime={"speed": 1, "rt_priority": 0})
     with pytest.raises(platoon.InputError, match="did you mean"):
         platoon.verify(short(1), policy="slef")
+    # Wrong Python types are input errors naming the field too, not pybind11's RuntimeError.
+    for call, field in [(lambda: platoon.run(short(1), realtime="fast"), "realtime"),
+                        (lambda: platoon.run(short(1), realtime={"speed": "1"}), "realtime.speed"),
+                        (lambda: platoon.run(short(1), realtime={"speed": 1, "cpu": 0.5}),
+                         "realtime.cpu"),
+                        (lambda: platoon.sweep({"cases": 1}, jobs="2"), "jobs"),
+                        (lambda: platoon.run(42), "scenario")]:
+        with pytest.raises(platoon.InputError) as e:
+            call()
+        assert e.value.field == field, (field, str(e.value))
+    assert platoon.run("linear-queue", record=False).fingerprint == platoon.run(
+        platoon.scenario("linear-queue"), record=False).fingerprint
 
 
 def test_scenario_api_round_trips():
@@ -150,6 +162,10 @@ def test_scenario_api_round_trips():
     assert "linear" in platoon.scenarios() and "self" in platoon.policies()
     assert "C1" in platoon.claims() and "cacc" in platoon.controllers()
     assert "point-mass" in platoon.plants()
+    # NumPy scalars: an integer stays an integer, a bool a bool, a float a float.
+    n = s.with_({"seed": np.int64(7), "trigger.s_sigma": np.float32(0.25),
+                 "plant.saturate": np.bool_(False)})
+    assert n.seed == 7 and n.get("trigger.s_sigma") == 0.25 and n.get("plant.saturate") is False
     with pytest.raises(platoon.InputError, match="Python type 'object'"):
         s.set("trigger.s_sigma", object())
 
