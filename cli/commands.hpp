@@ -42,7 +42,7 @@ struct SweepOptions {
   int jobs = 1;
   bool resume = false;
   long long case_index = -1;  // --case K
-  std::string report;          // --report DIR
+  std::string report;         // --report DIR
   bool quiet = false;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the run and verify commands.
 #include <chrono>
+#include <cstdint>
 #include <string>
 
 #include "platoon/core/scenario.hpp"
@@ -26,6 +27,10 @@ class ProgressLine {
 // A registered trigger policy's name; an unknown one throws InputError naming `option`
 // (--policy, --compare), the known names and the closest one.
 std::string parse_policy(const std::string& name, const std::string& option = "--policy");
+
+// The line a finished sweep (or verify --random) prints after its summary: what it wrote in
+// `out`, and how to reproduce the failing cases.
+std::string sweep_written(const std::string& out, std::uint64_t failed);
 
 struct MetricsRun {
   rt::RunResult result;

@@ -10,6 +10,7 @@
 #include "platoon/sweep/outcome.hpp"
 #include "platoon/sweep/report.hpp"
 #include "platoon/sweep/runner.hpp"
+#include "run_support.hpp"
 
 namespace platoon::cli {
 
@@ -56,13 +57,16 @@ int cmd_sweep(const SweepOptions& o) {
         ro.out.string(), o.spec, ro.out.string());
     return 130;
   }
-  std::cout << r.summary_text
-            << fmt::format("wrote {}/results.jsonl, summary.json{}\n", ro.out.string(),
-                           r.failed ? fmt::format(" and failing-case-*.yaml ({} failing; "
-                                                  "reproduce with `platoon verify FILE`)",
-                                                  r.failed)
-                                    : "");
+  std::cout << r.summary_text << sweep_written(ro.out.string(), r.failed);
   return r.failed ? 3 : 0;
+}
+
+std::string sweep_written(const std::string& out, std::uint64_t failed) {
+  return fmt::format("wrote {}/results.jsonl, summary.json{}\n", out,
+                     failed ? fmt::format(" and failing-case-*.yaml ({} failing; reproduce with "
+                                          "`platoon verify FILE` or `platoon run FILE`)",
+                                          failed)
+                            : "");
 }
 
 }  // namespace platoon::cli

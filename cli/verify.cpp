@@ -173,12 +173,7 @@ int verify_random(const VerifyOptions& o) {
   }
   std::cout << fmt::format("Random admissible topologies: {} cases, {}..{} vehicles, {} s each\n",
                            o.random, lo, hi, o.duration)
-            << r.summary_text
-            << fmt::format("wrote {}/results.jsonl, summary.json{}\n", ro.out.string(),
-                           r.failed ? fmt::format(" and {} failing-case-*.yaml (reproduce with "
-                                                  "`platoon verify FILE` or `platoon run FILE`)",
-                                                  r.failed)
-                                    : "");
+            << r.summary_text << sweep_written(ro.out.string(), r.failed);
   return r.failed ? 3 : 0;
 }
 

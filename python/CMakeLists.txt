@@ -40,11 +40,9 @@ message(STATUS "platoon: Python module for ${Python3_EXECUTABLE}")
 set(PLATOON_PYTHON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/module.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/columns.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/convert.cpp
     CACHE INTERNAL "")
-set(_platoon_py_files platoon/__init__.py platoon/_platoon.pyi platoon/py.typed)
-set(PLATOON_PYTHON_FILES "" CACHE INTERNAL "")
-foreach(f IN LISTS _platoon_py_files)
-  set(PLATOON_PYTHON_FILES ${PLATOON_PYTHON_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/${f} CACHE INTERNAL "")
-endforeach()
+set(PLATOON_PYTHON_FILES ${CMAKE_CURRENT_SOURCE_DIR}/platoon/__init__.py
+    ${CMAKE_CURRENT_SOURCE_DIR}/platoon/_platoon.pyi ${CMAKE_CURRENT_SOURCE_DIR}/platoon/py.typed
+    CACHE INTERNAL "")
 
 # platoon_add_python_module(target dir [sources...]): the `platoon` package in dir/platoon with
 # extra sources linked in, as platoon_add_cli does for the command: a user's own trigger

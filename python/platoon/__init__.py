@@ -153,7 +153,8 @@ class Result:
 
 class _ProgressLine:
     """The CLI's progress line on stderr: silent for the first 2 s of wall time, then one line
-    per 10 % of the run (rewritten in place on a terminal)."""
+    per 10 % of the run (rewritten in place on a terminal). Written in Python, not the CLI's
+    C++ ProgressLine, because it must go to sys.stderr: a notebook shows that, not fd 2."""
 
     def __init__(self, label: str):
         import sys

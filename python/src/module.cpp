@@ -241,35 +241,30 @@ class SweepIterator {
   py::object next() {
     if (!stream_) throw py::stop_iteration();
     sweep::Outcome oc;
-    for (;;) {
-      sweep::CaseStream::Status st;
-      {
-        py::gil_scoped_release nogil;
-        st = stream_->next(oc, std::chrono::milliseconds(20));
-      }
-      if (st == sweep::CaseStream::Status::ready) return python::to_python(oc.line);
-      if (st == sweep::CaseStream::Status::finished) {
-        close();
-        throw py::stop_iteration();
-      }
-      if (PyErr_CheckSignals() != 0) {
-        const py::error_already_set raised;
-        rt::interrupt_request().store(SIGINT);  // the running cases abandon their runs
-        close();
-        rt::interrupt_request().store(0);
-        throw raised;
-      }
-    }
+    auto st = sweep::CaseStream::Status::waiting;
+    python::wait_checking_signals(
+        [&] {
+          st = stream_->next(oc, std::chrono::milliseconds(20));
+          return st != sweep::CaseStream::Status::waiting;
+        },
+        [&] { stop(); });  // the running cases abandon their runs
+    if (st == sweep::CaseStream::Status::ready) return python::to_python(oc.line);
+    close();
+    throw py::stop_iteration();
   }
   void close() {
-    if (!stream_) return;
     py::gil_scoped_release nogil;
-    stream_->stop();
-    stream_.reset();  // joins the workers
+    stop();
   }
   std::uint64_t cases() const noexcept { return cases_; }
 
  private:
+  void stop() {  // without the GIL
+    if (!stream_) return;
+    stream_->stop();
+    stream_.reset();  // joins the workers
+  }
+
   std::uint64_t cases_;
   std::unique_ptr<sweep::CaseStream> stream_;
 };

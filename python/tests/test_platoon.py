@@ -65,16 +65,11 @@ def read_csv(path):
     return rows[0], rows[1:]
 
 
-def printed(value, column):
-    """A number as the CSV prints it (fmt's {:.6f} for t, {:.9g} otherwise; NaN empty)."""
-    if column == "t":
-        return f"{value:.6f}"
+def printed(value):
+    """A number as the CSV prints it after t (fmt's {:.9g}; NaN as an empty field)."""
     if isinstance(value, (int, np.integer)):
         return str(int(value))
-    if np.isnan(value):
-        return ""
-    text = f"{value:.9g}"
-    return text
+    return "" if np.isnan(value) else f"{value:.9g}"
 
 
 def assert_table_equals_csv(columns, path, time_format="{:.6f}"):
@@ -92,7 +87,7 @@ def assert_table_equals_csv(columns, path, time_format="{:.6f}"):
             elif name == "t":
                 got = time_format.format(v)
             else:
-                got = printed(v, name)
+                got = printed(v)
             assert got == rows[k][j], f"{path.name} row {k + 1} column {name}: {got} != {rows[k][j]}"
 
 

@@ -35,17 +35,15 @@ void CaseStream::work() {
       if (stop_ || started_ >= spec_.cases) return;
       k = started_++;
     }
-    std::optional<Outcome> oc;
-    std::exception_ptr error;
+    Finished f;
     try {
-      oc = detail::outcome_of(spec_, k);
+      f.outcome = detail::outcome_of(spec_, k);
     } catch (...) {
-      error = std::current_exception();
+      f.error = std::current_exception();
     }
     {
       const std::lock_guard<std::mutex> lock(mutex_);
-      done_.emplace(k, std::move(oc));
-      if (error) errors_.emplace(k, error);
+      done_.emplace(k, std::move(f));
     }
     ready_.notify_all();
   }
@@ -56,16 +54,11 @@ CaseStream::Status CaseStream::next(Outcome& out, std::chrono::milliseconds wait
   if (emitted_ >= spec_.cases) return Status::finished;
   if (!ready_.wait_for(lock, wait, [&] { return done_.count(emitted_) > 0; }))
     return Status::waiting;
-  auto node = done_.extract(emitted_);
-  const auto error = errors_.find(emitted_);
+  Finished f = std::move(done_.extract(emitted_).mapped());
   ++emitted_;
   room_.notify_all();
-  if (error != errors_.end()) {
-    const std::exception_ptr e = error->second;
-    errors_.erase(error);
-    std::rethrow_exception(e);
-  }
-  out = std::move(*node.mapped());
+  if (f.error) std::rethrow_exception(f.error);
+  out = std::move(f.outcome);
   return Status::ready;
 }
 

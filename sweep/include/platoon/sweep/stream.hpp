@@ -8,7 +8,6 @@
 #include <exception>
 #include <map>
 #include <mutex>
-#include <optional>
 #include <thread>
 #include <vector>
 
@@ -42,8 +41,11 @@ class CaseStream {
   std::size_t window_;
   std::mutex mutex_;
   std::condition_variable ready_, room_;
-  std::map<std::uint64_t, std::optional<Outcome>> done_;  // nullopt: failed, see errors_
-  std::map<std::uint64_t, std::exception_ptr> errors_;
+  struct Finished {
+    Outcome outcome;
+    std::exception_ptr error;  // set: the case failed internally (rethrown by next())
+  };
+  std::map<std::uint64_t, Finished> done_;
   std::uint64_t started_ = 0, emitted_ = 0;
   bool stop_ = false;
   std::vector<std::thread> pool_;
