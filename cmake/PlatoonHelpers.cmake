@@ -18,6 +18,9 @@ function(platoon_add_library name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(platoon_${name} PUBLIC ${ARG_DEPS})
   target_compile_features(platoon_${name} PUBLIC cxx_std_20)
+  # No fused multiply-adds, even under a user's -march: results must not depend on the CPU or
+  # on the instruction set the hot loops were dispatched to (core/isa.hpp).
+  target_compile_options(platoon_${name} PRIVATE -ffp-contract=off)
   platoon_warnings(platoon_${name})
 endfunction()
 

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 platoon_add_test(test_core
-  SOURCES core/test_reference.cpp core/test_noise.cpp core/test_rbf.cpp core/test_controller.cpp
+  SOURCES core/test_reference.cpp core/test_noise.cpp core/test_rbf.cpp core/test_simd.cpp core/test_controller.cpp
           core/test_trigger.cpp core/test_topology.cpp core/test_scenario.cpp
   LIBS platoon::core LABELS core)
 
@@ -14,9 +14,15 @@ platoon_add_test(test_rt_executor
   ENV "RC_PARAMS=max_success=100")
 
 platoon_add_test(test_io
-  SOURCES io/test_scenario_io.cpp io/test_fingerprints.cpp
+  SOURCES io/test_scenario_io.cpp io/test_fingerprints.cpp io/test_noise_free.cpp
   LIBS platoon::io LABELS io)
-target_compile_definitions(test_io PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_io PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                           PLATOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
+# The same fingerprints and positions from the SSE2 code path on a CPU that has AVX2
+# (core/isa.hpp: the dispatched versions must agree bit for bit).
+add_test(NAME fingerprints_sse2
+         COMMAND test_io --gtest_filter=*Fingerprint*:NoiseFree.*)
+set_tests_properties(fingerprints_sse2 PROPERTIES ENVIRONMENT "PLATOON_ISA=sse2" LABELS io)
 target_include_directories(test_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
 
 platoon_add_test(test_cli

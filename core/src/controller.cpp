@@ -1,7 +1,9 @@
 #include "platoon/core/controller.hpp"
 
 #include "platoon/core/controller_family.hpp"
+#include "platoon/core/isa.hpp"
 #include "platoon/core/plant_model.hpp"
+#include "platoon/core/simd.hpp"
 
 #include <cmath>
 
@@ -23,101 +25,233 @@ std::string state_name(int j, int stride) {
   return "W_hat_" + axis + "[" + std::to_string(k - slot::w) + "]";
 }
 
-Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref,
-                           const HeldInputs& in, double t, int axis) noexcept {
-  double sp = 0.0, sv = 0.0;
-  for (std::size_t k = 0; k < m.in.size(); ++k) {
-    double p, v;
-    predict_neighbour(in.neighbours[k], axis, t, p, v);
-    sp += p - m.in[k].delta[axis];
-    sv += v;
-  }
-  if (m.b != 0.0) {
-    const ReferenceSample r = ref.at(t, axis);
-    sp += m.b * r.p;
-    sv += m.b * r.v;
-  }
-  return {m.delta[axis] + sp / m.c, sv / m.c};
-}
-
-AxisTerms axis_terms(const VehicleModel& m, int axis, const double* x, Desired d) noexcept {
-  const double* xa = x + axis * paper_stride(m);
-  const ControllerGains& g = m.gains;
-  AxisTerms a;
-  a.d = d;
-  a.z1 = xa[slot::p_hat] - d.q;
-  a.alpha = -g.K1[axis] * a.z1;
-  a.z2 = xa[slot::v_hat] - xa[slot::phi] - xa[slot::varphi];
-  a.nn = m.rbf.evaluate(xa[slot::v_hat], xa + slot::w, a.psi.data());
-  a.tanh_z2 = std::tanh(a.z2 / g.epsilon);
-  // ū = −z1 − K2 z2 + C1(q̇ − φ) + C2(α − ϕ) − Ŵᵀ Ψ(v̂) − Θ̂ tanh(z2/ε)  (docs/model.md §8)
-  a.u_bar = -a.z1 - g.K2[axis] * a.z2 + g.C1 * (d.qdot - xa[slot::phi]) +
-            g.C2 * (a.alpha - xa[slot::varphi]) - a.nn - xa[slot::theta] * a.tanh_z2;
-  return a;
-}
-
 namespace {
 
-// Observer (§6), command filters and adaptive laws (§8) on one axis.
-void controller_rhs_axis(const VehicleModel& m, int axis, const HeldInputs& in, const double* xa,
-                         const AxisTerms& a, double* dxa) noexcept {
-  const ControllerGains& g = m.gains;
-  const double innov = in.p_meas[axis] - xa[slot::p_hat];
-  dxa[slot::p_hat] = xa[slot::v_hat] + g.L1 * innov;
-  dxa[slot::v_hat] = in.u[axis] + a.nn + g.L2 * innov;
-  dxa[slot::phi] = g.C1 * (a.d.qdot - xa[slot::phi]);
-  dxa[slot::varphi] = g.C2 * (a.alpha - xa[slot::varphi]);
-  dxa[slot::theta] = g.gamma_Theta * (a.z2 * a.tanh_z2 - g.sigma_Theta * xa[slot::theta]);
-  for (int k = 0; k < m.rbf.count; ++k)
-    dxa[slot::w + k] = g.Gamma * (a.psi[k] * a.z2 - g.sigma_W * xa[slot::w + k]);
+[[gnu::always_inline]] inline void desired_body(const VehicleModel& m,
+                                                const ReferenceTrajectory& ref,
+                                                const HeldInputs& in, double t,
+                                                Desired d[2]) noexcept {
+  using simd::Lanes;
+  Lanes sp = {0.0, 0.0}, sv = {0.0, 0.0};
+  for (std::size_t k = 0; k < m.in.size(); ++k) {
+    // predict_neighbour on both axes (the same operations in the same order)
+    const Packet& pk = in.neighbours[k];
+    const double s = t - pk.t_s;
+    const Lanes u = simd::pair(pk.u);
+    sp += simd::pair(pk.p_hat) + simd::pair(pk.v_hat) * s + 0.5 * u * s * s -
+          simd::pair(m.in[k].delta);
+    sv += simd::pair(pk.v_hat) + u * s;
+  }
+  if (m.b != 0.0) {
+    const ReferenceSample rx = ref.at(t, 0), ry = ref.at(t, 1);
+    sp += m.b * Lanes{rx.p, ry.p};
+    sv += m.b * Lanes{rx.v, ry.v};
+  }
+  const Lanes q = simd::pair(m.delta) + sp / m.c, qdot = sv / m.c;
+  d[0] = {q[0], qdot[0]};
+  d[1] = {q[1], qdot[1]};
 }
 
 }  // namespace
 
-void TimeTermsCache::rotate_disturbance(const PlantParams& p, double t) noexcept {
-  const DisturbanceSines d = disturbance_sines(p);
-  double s[3];
-  const double dt = t - t_anchor_;
-  const double w_max =
-      std::fmax(std::fabs(d.omega[0]), std::fmax(std::fabs(d.omega[1]), std::fabs(d.omega[2])));
-  if (anchored_ && dt >= 0.0 && w_max * dt <= 0.01) {
-    for (int k = 0; k < 3; ++k) {
-      const double x = d.omega[k] * dt, x2 = x * x;
-      const double sx = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
-      const double cx = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
-      s[k] = anchor_sin_[k] * cx + anchor_cos_[k] * sx;
-    }
-  } else {
-    for (int k = 0; k < 3; ++k) {
-      ::sincos(d.omega[k] * t + d.phase[k], &anchor_sin_[k], &anchor_cos_[k]);
-      s[k] = anchor_sin_[k];
-    }
-    t_anchor_ = t;
-    anchored_ = true;
-  }
-  for (int axis = 0; axis < kAxes; ++axis) disturbance_[axis] = disturbance_from_sines(d, axis, s);
-  if (!p.pulses.empty())  // a fault (docs/model.md §3)
-    for (int axis = 0; axis < kAxes; ++axis) disturbance_[axis] += pulse_force(p, axis, t);
+void desired_trajectories(const VehicleModel& m, const ReferenceTrajectory& ref,
+                          const HeldInputs& in, double t, Desired d[2]) noexcept {
+  desired_body(m, ref, in, t, d);
 }
+
+Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref,
+                           const HeldInputs& in, double t, int axis) noexcept {
+  Desired d[kAxes];
+  desired_trajectories(m, ref, in, t, d);
+  return d[axis];
+}
+
+namespace {
+
+using simd::Lanes;
+
+// axis_terms of both axes in lanes (lane a = axis a, simd.hpp): every operation is the
+// scalar formula's, applied to both axes at once.
+struct TermLanes {
+  Lanes qdot, z1, z2, alpha, nn, tanh_z2, u_bar;
+  Lanes psi[kMaxBasis];
+};
+
+// WithUBar false: the right-hand side does not need ū. (Unrolling for a compile-time ℓ = 5 was
+// tried and was ~20 % slower: the unrolled Ψ exhausted the 16 vector registers.)
+template <bool WithUBar = true>
+[[gnu::always_inline]] inline TermLanes term_lanes(const VehicleModel& m, const double* x,
+                                                   const Desired d[2]) noexcept {
+  const int stride = paper_stride(m);
+  const ControllerGains& g = m.gains;
+  const Lanes p_hat = simd::load(x, stride, slot::p_hat),
+              v_hat = simd::load(x, stride, slot::v_hat), phi = simd::load(x, stride, slot::phi),
+              varphi = simd::load(x, stride, slot::varphi),
+              theta = simd::load(x, stride, slot::theta);
+  TermLanes a;
+  a.qdot = Lanes{d[0].qdot, d[1].qdot};
+  a.z1 = p_hat - Lanes{d[0].q, d[1].q};
+  a.alpha = -simd::pair(g.K1) * a.z1;
+  a.z2 = v_hat - phi - varphi;
+  a.nn = m.rbf.evaluate(v_hat, x + slot::w, x + stride + slot::w, a.psi);
+  a.tanh_z2 = simd::tanh(a.z2 / g.epsilon);
+  // ū = −z1 − K2 z2 + C1(q̇ − φ) + C2(α − ϕ) − Ŵᵀ Ψ(v̂) − Θ̂ tanh(z2/ε)  (docs/model.md §8)
+  if constexpr (WithUBar)
+    a.u_bar = -a.z1 - simd::pair(g.K2) * a.z2 + g.C1 * (a.qdot - phi) + g.C2 * (a.alpha - varphi) -
+              a.nn - theta * a.tanh_z2;
+  return a;
+}
+
+TermLanes to_lanes(const AxisTerms t[2], int basis) noexcept {
+  TermLanes a;
+  a.qdot = Lanes{t[0].d.qdot, t[1].d.qdot};
+  a.z1 = Lanes{t[0].z1, t[1].z1};
+  a.z2 = Lanes{t[0].z2, t[1].z2};
+  a.alpha = Lanes{t[0].alpha, t[1].alpha};
+  a.nn = Lanes{t[0].nn, t[1].nn};
+  a.tanh_z2 = Lanes{t[0].tanh_z2, t[1].tanh_z2};
+  a.u_bar = Lanes{t[0].u_bar, t[1].u_bar};
+  for (int k = 0; k < basis; ++k) a.psi[k] = Lanes{t[0].psi[k], t[1].psi[k]};
+  return a;
+}
+
+// Observer (§6), command filters and adaptive laws (§8) on both axes; writes the controller
+// entries of dx (p̂ … Ŵ), not the truth's.
+[[gnu::always_inline]] inline void controller_rhs(const VehicleModel& m, const HeldInputs& in,
+                                                  const double* x, const TermLanes& a,
+                                                  double* dx) noexcept {
+  const int stride = paper_stride(m);
+  const ControllerGains& g = m.gains;
+  const Lanes p_hat = simd::load(x, stride, slot::p_hat),
+              v_hat = simd::load(x, stride, slot::v_hat), phi = simd::load(x, stride, slot::phi),
+              varphi = simd::load(x, stride, slot::varphi),
+              theta = simd::load(x, stride, slot::theta);
+  const Lanes innov = simd::pair(in.p_meas) - p_hat;
+  simd::store(dx, stride, slot::p_hat, v_hat + g.L1 * innov);
+  simd::store(dx, stride, slot::v_hat, simd::pair(in.u) + a.nn + g.L2 * innov);
+  simd::store(dx, stride, slot::phi, g.C1 * (a.qdot - phi));
+  simd::store(dx, stride, slot::varphi, g.C2 * (a.alpha - varphi));
+  simd::store(dx, stride, slot::theta, g.gamma_Theta * (a.z2 * a.tanh_z2 - g.sigma_Theta * theta));
+  for (int k = 0; k < m.rbf.count; ++k)
+    simd::store(dx, stride, slot::w + k,
+                g.Gamma * (a.psi[k] * a.z2 - g.sigma_W * simd::load(x, stride, slot::w + k)));
+}
+
+}  // namespace
+
+void axis_terms(const VehicleModel& m, const double* x, const Desired d[2],
+                AxisTerms out[2]) noexcept {
+  const TermLanes a = term_lanes(m, x, d);
+  for (int axis = 0; axis < kAxes; ++axis) {
+    AxisTerms& t = out[axis];
+    t.d = d[axis];
+    t.z1 = a.z1[axis];
+    t.z2 = a.z2[axis];
+    t.alpha = a.alpha[axis];
+    t.nn = a.nn[axis];
+    t.tanh_z2 = a.tanh_z2[axis];
+    t.u_bar = a.u_bar[axis];
+    for (int k = 0; k < m.rbf.count; ++k) t.psi[k] = a.psi[k][axis];
+  }
+}
+
+// Members of TimeTermsCache, as static functions a dispatched body can inline.
+struct TimeTermsUpdate {
+  [[gnu::always_inline]] static inline void rotate(TimeTermsCache& c, const PlantParams& p,
+                                                   double t) noexcept;
+  [[gnu::always_inline]] static inline void disturbance(TimeTermsCache& c, const PlantParams& p,
+                                                        double t) noexcept {
+    if (p.d.ax1 == 0.0 && p.d.ax2 == 0.0 && p.d.ay == 0.0 && p.pulses.empty()) {
+      // No disturbance (cacc-string, the leader-only experiments): nothing to rotate.
+      c.disturbance_[0] = c.disturbance_[1] = 0.0;
+    } else {
+      rotate(c, p, t);
+    }
+    c.t_disturbance_ = t;
+    c.disturbance_valid_ = true;
+  }
+  [[gnu::always_inline]] static inline void update(TimeTermsCache& c, const VehicleModel& m,
+                                                   const ReferenceTrajectory& ref,
+                                                   const HeldInputs& in, double t) noexcept {
+    if (!c.disturbance_valid_ || t != c.t_disturbance_) disturbance(c, m.plant, t);
+    if (!c.desired_valid_ || t != c.t_desired_) {
+      desired_body(m, ref, in, t, c.desired_);
+      c.t_desired_ = t;
+      c.desired_valid_ = true;
+    }
+  }
+};
+
+void TimeTermsUpdate::rotate(TimeTermsCache& c, const PlantParams& p, double t) noexcept {
+  const double dt = t - c.t_anchor_;
+  const DisturbanceSines& d = c.sines_;
+  double s[3];
+  if (c.anchored_ && dt >= 0.0 && dt <= c.window_) {
+    // Horner in x² with the Taylor coefficients as constants (multiplications only: the
+    // divisions by 6, 20, 42, … were ~8 % of a run), angles 0 and 1 in two lanes. |x| ≤ 0.01,
+    // so the first omitted terms, x⁹/9! and x¹⁰/10!, are below 10⁻²⁴.
+    constexpr double s3 = -1.0 / 6.0, s5 = 1.0 / 120.0, s7 = -1.0 / 5040.0;
+    constexpr double c2 = -0.5, c4 = 1.0 / 24.0, c6 = -1.0 / 720.0, c8 = 1.0 / 40320.0;
+    const auto rotate = [&](auto x, auto sin_a, auto cos_a) {
+      const auto x2 = x * x;
+      const auto sx = x + x * x2 * (s3 + x2 * (s5 + x2 * s7));
+      const auto cx = 1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * c8)));
+      return sin_a * cx + cos_a * sx;
+    };
+    const simd::Lanes s01 = rotate(simd::Lanes{d.omega[0], d.omega[1]} * dt,
+                                   simd::Lanes{c.anchor_sin_[0], c.anchor_sin_[1]},
+                                   simd::Lanes{c.anchor_cos_[0], c.anchor_cos_[1]});
+    s[0] = s01[0];
+    s[1] = s01[1];
+    s[2] = rotate(d.omega[2] * dt, c.anchor_sin_[2], c.anchor_cos_[2]);
+  } else {
+    c.sines_ = disturbance_sines(p);
+    const double w_max =
+        std::fmax(std::fabs(d.omega[0]), std::fmax(std::fabs(d.omega[1]), std::fabs(d.omega[2])));
+    c.window_ = w_max > 0.0 ? 0.01 / w_max : HUGE_VAL;
+    for (int k = 0; k < 3; ++k) {
+      ::sincos(d.omega[k] * t + d.phase[k], &c.anchor_sin_[k], &c.anchor_cos_[k]);
+      s[k] = c.anchor_sin_[k];
+    }
+    c.t_anchor_ = t;
+    c.anchored_ = true;
+  }
+  for (int axis = 0; axis < kAxes; ++axis)
+    c.disturbance_[axis] = disturbance_from_sines(d, axis, s);
+  if (!p.pulses.empty())  // a fault (docs/model.md §3)
+    for (int axis = 0; axis < kAxes; ++axis) c.disturbance_[axis] += pulse_force(p, axis, t);
+}
+
+void TimeTermsCache::set_disturbance(const PlantParams& p, double t) noexcept {
+  TimeTermsUpdate::disturbance(*this, p, t);
+}
+
+namespace {
+void update_sse2(TimeTermsCache& c, const VehicleModel& m, const ReferenceTrajectory& ref,
+                 const HeldInputs& in, double t) noexcept {
+  TimeTermsUpdate::update(c, m, ref, in, t);
+}
+PLATOON_TARGET_AVX2 void update_avx2(TimeTermsCache& c, const VehicleModel& m,
+                                     const ReferenceTrajectory& ref, const HeldInputs& in,
+                                     double t) noexcept {
+  TimeTermsUpdate::update(c, m, ref, in, t);
+}
+}  // namespace
 
 void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& ref,
                             const HeldInputs& in, double t) noexcept {
-  update_disturbance(m.plant, t);
-  if (!desired_valid_ || t != t_desired_) {
-    for (int axis = 0; axis < kAxes; ++axis)
-      desired_[axis] = desired_trajectory(m, ref, in, t, axis);
-    t_desired_ = t;
-    desired_valid_ = true;
-  }
+  static const auto body = pick_isa(update_sse2, update_avx2);
+  body(*this, m, ref, in, t);
 }
 
-void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCache& tt,
-                 const double* x, double* dx) noexcept {
+namespace {
+
+[[gnu::always_inline]] inline void vehicle_rhs_body(const VehicleModel& m, const HeldInputs& in,
+                                                    const TimeTermsCache& tt, const double* x,
+                                                    double* dx) noexcept {
   const int stride = paper_stride(m);
-  // Both axes' terms first: their libm calls are independent, and issuing them back to back
-  // lets the out-of-order core overlap them (same operations, same results).
-  const AxisTerms a[kAxes] = {axis_terms(m, 0, x, tt.desired(0)),
-                              axis_terms(m, 1, x, tt.desired(1))};
+  const Desired d[kAxes] = {tt.desired(0), tt.desired(1)};
+  const TermLanes a = term_lanes<false>(m, x, d);
   if (m.point_mass) {  // the point-mass plant's rhs, inlined (docs/model.md §3)
     for (int axis = 0; axis < kAxes; ++axis) {
       const double* xa = x + axis * stride;
@@ -132,8 +266,46 @@ void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCac
       plant.rhs(m.plant, axis, x + axis * stride, in.u[axis], tt.disturbance(axis),
                 dx + axis * stride);
   }
-  for (int axis = 0; axis < kAxes; ++axis)
-    controller_rhs_axis(m, axis, in, x + axis * stride, a[axis], dx + axis * stride);
+  controller_rhs(m, in, x, a, dx);
+}
+
+// The body compiled twice (core/isa.hpp).
+void vehicle_rhs_sse2(const VehicleModel& m, const HeldInputs& in, const TimeTermsCache& tt,
+                      const double* x, double* dx) noexcept {
+  vehicle_rhs_body(m, in, tt, x, dx);
+}
+PLATOON_TARGET_AVX2 void vehicle_rhs_avx2(const VehicleModel& m, const HeldInputs& in,
+                                          const TimeTermsCache& tt, const double* x,
+                                          double* dx) noexcept {
+  vehicle_rhs_body(m, in, tt, x, dx);
+}
+
+}  // namespace
+
+void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCache& tt,
+                 const double* x, double* dx) noexcept {
+  static const auto body = pick_isa(vehicle_rhs_sse2, vehicle_rhs_avx2);
+  body(m, in, tt, x, dx);
+}
+
+namespace {
+void paper_rhs_sse2(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                    TimeTermsCache& tt, double t, const double* x, double* dx) noexcept {
+  TimeTermsUpdate::update(tt, m, ref, in, t);
+  vehicle_rhs_body(m, in, tt, x, dx);
+}
+PLATOON_TARGET_AVX2 void paper_rhs_avx2(const VehicleModel& m, const ReferenceTrajectory& ref,
+                                        const HeldInputs& in, TimeTermsCache& tt, double t,
+                                        const double* x, double* dx) noexcept {
+  TimeTermsUpdate::update(tt, m, ref, in, t);
+  vehicle_rhs_body(m, in, tt, x, dx);
+}
+}  // namespace
+
+void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                 TimeTermsCache& tt, double t, const double* x, double* dx) noexcept {
+  static const auto body = pick_isa(paper_rhs_sse2, paper_rhs_avx2);
+  body(m, ref, in, tt, t, x, dx);
 }
 
 void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
@@ -145,14 +317,18 @@ void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const He
 
 void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                    double t, const double* x, double u_bar[2]) noexcept {
-  for (int axis = 0; axis < kAxes; ++axis)
-    u_bar[axis] = axis_terms(m, axis, x, desired_trajectory(m, ref, in, t, axis)).u_bar;
+  Desired d[kAxes];
+  desired_trajectories(m, ref, in, t, d);
+  const Lanes u = term_lanes(m, x, d).u_bar;
+  u_bar[0] = u[0];
+  u_bar[1] = u[1];
 }
 
 void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                    double t, const double* x, AxisTerms terms[2]) noexcept {
-  for (int axis = 0; axis < kAxes; ++axis)
-    terms[axis] = axis_terms(m, axis, x, desired_trajectory(m, ref, in, t, axis));
+  Desired d[kAxes];
+  desired_trajectories(m, ref, in, t, d);
+  axis_terms(m, x, d, terms);
 }
 
 void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
@@ -170,22 +346,21 @@ void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, c
                         double u_dot[2]) noexcept {
   // One explicit Euler step of the controller state only (the controller never reads the
   // truth); the held measurement stays, the reference and predictions move to t + h.
-  StateVector y;
   const int stride = paper_stride(m);
+  StateVector d, y;
+  controller_rhs(m, in, x, to_lanes(terms, m.rbf.count), d.data());
   for (int axis = 0; axis < kAxes; ++axis) {
     const double* xa = x + axis * stride;
+    const double* da = d.data() + axis * stride;
     double* ya = y.data() + axis * stride;
-    double d[axis_size(kMaxBasis)];
-    controller_rhs_axis(m, axis, in, xa, terms[axis], d);
     ya[slot::p] = xa[slot::p];
     ya[slot::v] = xa[slot::v];
-    for (int s = slot::p_hat; s < stride; ++s) ya[s] = xa[s] + h * d[s];
+    for (int s = slot::p_hat; s < stride; ++s) ya[s] = xa[s] + h * da[s];
   }
-  for (int axis = 0; axis < kAxes; ++axis) {
-    const double ub =
-        axis_terms(m, axis, y.data(), desired_trajectory(m, ref, in, t + h, axis)).u_bar;
-    u_dot[axis] = (ub - terms[axis].u_bar) / h;
-  }
+  Desired next[kAxes];
+  desired_trajectories(m, ref, in, t + h, next);
+  const Lanes ub = term_lanes(m, y.data(), next).u_bar;
+  for (int axis = 0; axis < kAxes; ++axis) u_dot[axis] = (ub[axis] - terms[axis].u_bar) / h;
 }
 
 }  // namespace platoon::core

@@ -38,7 +38,10 @@ struct Recorded {
   std::uint64_t fingerprint, events_csv, trajectories_csv;
 };
 
-// Recorded at 6156beb (g++ 12.2 -O3, Debian 12, glibc 2.36).
+// Recorded at 6156beb (g++ 12.2 -O3, Debian 12, glibc 2.36); re-recorded when the right-hand
+// side's exp and tanh moved to core/simd.hpp (rounding-level changes, docs/benchmarks.md
+// "Speed"; tests/io/test_noise_free.cpp bounds what moved). They must hold under both
+// instruction sets (ctest fingerprints_sse2).
 constexpr Recorded kRecorded[] = {
 #include "fingerprints.inc"
 };

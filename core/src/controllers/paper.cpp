@@ -48,8 +48,7 @@ class Paper final : public ControllerFamily {
   }
   void rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
            TimeTermsCache& tt, double t, const double* x, double* dx) const noexcept override {
-    tt.update(m, ref, in, t);
-    vehicle_rhs(m, in, tt, x, dx);
+    vehicle_rhs(m, ref, in, tt, t, x, dx);
   }
   void control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                double t, const double* x, AxisTerms terms[2]) const noexcept override {

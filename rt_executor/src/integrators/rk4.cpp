@@ -1,6 +1,7 @@
 // `rk4`: the classic fourth-order Runge–Kutta method with a fixed step ≤ h_max (docs/model.md
 // §11); the segment loop is FixedStepIntegrator's.
 #include "builtin.hpp"
+#include "platoon/core/isa.hpp"
 
 namespace platoon::rt {
 
@@ -11,10 +12,25 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
   using FixedStepIntegrator::FixedStepIntegrator;
 
   // One step from t; stages 2 and 3 share t + h/2, so their time-only terms come from the
-  // cache, as do stage 4's and the next step's stage 1 when their times agree exactly.
+  // cache, as do stage 4's and the next step's stage 1 when their times agree exactly. The
+  // body is compiled for SSE2 and AVX2 (core/isa.hpp: the same results bit for bit).
   void step(std::size_t i, const core::VehicleModel& m, const core::HeldInputs& held, double t,
             double h, double* x) {
-    const int size = m.state_size();
+    if (avx2_)
+      step_avx2(i, m, held, t, h, x);
+    else
+      step_sse2(i, m, held, t, h, x);
+  }
+
+ private:
+  static constexpr int kPaperSize = core::kAxes * core::axis_size(5);
+  // Size: the state size when known at compile time (the paper family with ℓ = 5, the most
+  // common layout: loops without remainders), or 0 for m.state_size().
+  template <int Size>
+  [[gnu::always_inline]] inline void step_body(std::size_t i, const core::VehicleModel& m,
+                                               const core::HeldInputs& held, double t, double h,
+                                               double* x) {
+    const int size = Size != 0 ? Size : m.state_size();
     core::StateVector k1, k2, k3, k4, y;
     rhs(i, m, held, t, x, k1.data());
     for (int j = 0; j < size; ++j) y[j] = x[j] + 0.5 * h * k1[j];
@@ -25,6 +41,21 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
     rhs(i, m, held, t + h, y.data(), k4.data());
     for (int j = 0; j < size; ++j) x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
   }
+  void step_sse2(std::size_t i, const core::VehicleModel& m, const core::HeldInputs& held, double t,
+                 double h, double* x) {
+    if (m.state_size() == kPaperSize)
+      step_body<kPaperSize>(i, m, held, t, h, x);
+    else
+      step_body<0>(i, m, held, t, h, x);
+  }
+  PLATOON_TARGET_AVX2 void step_avx2(std::size_t i, const core::VehicleModel& m,
+                                     const core::HeldInputs& held, double t, double h, double* x) {
+    if (m.state_size() == kPaperSize)
+      step_body<kPaperSize>(i, m, held, t, h, x);
+    else
+      step_body<0>(i, m, held, t, h, x);
+  }
+  bool avx2_ = core::isa() == core::Isa::avx2;  // core::pick_isa, without a pointer per step
 };
 
 class Rk4Type final : public IntegratorType {

@@ -122,7 +122,10 @@ struct Desired {
   double q = 0.0, qdot = 0.0;
 };
 
-// q_i, q̇_i (docs/model.md §8): the consensus of the neighbours' predictions and the reference.
+// q_i, q̇_i (docs/model.md §8): the consensus of the neighbours' predictions and the reference,
+// on both axes at once (two lanes, core/simd.hpp), and on one.
+void desired_trajectories(const VehicleModel& m, const ReferenceTrajectory& ref,
+                          const HeldInputs& in, double t, Desired d[2]) noexcept;
 Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref,
                            const HeldInputs& in, double t, int axis) noexcept;
 
@@ -138,7 +141,9 @@ struct AxisTerms {
   std::array<double, kMaxBasis> psi;
 };
 
-AxisTerms axis_terms(const VehicleModel& m, int axis, const double* x, Desired d) noexcept;
+// Both axes' terms at x with the desired trajectories d (computed in two lanes, core/simd.hpp).
+void axis_terms(const VehicleModel& m, const double* x, const Desired d[2],
+                AxisTerms out[2]) noexcept;
 
 // dx/dt of the whole vehicle state (truth, observer, filters, weights) with the held values.
 void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
@@ -170,35 +175,35 @@ class TimeTermsCache {
   // Brings only the disturbance to time t (a family without q, q̇: docs/model.md §13).
   void update_disturbance(const PlantParams& p, double t) noexcept {
     if (disturbance_valid_ && t == t_disturbance_) return;
-    if (p.d.ax1 == 0.0 && p.d.ax2 == 0.0 && p.d.ay == 0.0 && p.pulses.empty()) {
-      // No disturbance (cacc-string, the leader-only experiments): nothing to rotate.
-      disturbance_[0] = disturbance_[1] = 0.0;
-      t_disturbance_ = t;
-      disturbance_valid_ = true;
-      return;
-    }
-    rotate_disturbance(p, t);
-    t_disturbance_ = t;
-    disturbance_valid_ = true;
+    set_disturbance(p, t);
   }
   double disturbance(int axis) const noexcept { return disturbance_[axis]; }
   const Desired& desired(int axis) const noexcept { return desired_[axis]; }
 
  private:
-  void rotate_disturbance(const PlantParams& p, double t) noexcept;
+  // The bodies of update() and set_disturbance(), compiled once per instruction set
+  // (core/src/controller.cpp, core/isa.hpp).
+  friend struct TimeTermsUpdate;
+  void set_disturbance(const PlantParams& p, double t) noexcept;
   double t_disturbance_ = 0.0, t_desired_ = 0.0;
   bool disturbance_valid_ = false, desired_valid_ = false;
   double disturbance_[2] = {0, 0};
   Desired desired_[2];
-  // sin and cos of the three disturbance angles at t_anchor_ (see update_disturbance)
-  double t_anchor_ = 0.0;
+  // sin and cos of the three disturbance angles at t_anchor_ (see update_disturbance), and the
+  // plant's sines and rotation window (0.01/max|ω_k|) as of that anchor: a cache serves one
+  // vehicle, whose plant does not change.
+  double t_anchor_ = 0.0, window_ = 0.0;
   bool anchored_ = false;
   double anchor_sin_[3] = {0, 0, 0}, anchor_cos_[3] = {0, 0, 0};
+  DisturbanceSines sines_{};
 };
 
 // dx/dt at the time the cache was last updated to.
 void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCache& tt,
                  const double* x, double* dx) noexcept;
+// tt.update(m, ref, in, t), then dx/dt: the paper family's right-hand side in one call.
+void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                 TimeTermsCache& tt, double t, const double* x, double* dx) noexcept;
 
 // ū(t) on both axes (docs/model.md §8); the second form also returns the shared terms, which
 // control_derivative can reuse (one evaluation fewer per trigger).

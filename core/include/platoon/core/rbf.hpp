@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "platoon/core/simd.hpp"
+
 namespace platoon::core {
 
 inline constexpr int kMaxBasis = 8;  // fixed capacity keeps every state block allocation-free
@@ -32,43 +34,72 @@ struct RbfNetwork {
 
   double basis(int k, double z) const noexcept {
     const double d = (z - centres[k]) / width;
-    return std::exp(-d * d);
+    return simd::exp(-d * d);
   }
 
-  // Fills psi[0..count) with Ψ(z) and returns Ŵᵀ Ψ(z).
+  // Ψ and Ŵᵀ Ψ of both axes at once (simd.hpp): z = (v̂_x, v̂_y), w_x and w_y the axes'
+  // weights; fills psi[0..count) with (ψ_k(z_x), ψ_k(z_y)) and returns (Ŵ_xᵀ Ψ, Ŵ_yᵀ Ψ).
   //
   // Evenly spaced centres, d_k = (z − μ_k)/η = d_0 − kΔ: ψ_{k+1}/ψ_k = exp(2Δd_k − Δ²)
   // = R s^k with R = exp(2Δd_0 − Δ²) and s = exp(−2Δ²) a constant, so two exponentials per
   // call instead of ℓ (the RBFs were ~30 % of a run). The relative error is a few 1e-15, as
   // for the direct formula, whose argument d² carries a rounding error of that size too. Far
-  // from the centres (|d_0| ≥ 26, where ψ_0 would leave the normal range) it falls back to
-  // the direct formula.
-  double evaluate(double z, const double* w, double* psi) const noexcept {
-    if (recurrence_ && prepared_.matches(*this)) {
-      const double d0 = (z - centres[0]) * inv_width_;
-      const double e = 2.0 * spacing_ * d0;
-      if (d0 * d0 < 676.0 && std::fabs(e) < 700.0) {
-        double p = std::exp(-d0 * d0);
-        double r = std::exp(e - spacing_ * spacing_);
-        psi[0] = p;
-        for (int k = 1; k < count; ++k) {
-          p *= r;
-          r *= ratio_step_;
-          psi[k] = p;
-        }
-        return dot(w, psi);
-      }
+  // from the centres (|d_0| ≥ 26, where ψ_0 would leave the normal range) a lane falls back to
+  // the direct formula; the other lane keeps the recurrence.
+  //
+  // Always inlined, so that it is compiled for the caller's instruction set (core/isa.hpp); the
+  // rare direct formula is out of line.
+  [[gnu::always_inline]] inline simd::Lanes evaluate(simd::Lanes z, const double* w_x,
+                                                     const double* w_y,
+                                                     simd::Lanes* psi) const noexcept {
+    using simd::Lanes;
+    if (!recurrence_ || !prepared_.matches(*this)) [[unlikely]]
+      return evaluate_direct(z, w_x, w_y, psi, Lanes{0.0, 0.0}, simd::Mask{0, 0});
+    const Lanes d0 = (z - centres[0]) * inv_width_;
+    const Lanes e = 2.0 * spacing_ * d0;
+    const simd::Mask ok = (d0 * d0 < 676.0) & (simd::abs(e) < 700.0);
+    Lanes p = simd::exp(-d0 * d0);
+    Lanes r = simd::exp(e - spacing_ * spacing_);
+    // The sum in the same pass: reading ψ back from memory right after storing it stalled on
+    // store forwarding (~10 % of a run).
+    Lanes s = {0.0, 0.0};
+    psi[0] = p;
+    s += Lanes{w_x[0], w_y[0]} * p;
+    for (int k = 1; k < count; ++k) {
+      p *= r;
+      r *= ratio_step_;
+      psi[k] = p;
+      s += Lanes{w_x[k], w_y[k]} * p;
     }
-    for (int k = 0; k < count; ++k) psi[k] = basis(k, z);
-    return dot(w, psi);
+    if (!simd::all(ok)) [[unlikely]]
+      return evaluate_direct(z, w_x, w_y, psi, s, ok);
+    return s;
+  }
+
+  // One network input: lane 0 of the two-lane evaluation, so a scalar caller gets the same
+  // bits as the right-hand side.
+  double evaluate(double z, const double* w, double* psi) const noexcept {
+    simd::Lanes lanes[kMaxBasis];
+    const double s = evaluate(simd::Lanes{z, z}, w, w, lanes)[0];
+    for (int k = 0; k < count; ++k) psi[k] = lanes[k][0];
+    return s;
   }
 
  private:
-  // A separate pass, so the sum stays in a register (inside the basis loop it was spilled
-  // around the exp calls).
-  double dot(const double* w, const double* psi) const noexcept {
-    double s = 0.0;
-    for (int k = 0; k < count; ++k) s += w[k] * psi[k];
+  // The direct formula on the lanes where `keep` is false; s and psi hold the other lanes'.
+  [[gnu::noinline]] simd::Lanes evaluate_direct(simd::Lanes z, const double* w_x, const double* w_y,
+                                                simd::Lanes* psi, simd::Lanes s,
+                                                simd::Mask keep) const noexcept {
+    const double* w[2] = {w_x, w_y};
+    for (int lane = 0; lane < 2; ++lane) {
+      if (keep[lane] != 0) continue;
+      double sum = 0.0;
+      for (int k = 0; k < count; ++k) {
+        psi[k][lane] = basis(k, z[lane]);
+        sum += w[lane][k] * psi[k][lane];
+      }
+      s[lane] = sum;
+    }
     return s;
   }
 

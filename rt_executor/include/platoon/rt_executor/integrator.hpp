@@ -80,9 +80,12 @@ class FixedStepIntegrator : public Integrator {
   void do_advance(std::size_t i, const core::VehicleModel& m, VehicleRuntime& v, double t0,
                   double t1) final {
     const double span = t1 - t0;
-    // The 1e-9 keeps an exact multiple of h_max from gaining a step to rounding.
-    const long n = std::max(1L, static_cast<long>(std::ceil(span / h_max_ - 1e-9)));
-    const double h = span / static_cast<double>(n);
+    // The 1e-9 keeps an exact multiple of h_max from gaining a step to rounding. Most segments
+    // are shorter than h_max (a sample interval split by events): one step, and the two
+    // divisions skipped give the same n and h.
+    const long n =
+        span <= h_max_ ? 1L : std::max(1L, static_cast<long>(std::ceil(span / h_max_ - 1e-9)));
+    const double h = n == 1 ? span : span / static_cast<double>(n);
     for (long s = 0; s < n; ++s)
       static_cast<Derived*>(this)->step(i, m, v.held, t0 + h * static_cast<double>(s), h,
                                         v.x.data());

@@ -1,0 +1,32 @@
+#pragma once
+// The instruction set the right-hand side and the RK4 step run on: SSE2 (every x86-64) or,
+// when the CPU has it, AVX2, chosen once at start-up.
+//
+// Both versions are compiled from the same source (an always-inlined body, instantiated in a
+// plain function and in a PLATOON_TARGET_AVX2 one) without FMA (-ffp-contract=off, and the
+// avx2 target does not enable FMA), so every operation is the same IEEE operation and the
+// results are identical bit for bit: tests/io/test_fingerprints.cpp checks the recorded
+// fingerprints under both (PLATOON_ISA=sse2 in ctest). AVX2's three-operand encoding saves
+// register copies and its 256-bit registers halve the RK4 combinations: ~10 % of a `linear`
+// run (docs/benchmarks.md, "Speed").
+namespace platoon::core {
+
+enum class Isa { sse2, avx2 };
+
+// AVX2 when the CPU has it, unless the environment variable PLATOON_ISA is "sse2".
+Isa isa() noexcept;
+const char* isa_name(Isa i) noexcept;
+
+// The version of a dispatched function for isa().
+template <class F>
+F pick_isa(F sse2, F avx2) noexcept {
+  return isa() == Isa::avx2 ? avx2 : sse2;
+}
+
+}  // namespace platoon::core
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define PLATOON_TARGET_AVX2 __attribute__((target("avx2")))
+#else
+#define PLATOON_TARGET_AVX2
+#endif

@@ -1,0 +1,154 @@
+#pragma once
+// Two-lane double vectors, one lane per axis (x, y), and exp, expm1 and tanh on them.
+//
+// Why: the paper's right-hand side evaluates the same laws on both axes (docs/model.md §6–§8),
+// and its libm calls — four exp and two tanh per evaluation — were ~40 % of a `linear` run
+// (docs/benchmarks.md, "Speed"). Lanes let both axes share each instruction. The vectors are
+// GCC/Clang vector extensions: 16 bytes are SSE2, which every x86-64 has, so the binaries need
+// no -march and no run-time dispatch, and every lane operation is the IEEE operation of the
+// scalar code, so results do not depend on the CPU.
+//
+// exp follows Tang's table method: x = k ln2/128 + r with |r| ≤ ln2/256, e^x = 2^(k/128) e^r,
+// with 2^(j/128) from a 128-entry table (core/src/exp_table.inc, computed to 60 digits by
+// scripts/gen_exp_table.py) and e^r − 1 from its Taylor polynomial of degree 6 (the first
+// omitted term, r⁷/7!, is below 10⁻²⁰ |r|). expm1 is the same sum without its leading 1, and
+// tanh comes from the same parts (below). Largest errors against long double over 3·10⁶
+// arguments: exp 0.75 ulp, expm1 1.00, tanh 2.17 (glibc's: ~0.5, 0.84, 2.16); the tests
+// (tests/core/test_simd.cpp) assert 1, 1.5 and 2.5.
+//
+// Lanes whose argument is outside [−708, 708] (or NaN) are evaluated by libm instead, so the
+// functions are defined everywhere, and only the common case is branch-free.
+#include <cmath>
+#include <cstdint>
+
+namespace platoon::core::simd {
+
+typedef double Lanes __attribute__((vector_size(16)));
+typedef std::uint64_t Bits __attribute__((vector_size(16)));
+typedef std::int64_t Mask __attribute__((vector_size(16)));  // a comparison: −1 true, 0 false
+
+// Lane a of an interleaved pair of axis blocks: (x[s], x[stride + s]).
+inline Lanes load(const double* x, int stride, int s) noexcept {
+  return Lanes{x[s], x[stride + s]};
+}
+inline void store(double* x, int stride, int s, Lanes v) noexcept {
+  x[s] = v[0];
+  x[stride + s] = v[1];
+}
+inline Lanes pair(const double (&v)[2]) noexcept {
+  return Lanes{v[0], v[1]};
+}
+inline bool all(Mask m) noexcept {
+  return (m[0] & m[1]) != 0;
+}
+inline Lanes abs(Lanes x) noexcept {
+  return (Lanes)((Bits)x & Bits{~(1ULL << 63), ~(1ULL << 63)});
+}
+// |a| with the sign of s.
+inline Lanes copysign(Lanes a, Lanes s) noexcept {
+  const Bits sign{1ULL << 63, 1ULL << 63};
+  return (Lanes)(((Bits)a & ~sign) | ((Bits)s & sign));
+}
+
+namespace detail {
+
+struct ExpEntry {
+  std::uint64_t scale_bits;  // bits(2^(j/128)) − (j << 45)
+  double tail;               // (2^(j/128) − double(2^(j/128))) / double(2^(j/128))
+};
+extern const ExpEntry kExpTable[128];
+
+inline constexpr double kInvLn2N = 0x1.71547652b82fep+7;  // 128/ln 2
+inline constexpr double kLn2NHi = 0x1.62e42fef80000p-8;   // ln 2/128, 35 significant bits
+inline constexpr double kLn2NLo = 0x1.1cf79abc9e3b4p-43;  // ln 2/128 − kLn2NHi
+inline constexpr double kShift = 0x1.8p52;  // adding it rounds to an integer, kept in the low bits
+inline constexpr double kLimit = 708.0;     // 2^(k/128) stays a normal double
+
+// e^x = scale (1 + tail + p), the parts shared by exp and expm1, for |x| ≤ kLimit.
+struct Parts {
+  Lanes scale, correction;  // correction = tail + p, p = e^r − 1
+};
+inline Parts parts(Lanes x) noexcept {
+  const Lanes kd = x * kInvLn2N + kShift;
+  const Bits k = (Bits)kd - (Bits)Lanes{kShift, kShift};  // round(x·128/ln 2), two's complement
+  const Lanes n = kd - kShift;
+  const Lanes r = (x - n * kLn2NHi) - n * kLn2NLo;
+  // e^r − 1 to degree 6 in Estrin's form: half the dependent operations of Horner's, and the
+  // right-hand side's critical path (v̂ → Ψ → v̂̇, every RK4 stage) runs through it.
+  const Lanes r2 = r * r, r4 = r2 * r2;
+  const Lanes p = r + r2 * (0.5 + r * (1.0 / 6.0)) +
+                  r4 * ((1.0 / 24.0 + r * (1.0 / 120.0)) + r2 * (1.0 / 720.0));
+  const ExpEntry& e0 = kExpTable[k[0] & 127];
+  const ExpEntry& e1 = kExpTable[k[1] & 127];
+  const Bits scale = Bits{e0.scale_bits, e1.scale_bits} + (k << 45);
+  return {(Lanes)scale, Lanes{e0.tail, e1.tail} + p};
+}
+
+inline bool in_range(Lanes x) noexcept {
+  return all(abs(x) <= kLimit);  // false for NaN
+}
+
+// e^x − 1 from the parts: for |x| < 1/64 the Taylor polynomial of degree 8 (first omitted
+// term below 10⁻²⁰ |x|), because near k = ±1, ±2 the table's sum cancels to a result in the
+// binade of its terms (2 ulp); elsewhere (scale − 1) + scale·correction, where scale − 1 is
+// exact for scale in [1/2, 2] (Sterbenz).
+inline Lanes expm1_from(Lanes x, const Parts& e) noexcept {
+  const Lanes taylor =
+      x + x * x *
+              (0.5 + x * (1.0 / 6.0 +
+                          x * (1.0 / 24.0 +
+                               x * (1.0 / 120.0 + x * (1.0 / 720.0 + x * (1.0 / 5040.0 +
+                                                                          x * (1.0 / 40320.0)))))));
+  return abs(x) < 1.0 / 64.0 ? taylor : (e.scale - 1.0) + e.scale * e.correction;
+}
+
+}  // namespace detail
+
+inline Lanes exp(Lanes x) noexcept {
+  if (!detail::in_range(x)) [[unlikely]]
+    return Lanes{std::exp(x[0]), std::exp(x[1])};
+  const detail::Parts e = detail::parts(x);
+  return e.scale + e.scale * e.correction;
+}
+
+inline Lanes expm1(Lanes x) noexcept {
+  if (!detail::in_range(x)) [[unlikely]]
+    return Lanes{std::expm1(x[0]), std::expm1(x[1])};
+  return detail::expm1_from(x, detail::parts(x));
+}
+
+// tanh|y| = (1 − E)/(1 + E) with E = e^(−2|y|): below |y| = 1/32 its Taylor polynomial of
+// degree 9 (first omitted term below 10⁻¹⁷ |y|); up to ln2/2 as −t/(t + 2) with
+// t = E − 1 = expm1(−2|y|) (where 1 − E would cancel); above it from E (where t → −1 would
+// double t's relative error). One evaluation of the parts serves both.
+inline Lanes tanh(Lanes y) noexcept {
+  Lanes a = abs(y);
+  a = a > 40.0 ? Lanes{40.0, 40.0} : a;  // tanh(40) is 1 in double; NaN stays NaN
+  const Lanes x = -2.0 * a;
+  if (!detail::in_range(x)) [[unlikely]]
+    return Lanes{std::tanh(y[0]), std::tanh(y[1])};  // NaN
+  const detail::Parts e = detail::parts(x);
+  const Lanes sc = e.scale * e.correction;
+  const Lanes t = (e.scale - 1.0) + sc, big = e.scale + sc;  // E − 1 and E
+  const auto middle = a < 0x1.62e42fefa39efp-2;              // ln2/2
+  const Lanes num = middle ? -t : 1.0 - big, den = middle ? t + 2.0 : 1.0 + big;
+  const Lanes a2 = a * a;
+  const Lanes taylor =
+      a + a * a2 *
+              ((-1.0 / 3.0 + a2 * (2.0 / 15.0)) + a2 * a2 * (-17.0 / 315.0 + a2 * (62.0 / 2835.0)));
+  return copysign(a < 1.0 / 32.0 ? taylor : num / den, y);
+}
+
+// The scalar forms: lane 0 of the same computation, so a scalar caller and a lane caller get
+// the same bits.
+inline double exp(double x) noexcept {
+  return exp(Lanes{x, x})[0];
+}
+inline double expm1(double x) noexcept {
+  return expm1(Lanes{x, x})[0];
+}
+inline double tanh(double x) noexcept {
+  return tanh(Lanes{x, x})[0];
+}
+
+}  // namespace platoon::core::simd
