@@ -7,8 +7,8 @@
 // avx2 target does not enable FMA), so every operation is the same IEEE operation and the
 // results are identical bit for bit: tests/io/test_fingerprints.cpp checks the recorded
 // fingerprints under both (PLATOON_ISA=sse2 in ctest). AVX2's three-operand encoding saves
-// register copies and its 256-bit registers halve the RK4 combinations: ~10 % of a `linear`
-// run (docs/benchmarks.md, "Speed").
+// register copies and its 256-bit registers halve the RK4 combinations: measured 0.92× at the
+// median of 9 interleaved rounds of `linear`, equal minima (docs/benchmarks.md, "Speed").
 namespace platoon::core {
 
 enum class Isa { sse2, avx2 };
