@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "platoon/core/controller_family.hpp"
 #include "platoon/core/error.hpp"
+#include "platoon/core/isa.hpp"
 #include "platoon/core/trigger_policy.hpp"
 #include "platoon/proofs_numeric/claim.hpp"
 #include "platoon/rt_executor/integrator.hpp"
@@ -178,6 +179,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
+    platoon::core::check_isa_setting();
     if (*run_cmd) return platoon::cli::cmd_run(run);
     if (*show_cmd) return platoon::cli::cmd_show_config(show);
     if (*list_cmd) return platoon::cli::cmd_scenarios();

@@ -192,18 +192,18 @@ void TimeTermsUpdate::rotate(TimeTermsCache& c, const PlantParams& p, double t) 
     // so the first omitted terms, x⁹/9! and x¹⁰/10!, are below 10⁻²⁴.
     constexpr double s3 = -1.0 / 6.0, s5 = 1.0 / 120.0, s7 = -1.0 / 5040.0;
     constexpr double c2 = -0.5, c4 = 1.0 / 24.0, c6 = -1.0 / 720.0, c8 = 1.0 / 40320.0;
-    const auto rotate = [&](auto x, auto sin_a, auto cos_a) {
+    const auto turn = [&](auto x, auto sin_a, auto cos_a) {
       const auto x2 = x * x;
       const auto sx = x + x * x2 * (s3 + x2 * (s5 + x2 * s7));
       const auto cx = 1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * c8)));
       return sin_a * cx + cos_a * sx;
     };
-    const simd::Lanes s01 = rotate(simd::Lanes{d.omega[0], d.omega[1]} * dt,
-                                   simd::Lanes{c.anchor_sin_[0], c.anchor_sin_[1]},
-                                   simd::Lanes{c.anchor_cos_[0], c.anchor_cos_[1]});
+    const simd::Lanes s01 = turn(simd::Lanes{d.omega[0], d.omega[1]} * dt,
+                                 simd::Lanes{c.anchor_sin_[0], c.anchor_sin_[1]},
+                                 simd::Lanes{c.anchor_cos_[0], c.anchor_cos_[1]});
     s[0] = s01[0];
     s[1] = s01[1];
-    s[2] = rotate(d.omega[2] * dt, c.anchor_sin_[2], c.anchor_cos_[2]);
+    s[2] = turn(d.omega[2] * dt, c.anchor_sin_[2], c.anchor_cos_[2]);
   } else {
     c.sines_ = disturbance_sines(p);
     const double w_max =
@@ -226,22 +226,11 @@ void TimeTermsCache::set_disturbance(const PlantParams& p, double t) noexcept {
   TimeTermsUpdate::disturbance(*this, p, t);
 }
 
-namespace {
-void update_sse2(TimeTermsCache& c, const VehicleModel& m, const ReferenceTrajectory& ref,
-                 const HeldInputs& in, double t) noexcept {
-  TimeTermsUpdate::update(c, m, ref, in, t);
-}
-PLATOON_TARGET_AVX2 void update_avx2(TimeTermsCache& c, const VehicleModel& m,
-                                     const ReferenceTrajectory& ref, const HeldInputs& in,
-                                     double t) noexcept {
-  TimeTermsUpdate::update(c, m, ref, in, t);
-}
-}  // namespace
-
+// The hot path inlines this into the dispatched right-hand side (paper_rhs_* below); this
+// entry is for a caller that keeps its own cache.
 void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& ref,
                             const HeldInputs& in, double t) noexcept {
-  static const auto body = pick_isa(update_sse2, update_avx2);
-  body(*this, m, ref, in, t);
+  TimeTermsUpdate::update(*this, m, ref, in, t);
 }
 
 namespace {
@@ -269,26 +258,16 @@ namespace {
   controller_rhs(m, in, x, a, dx);
 }
 
-// The body compiled twice (core/isa.hpp).
-void vehicle_rhs_sse2(const VehicleModel& m, const HeldInputs& in, const TimeTermsCache& tt,
-                      const double* x, double* dx) noexcept {
-  vehicle_rhs_body(m, in, tt, x, dx);
-}
-PLATOON_TARGET_AVX2 void vehicle_rhs_avx2(const VehicleModel& m, const HeldInputs& in,
-                                          const TimeTermsCache& tt, const double* x,
-                                          double* dx) noexcept {
-  vehicle_rhs_body(m, in, tt, x, dx);
-}
-
 }  // namespace
 
 void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCache& tt,
                  const double* x, double* dx) noexcept {
-  static const auto body = pick_isa(vehicle_rhs_sse2, vehicle_rhs_avx2);
-  body(m, in, tt, x, dx);
+  vehicle_rhs_body(m, in, tt, x, dx);
 }
 
 namespace {
+// The cache update and the right-hand side, compiled twice (core/isa.hpp): the paper
+// family's hot path.
 void paper_rhs_sse2(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                     TimeTermsCache& tt, double t, const double* x, double* dx) noexcept {
   TimeTermsUpdate::update(tt, m, ref, in, t);
@@ -311,8 +290,7 @@ void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const He
 void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                  double t, const double* x, double* dx) noexcept {
   TimeTermsCache tt;
-  tt.update(m, ref, in, t);
-  vehicle_rhs(m, in, tt, x, dx);
+  vehicle_rhs(m, ref, in, tt, t, x, dx);
 }
 
 void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -210,4 +211,30 @@ TEST(HostileInput, InterruptLeavesNothing) {
     EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
     expect_nothing_at(dir);
   }
+}
+
+// PLATOON_ISA (core/isa.hpp) is an option too: a value other than sse2 or auto is refused with
+// exit 2 naming it; sse2 runs, with the fingerprint of the default path.
+TEST(HostileInput, IsaSettingValidated) {
+  const fs::path forced_dir = scratch("isa_sse2"), auto_dir = scratch("isa_auto");
+  const auto fingerprint = [](const fs::path& dir) {
+    const std::string s = slurp(dir / "summary.json");
+    const std::size_t at = s.find("\"fingerprint\"");
+    return at == std::string::npos ? std::string() : s.substr(at, 40);
+  };
+  ::setenv("PLATOON_ISA", "avx9", 1);
+  const Result bad = run("scenarios");
+  ::setenv("PLATOON_ISA", "sse2", 1);
+  const Result forced =
+      run(std::string("run linear ") + kShort + " -q --out " + forced_dir.string());
+  ::unsetenv("PLATOON_ISA");
+  const Result automatic =
+      run(std::string("run linear ") + kShort + " -q --out " + auto_dir.string());
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("PLATOON_ISA"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("avx9"), std::string::npos) << bad.err;
+  ASSERT_EQ(forced.code, 0) << forced.err;
+  ASSERT_EQ(automatic.code, 0) << automatic.err;
+  EXPECT_FALSE(fingerprint(forced_dir).empty());
+  EXPECT_EQ(fingerprint(forced_dir), fingerprint(auto_dir));
 }

@@ -181,7 +181,7 @@ class TimeTermsCache {
   const Desired& desired(int axis) const noexcept { return desired_[axis]; }
 
  private:
-  // The bodies of update() and set_disturbance(), compiled once per instruction set
+  // The bodies of update() and set_disturbance(), which the dispatched right-hand side inlines
   // (core/src/controller.cpp, core/isa.hpp).
   friend struct TimeTermsUpdate;
   void set_disturbance(const PlantParams& p, double t) noexcept;

@@ -13,9 +13,13 @@ namespace platoon::core {
 
 enum class Isa { sse2, avx2 };
 
-// AVX2 when the CPU has it, unless the environment variable PLATOON_ISA is "sse2".
+// AVX2 when the CPU has it, unless the environment variable PLATOON_ISA is "sse2". Any other
+// value but "auto" is ignored with a warning on stderr (a library cannot exit); the CLI
+// refuses it first with check_isa_setting().
 Isa isa() noexcept;
-const char* isa_name(Isa i) noexcept;
+
+// @throws InputError("PLATOON_ISA", ...) when PLATOON_ISA is set to neither sse2 nor auto.
+void check_isa_setting();
 
 // The version of a dispatched function for isa().
 template <class F>

@@ -5,8 +5,8 @@
 // and its libm calls — four exp and two tanh per evaluation — were ~40 % of a `linear` run
 // (docs/benchmarks.md, "Speed"). Lanes let both axes share each instruction. The vectors are
 // GCC/Clang vector extensions: 16 bytes are SSE2, which every x86-64 has, so the binaries need
-// no -march and no run-time dispatch, and every lane operation is the IEEE operation of the
-// scalar code, so results do not depend on the CPU.
+// no -march (core/isa.hpp adds an AVX2 build of the hot loops, with the same results), and every
+// lane operation is the IEEE operation of the scalar code, so results do not depend on the CPU.
 //
 // exp follows Tang's table method: x = k ln2/128 + r with |r| ≤ ln2/256, e^x = 2^(k/128) e^r,
 // with 2^(j/128) from a 128-entry table (core/src/exp_table.inc, computed to 60 digits by
