@@ -47,7 +47,14 @@ namespace {
     sp += m.b * Lanes{rx.p, ry.p};
     sv += m.b * Lanes{rx.v, ry.v};
   }
-  const Lanes q = simd::pair(m.delta) + sp / m.c, qdot = sv / m.c;
+  if (m.inv_c != 0.0) {  // c a power of two: the same bits as the division (controller.hpp)
+    sp *= m.inv_c;
+    sv *= m.inv_c;
+  } else {
+    sp /= m.c;
+    sv /= m.c;
+  }
+  const Lanes q = simd::pair(m.delta) + sp, qdot = sv;
   d[0] = {q[0], qdot[0]};
   d[1] = {q[1], qdot[1]};
 }
@@ -79,10 +86,11 @@ struct TermLanes {
 
 // WithUBar false: the right-hand side does not need ū. (Unrolling for a compile-time ℓ = 5 was
 // tried and was ~20 % slower: the unrolled Ψ exhausted the 16 vector registers.)
-template <bool WithUBar = true>
+// Stride: the layout's entries per axis when known at compile time (kPaperStride), else 0.
+template <bool WithUBar = true, int Stride = 0>
 [[gnu::always_inline]] inline TermLanes term_lanes(const VehicleModel& m, const double* x,
                                                    const Desired d[2]) noexcept {
-  const int stride = paper_stride(m);
+  const int stride = Stride != 0 ? Stride : paper_stride(m);
   const ControllerGains& g = m.gains;
   const Lanes p_hat = simd::load(x, stride, slot::p_hat),
               v_hat = simd::load(x, stride, slot::v_hat), phi = simd::load(x, stride, slot::phi),
@@ -102,7 +110,7 @@ template <bool WithUBar = true>
   return a;
 }
 
-TermLanes to_lanes(const AxisTerms t[2], int basis) noexcept {
+[[gnu::always_inline]] inline TermLanes to_lanes(const AxisTerms t[2], int basis) noexcept {
   TermLanes a;
   a.qdot = Lanes{t[0].d.qdot, t[1].d.qdot};
   a.z1 = Lanes{t[0].z1, t[1].z1};
@@ -117,10 +125,11 @@ TermLanes to_lanes(const AxisTerms t[2], int basis) noexcept {
 
 // Observer (§6), command filters and adaptive laws (§8) on both axes; writes the controller
 // entries of dx (p̂ … Ŵ), not the truth's.
+template <int Stride = 0>
 [[gnu::always_inline]] inline void controller_rhs(const VehicleModel& m, const HeldInputs& in,
                                                   const double* x, const TermLanes& a,
                                                   double* dx) noexcept {
-  const int stride = paper_stride(m);
+  const int stride = Stride != 0 ? Stride : paper_stride(m);
   const ControllerGains& g = m.gains;
   const Lanes p_hat = simd::load(x, stride, slot::p_hat),
               v_hat = simd::load(x, stride, slot::v_hat), phi = simd::load(x, stride, slot::phi),
@@ -137,10 +146,8 @@ TermLanes to_lanes(const AxisTerms t[2], int basis) noexcept {
                 g.Gamma * (a.psi[k] * a.z2 - g.sigma_W * simd::load(x, stride, slot::w + k)));
 }
 
-}  // namespace
-
-void axis_terms(const VehicleModel& m, const double* x, const Desired d[2],
-                AxisTerms out[2]) noexcept {
+[[gnu::always_inline]] inline void axis_terms_body(const VehicleModel& m, const double* x,
+                                                   const Desired d[2], AxisTerms out[2]) noexcept {
   const TermLanes a = term_lanes(m, x, d);
   for (int axis = 0; axis < kAxes; ++axis) {
     AxisTerms& t = out[axis];
@@ -153,6 +160,13 @@ void axis_terms(const VehicleModel& m, const double* x, const Desired d[2],
     t.u_bar = a.u_bar[axis];
     for (int k = 0; k < m.rbf.count; ++k) t.psi[k] = a.psi[k][axis];
   }
+}
+
+}  // namespace
+
+void axis_terms(const VehicleModel& m, const double* x, const Desired d[2],
+                AxisTerms out[2]) noexcept {
+  axis_terms_body(m, x, d, out);
 }
 
 // Members of TimeTermsCache, as static functions a dispatched body can inline.
@@ -235,12 +249,13 @@ void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& re
 
 namespace {
 
+template <int Stride = 0>
 [[gnu::always_inline]] inline void vehicle_rhs_body(const VehicleModel& m, const HeldInputs& in,
                                                     const TimeTermsCache& tt, const double* x,
                                                     double* dx) noexcept {
-  const int stride = paper_stride(m);
+  const int stride = Stride != 0 ? Stride : paper_stride(m);
   const Desired d[kAxes] = {tt.desired(0), tt.desired(1)};
-  const TermLanes a = term_lanes<false>(m, x, d);
+  const TermLanes a = term_lanes<false, Stride>(m, x, d);
   if (m.point_mass) {  // the point-mass plant's rhs, inlined (docs/model.md §3)
     for (int axis = 0; axis < kAxes; ++axis) {
       const double* xa = x + axis * stride;
@@ -255,8 +270,11 @@ namespace {
       plant.rhs(m.plant, axis, x + axis * stride, in.u[axis], tt.disturbance(axis),
                 dx + axis * stride);
   }
-  controller_rhs(m, in, x, a, dx);
+  controller_rhs<Stride>(m, in, x, a, dx);
 }
+
+// ℓ = 5, the paper's network and every built-in scenario's: 12 entries per axis.
+constexpr int kPaperStride = axis_size(5);
 
 }  // namespace
 
@@ -271,20 +289,29 @@ namespace {
 void paper_rhs_sse2(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                     TimeTermsCache& tt, double t, const double* x, double* dx) noexcept {
   TimeTermsUpdate::update(tt, m, ref, in, t);
-  vehicle_rhs_body(m, in, tt, x, dx);
+  if (m.rbf.count == 5)
+    vehicle_rhs_body<kPaperStride>(m, in, tt, x, dx);
+  else
+    vehicle_rhs_body(m, in, tt, x, dx);
 }
 PLATOON_TARGET_AVX2 void paper_rhs_avx2(const VehicleModel& m, const ReferenceTrajectory& ref,
                                         const HeldInputs& in, TimeTermsCache& tt, double t,
                                         const double* x, double* dx) noexcept {
   TimeTermsUpdate::update(tt, m, ref, in, t);
-  vehicle_rhs_body(m, in, tt, x, dx);
+  if (m.rbf.count == 5)
+    vehicle_rhs_body<kPaperStride>(m, in, tt, x, dx);
+  else
+    vehicle_rhs_body(m, in, tt, x, dx);
 }
+
 }  // namespace
 
 void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                  TimeTermsCache& tt, double t, const double* x, double* dx) noexcept {
-  static const auto body = pick_isa(paper_rhs_sse2, paper_rhs_avx2);
-  body(m, ref, in, tt, t, x, dx);
+  if (avx2())
+    paper_rhs_avx2(m, ref, in, tt, t, x, dx);
+  else
+    paper_rhs_sse2(m, ref, in, tt, t, x, dx);
 }
 
 void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
@@ -302,11 +329,71 @@ void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const 
   u_bar[1] = u[1];
 }
 
+namespace {
+
+// The trigger path (ū and u̇̂ at every event of the paper family), dispatched like the
+// right-hand side (core/isa.hpp).
+[[gnu::always_inline]] inline void ideal_control_body(const VehicleModel& m,
+                                                      const ReferenceTrajectory& ref,
+                                                      const HeldInputs& in, double t,
+                                                      const double* x,
+                                                      AxisTerms terms[2]) noexcept {
+  Desired d[kAxes];
+  desired_body(m, ref, in, t, d);
+  axis_terms_body(m, x, d, terms);
+}
+void ideal_control_sse2(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                        double t, const double* x, AxisTerms terms[2]) noexcept {
+  ideal_control_body(m, ref, in, t, x, terms);
+}
+PLATOON_TARGET_AVX2 void ideal_control_avx2(const VehicleModel& m, const ReferenceTrajectory& ref,
+                                            const HeldInputs& in, double t, const double* x,
+                                            AxisTerms terms[2]) noexcept {
+  ideal_control_body(m, ref, in, t, x, terms);
+}
+
+[[gnu::always_inline]] inline void control_derivative_body(
+    const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in, double t,
+    const double* x, const AxisTerms terms[2], double h, double u_dot[2]) noexcept {
+  // One explicit Euler step of the controller state only (the controller never reads the
+  // truth); the held measurement stays, the reference and predictions move to t + h.
+  const int stride = paper_stride(m);
+  StateVector d, y;
+  controller_rhs(m, in, x, to_lanes(terms, m.rbf.count), d.data());
+  for (int axis = 0; axis < kAxes; ++axis) {
+    const double* xa = x + axis * stride;
+    const double* da = d.data() + axis * stride;
+    double* ya = y.data() + axis * stride;
+    ya[slot::p] = xa[slot::p];
+    ya[slot::v] = xa[slot::v];
+    for (int s = slot::p_hat; s < stride; ++s) ya[s] = xa[s] + h * da[s];
+  }
+  Desired next[kAxes];
+  desired_body(m, ref, in, t + h, next);
+  const Lanes ub = term_lanes(m, y.data(), next).u_bar;
+  for (int axis = 0; axis < kAxes; ++axis) u_dot[axis] = (ub[axis] - terms[axis].u_bar) / h;
+}
+void control_derivative_sse2(const VehicleModel& m, const ReferenceTrajectory& ref,
+                             const HeldInputs& in, double t, const double* x,
+                             const AxisTerms terms[2], double h, double u_dot[2]) noexcept {
+  control_derivative_body(m, ref, in, t, x, terms, h, u_dot);
+}
+PLATOON_TARGET_AVX2 void control_derivative_avx2(const VehicleModel& m,
+                                                 const ReferenceTrajectory& ref,
+                                                 const HeldInputs& in, double t, const double* x,
+                                                 const AxisTerms terms[2], double h,
+                                                 double u_dot[2]) noexcept {
+  control_derivative_body(m, ref, in, t, x, terms, h, u_dot);
+}
+
+}  // namespace
+
 void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                    double t, const double* x, AxisTerms terms[2]) noexcept {
-  Desired d[kAxes];
-  desired_trajectories(m, ref, in, t, d);
-  axis_terms(m, x, d, terms);
+  if (avx2())
+    ideal_control_avx2(m, ref, in, t, x, terms);
+  else
+    ideal_control_sse2(m, ref, in, t, x, terms);
 }
 
 void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
@@ -322,23 +409,10 @@ void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, c
 void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                         double t, const double* x, const AxisTerms terms[2], double h,
                         double u_dot[2]) noexcept {
-  // One explicit Euler step of the controller state only (the controller never reads the
-  // truth); the held measurement stays, the reference and predictions move to t + h.
-  const int stride = paper_stride(m);
-  StateVector d, y;
-  controller_rhs(m, in, x, to_lanes(terms, m.rbf.count), d.data());
-  for (int axis = 0; axis < kAxes; ++axis) {
-    const double* xa = x + axis * stride;
-    const double* da = d.data() + axis * stride;
-    double* ya = y.data() + axis * stride;
-    ya[slot::p] = xa[slot::p];
-    ya[slot::v] = xa[slot::v];
-    for (int s = slot::p_hat; s < stride; ++s) ya[s] = xa[s] + h * da[s];
-  }
-  Desired next[kAxes];
-  desired_trajectories(m, ref, in, t + h, next);
-  const Lanes ub = term_lanes(m, y.data(), next).u_bar;
-  for (int axis = 0; axis < kAxes; ++axis) u_dot[axis] = (ub[axis] - terms[axis].u_bar) / h;
+  if (avx2())
+    control_derivative_avx2(m, ref, in, t, x, terms, h, u_dot);
+  else
+    control_derivative_sse2(m, ref, in, t, x, terms, h, u_dot);
 }
 
 }  // namespace platoon::core

@@ -55,7 +55,7 @@ PlatoonModel build_platoon(const Scenario& s) {
     m.b = topo.pinned(i) ? 1.0 : 0.0;
     for (int j : topo.in_neighbours(i))
       m.in.push_back({j, {s.vehicles[j - 1].delta[0], s.vehicles[j - 1].delta[1]}});
-    m.c = static_cast<double>(m.in.size()) + m.b;
+    m.set_consensus_weight(static_cast<double>(m.in.size()) + m.b);
     pm.out[i - 1] = topo.out_neighbours(i);
     m.controller = pm.family;
     m.plant_model = pm.plant;

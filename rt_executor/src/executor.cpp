@@ -335,6 +335,7 @@ void Executor::deliver(std::uint32_t link, const core::Packet& pk, std::int64_t 
   if (pk.seq > held.seq) {
     held = pk;
     integrator_->held_changed(l.receiver);
+    integrator_->packets_changed(l.receiver);
     channel_.count_delivered();
     sink.on_packet(static_cast<int>(l.receiver + 1), pk, seconds(tick), true);
   } else {

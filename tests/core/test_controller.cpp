@@ -143,9 +143,49 @@ TEST(Plant, ResistanceForces) {
   EXPECT_DOUBLE_EQ(saturate_input(p, 0, -7.0), -3.0);
 }
 
+// The plant's tanh(v/0.1) skips glibc where the result is ±1 (plant.hpp): the same bits as
+// std::tanh on both sides of |y| = 22 and beyond, and NaN and ±inf still go to libm.
+TEST(Plant, SmoothSignIsGlibcTanh) {
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (double y = -60.0; y <= 60.0; y += 0.0078125) ASSERT_TRUE(same(smooth_sign(y), std::tanh(y)));
+  for (double y : {21.999999999999996, 22.0, 1e300, 1.7976931348623157e308})
+    EXPECT_TRUE(same(smooth_sign(y), std::tanh(y)) && same(smooth_sign(-y), std::tanh(-y))) << y;
+  EXPECT_TRUE(std::isnan(smooth_sign(std::nan(""))));
+  EXPECT_EQ(smooth_sign(HUGE_VAL), 1.0);
+  EXPECT_EQ(smooth_sign(-HUGE_VAL), -1.0);
+}
+
+// q, q̇ with c_i a power of two use the reciprocal, which must give the division's bits; other
+// c_i divide.
+TEST(Controller, ConsensusWeightReciprocalGivesTheDivisionsBits) {
+  VehicleModel m = lone_vehicle();
+  m.in = {NeighbourLink{1, {-3.0, 0.5}}};
+  HeldInputs in;
+  Packet pk;
+  pk.t_s = 0.3;
+  pk.p_hat[0] = 101.7;
+  pk.v_hat[0] = 12.3;
+  pk.u[0] = 0.07;
+  pk.p_hat[1] = 5.1;
+  pk.v_hat[1] = -0.2;
+  in.neighbours = {pk};
+  for (double c : {1.0, 2.0, 3.0, 4.0, 0.5}) {
+    m.set_consensus_weight(c);
+    EXPECT_EQ(m.inv_c != 0.0, c != 3.0) << c;
+    VehicleModel divide = m;
+    divide.inv_c = 0.0;
+    for (double t = 0.3; t < 2.0; t += 0.0137)
+      for (int a = 0; a < kAxes; ++a) {
+        const Desired fast = desired_trajectory(m, still_reference(), in, t, a),
+                      slow = desired_trajectory(divide, still_reference(), in, t, a);
+        ASSERT_EQ(std::memcmp(&fast, &slow, sizeof fast), 0) << "c = " << c << ", t = " << t;
+      }
+  }
+}
+
 // The cached time terms give the plain right-hand side: q, q̇ exactly (at repeated and new times
 // and after the held packets change, via held_changed; without that call q would still be the
-// old packet's, which is why integrators call it at every segment start), the disturbance to
+// old packet's, which is why the executor calls it at every delivery), the disturbance to
 // rounding (it is rotated from an anchor time).
 TEST(Controller, TimeTermsCacheMatchesTheDirectRhs) {
   const Scenario s = linear_scenario();

@@ -100,4 +100,24 @@ TEST(Simd, EachLaneEqualsTheScalarFunction) {
   }
 }
 
+// exp2 (four lanes at once, the RBF's two exponentials) gives exp's bits on each pair, and falls
+// back to exp (libm outside the table's range) when either pair is out of range.
+TEST(Simd, Exp2EqualsTwoExpCalls) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(-700.0, 700.0), small(-30.0, 30.0);
+  for (int i = 0; i < 10000; ++i) {
+    const simd::Lanes a{small(rng), u(rng)}, b{u(rng) * 1e-3, small(rng)};
+    simd::Lanes ea, eb;
+    simd::exp2(a, b, ea, eb);
+    const simd::Lanes wa = simd::exp(a), wb = simd::exp(b);
+    for (int l = 0; l < 2; ++l)
+      ASSERT_TRUE(same_bits(ea[l], wa[l]) && same_bits(eb[l], wb[l])) << a[l] << " " << b[l];
+  }
+  simd::Lanes ea, eb;
+  simd::exp2(simd::Lanes{1.0, 800.0}, simd::Lanes{-2.0, 0.5}, ea, eb);
+  EXPECT_TRUE(same_bits(ea[0], simd::exp(1.0)));
+  EXPECT_EQ(ea[1], std::exp(800.0));
+  EXPECT_TRUE(same_bits(eb[0], simd::exp(-2.0)) && same_bits(eb[1], simd::exp(0.5)));
+}
+
 }  // namespace

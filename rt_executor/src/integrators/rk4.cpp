@@ -55,7 +55,7 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
     else
       step_body<0>(i, m, held, t, h, x);
   }
-  bool avx2_ = core::isa() == core::Isa::avx2;  // core::pick_isa, without a pointer per step
+  bool avx2_ = core::avx2();
 };
 
 class Rk4Type final : public IntegratorType {

@@ -8,6 +8,7 @@
 // because the executor advances them together between events; the controller functions never
 // read the truth entries.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -78,6 +79,14 @@ struct VehicleModel {
   double b = 0.0;                 // pinning b_i ∈ {0, 1}
   std::vector<NeighbourLink> in;  // in-neighbours (a_ij = 1)
   double c = 1.0;                 // c_i = Σ_j a_ij + b_i > 0
+  // 1/c_i when c_i is a power of two (then x·(1/c) is x/c bit for bit, without a division on
+  // the right-hand side's path; set_consensus_weight sets both), else 0: divide by c.
+  double inv_c = 0.0;
+  void set_consensus_weight(double c_i) noexcept {
+    c = c_i;
+    int e = 0;
+    inv_c = std::frexp(c_i, &e) == 0.5 ? 1.0 / c_i : 0.0;
+  }
   int axis_stride() const noexcept { return stride != 0 ? stride : axis_size(rbf.count); }
   int state_size() const noexcept { return kAxes * axis_stride(); }
 };
@@ -164,8 +173,9 @@ void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const He
 // at the default frequencies) or backwards in time, sincos at t sets a new anchor.
 //
 // The disturbance is a function of t alone and stays valid across events; q, q̇ also depend on
-// the held packets, so the owner calls held_changed() whenever `in` may have changed (at the
-// start of every inter-event segment).
+// the held packets, so the owner calls held_changed() whenever in.neighbours may have changed
+// (rt::Integrator::packets_changed, at a delivery; the measurement and the input are not
+// cached).
 class TimeTermsCache {
  public:
   void held_changed() noexcept { desired_valid_ = false; }

@@ -9,6 +9,8 @@
 // fingerprints under both (PLATOON_ISA=sse2 in ctest). AVX2's three-operand encoding saves
 // register copies and its 256-bit registers halve the RK4 combinations: measured 0.92× at the
 // median of 9 interleaved rounds of `linear`, equal minima (docs/benchmarks.md, "Speed").
+#include <atomic>
+
 namespace platoon::core {
 
 enum class Isa { sse2, avx2 };
@@ -21,10 +23,22 @@ Isa isa() noexcept;
 // @throws InputError("PLATOON_ISA", ...) when PLATOON_ISA is set to neither sse2 nor auto.
 void check_isa_setting();
 
-// The version of a dispatched function for isa().
-template <class F>
-F pick_isa(F sse2, F avx2) noexcept {
-  return isa() == Isa::avx2 ? avx2 : sse2;
+namespace detail {
+// −1 until the first avx2() call, then 0 or 1. Atomic because threads (a sweep's workers) may
+// race to set it, each to the same value.
+inline constinit std::atomic<int> avx2_chosen{-1};
+}  // namespace detail
+
+// isa() == Isa::avx2 at the cost of one load: the per-call dispatch of the hot paths (a
+// function-local static there cost a guard test and five register saves per call, ~2 % of a
+// `linear` run).
+inline bool avx2() noexcept {
+  int v = detail::avx2_chosen.load(std::memory_order_relaxed);
+  if (v < 0) [[unlikely]] {
+    v = isa() == Isa::avx2 ? 1 : 0;
+    detail::avx2_chosen.store(v, std::memory_order_relaxed);
+  }
+  return v != 0;
 }
 
 }  // namespace platoon::core

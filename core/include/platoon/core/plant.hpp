@@ -46,11 +46,21 @@ inline double pulse_force(const PlantParams& p, int axis, double t) noexcept {
   return f;
 }
 
+// tanh(y) as glibc returns it, without the call where the result is ±1: for |y| ≥ 22,
+// 1 − tanh|y| < 2e-19 is far below half an ulp of 1, so every correctly rounded tanh (and glibc,
+// whose own branch there returns 1 − tiny) gives exactly ±1. The plant's |v/0.1| is above 22 at
+// any speed over 2.2 m/s, and the call was ~2 % of a `linear` run (docs/benchmarks.md, "Speed").
+inline double smooth_sign(double y) noexcept {
+  const double a = std::fabs(y);
+  if (a >= 22.0 && a <= 1.7976931348623157e308) return std::copysign(1.0, y);
+  return std::tanh(y);  // also NaN, ±inf
+}
+
 // f_a(v): resistance force [N] (docs/model.md §3). tanh(v/0.1) smooths the sign of rolling
 // resistance.
 inline double resistance(const PlantParams& p, int axis, double v) noexcept {
   if (axis == 0)
-    return -(p.mass * p.g * p.c_r * std::tanh(v / 0.1) + 0.5 * p.rho * p.cda * v * std::fabs(v));
+    return -(p.mass * p.g * p.c_r * smooth_sign(v / 0.1) + 0.5 * p.rho * p.cda * v * std::fabs(v));
   return -p.k_y * v;
 }
 

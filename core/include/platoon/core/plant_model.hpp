@@ -44,7 +44,6 @@ inline const PlantModel& plant_model(std::string_view name) {
   return plant_models().get(name, "plant.kind");
 }
 
-
 // Registers a plant defined outside core from its own file:
 //   PLATOON_REGISTER_PLANT(MyPlant);
 #define PLATOON_REGISTER_PLANT(Type)                                          \

@@ -58,8 +58,8 @@ struct RbfNetwork {
     const Lanes d0 = (z - centres[0]) * inv_width_;
     const Lanes e = 2.0 * spacing_ * d0;
     const simd::Mask ok = (d0 * d0 < 676.0) & (simd::abs(e) < 700.0);
-    Lanes p = simd::exp(-d0 * d0);
-    Lanes r = simd::exp(e - spacing_ * spacing_);
+    Lanes p, r;
+    simd::exp2(-d0 * d0, e - spacing_ * spacing_, p, r);
     // The sum in the same pass: reading ψ back from memory right after storing it stalled on
     // store forwarding (~10 % of a run).
     Lanes s = {0.0, 0.0};

@@ -26,6 +26,11 @@ namespace platoon::core::simd {
 typedef double Lanes __attribute__((vector_size(16)));
 typedef std::uint64_t Bits __attribute__((vector_size(16)));
 typedef std::int64_t Mask __attribute__((vector_size(16)));  // a comparison: −1 true, 0 false
+// Two pairs at once (exp2 below): one 256-bit register under AVX2, two 128-bit ones under SSE2,
+// the same IEEE operations either way. Only used inside always-inlined code, so no function
+// passes one by value (which would depend on the instruction set's calling convention).
+typedef double Lanes4 __attribute__((vector_size(32)));
+typedef std::uint64_t Bits4 __attribute__((vector_size(32)));
 
 // Lane a of an interleaved pair of axis blocks: (x[s], x[stride + s]).
 inline Lanes load(const double* x, int stride, int s) noexcept {
@@ -65,23 +70,35 @@ inline constexpr double kShift = 0x1.8p52;  // adding it rounds to an integer, k
 inline constexpr double kLimit = 708.0;     // 2^(k/128) stays a normal double
 
 // e^x = scale (1 + tail + p), the parts shared by exp and expm1, for |x| ≤ kLimit.
-struct Parts {
-  Lanes scale, correction;  // correction = tail + p, p = e^r − 1
+template <class V>
+struct PartsOf {
+  V scale, correction;  // correction = tail + p, p = e^r − 1
 };
-inline Parts parts(Lanes x) noexcept {
-  const Lanes kd = x * kInvLn2N + kShift;
-  const Bits k = (Bits)kd - (Bits)Lanes{kShift, kShift};  // round(x·128/ln 2), two's complement
-  const Lanes n = kd - kShift;
-  const Lanes r = (x - n * kLn2NHi) - n * kLn2NLo;
+using Parts = PartsOf<Lanes>;
+// V is Lanes or Lanes4 and B its bit vector; every lane is computed alike, so a lane's result
+// does not depend on the width it was computed in.
+template <class V, class B>
+[[gnu::always_inline]] inline PartsOf<V> parts_of(V x) noexcept {
+  const V kd = x * kInvLn2N + kShift;
+  const B k = (B)kd - (B)(V{} + kShift);  // round(x·128/ln 2), two's complement
+  const V n = kd - kShift;
+  const V r = (x - n * kLn2NHi) - n * kLn2NLo;
   // e^r − 1 to degree 6 in Estrin's form: half the dependent operations of Horner's, and the
   // right-hand side's critical path (v̂ → Ψ → v̂̇, every RK4 stage) runs through it.
-  const Lanes r2 = r * r, r4 = r2 * r2;
-  const Lanes p = r + r2 * (0.5 + r * (1.0 / 6.0)) +
-                  r4 * ((1.0 / 24.0 + r * (1.0 / 120.0)) + r2 * (1.0 / 720.0));
-  const ExpEntry& e0 = kExpTable[k[0] & 127];
-  const ExpEntry& e1 = kExpTable[k[1] & 127];
-  const Bits scale = Bits{e0.scale_bits, e1.scale_bits} + (k << 45);
-  return {(Lanes)scale, Lanes{e0.tail, e1.tail} + p};
+  const V r2 = r * r, r4 = r2 * r2;
+  const V p = r + r2 * (0.5 + r * (1.0 / 6.0)) +
+              r4 * ((1.0 / 24.0 + r * (1.0 / 120.0)) + r2 * (1.0 / 720.0));
+  B scale_bits;
+  V tail;
+  for (unsigned j = 0; j < sizeof(V) / sizeof(double); ++j) {
+    const ExpEntry& e = kExpTable[k[j] & 127];
+    scale_bits[j] = e.scale_bits;
+    tail[j] = e.tail;
+  }
+  return {(V)(scale_bits + (k << 45)), tail + p};
+}
+inline Parts parts(Lanes x) noexcept {
+  return parts_of<Lanes, Bits>(x);
 }
 
 inline bool in_range(Lanes x) noexcept {
@@ -109,6 +126,22 @@ inline Lanes exp(Lanes x) noexcept {
     return Lanes{std::exp(x[0]), std::exp(x[1])};
   const detail::Parts e = detail::parts(x);
   return e.scale + e.scale * e.correction;
+}
+
+// e^a and e^b in one evaluation of four lanes (the RBF's two exponentials of both axes): the
+// same bits as exp(a) and exp(b). Under AVX2 the four lanes share each instruction (~5 % of a
+// right-hand side, docs/benchmarks.md "Speed").
+[[gnu::always_inline]] inline void exp2(Lanes a, Lanes b, Lanes& ea, Lanes& eb) noexcept {
+  if (!detail::in_range(a) || !detail::in_range(b)) [[unlikely]] {
+    ea = exp(a);
+    eb = exp(b);
+    return;
+  }
+  const detail::PartsOf<Lanes4> e =
+      detail::parts_of<Lanes4, Bits4>(__builtin_shufflevector(a, b, 0, 1, 2, 3));
+  const Lanes4 v = e.scale + e.scale * e.correction;
+  ea = __builtin_shufflevector(v, v, 0, 1);
+  eb = __builtin_shufflevector(v, v, 2, 3);
 }
 
 inline Lanes expm1(Lanes x) noexcept {

@@ -5,8 +5,8 @@
 // held values.
 //
 // Drake's IntegratorBase style (non-virtual interface): the base owns the per-segment
-// invariants — the time-terms cache is invalidated at every segment start, every right-hand
-// side evaluation goes through rhs() and is counted — and an implementation supplies the
+// invariants — the time-terms cache is invalidated when the held packets change, every
+// right-hand side evaluation goes through rhs() and is counted — and an implementation supplies the
 // integration of one segment (do_advance), or, for a fixed-step method, one step
 // (FixedStepIntegrator: the base also owns the loop of ⌈Δ/h_max⌉ even steps). Integrators are
 // registered by name (`integrator.kind`); docs/extending.md shows how to add one.
@@ -39,11 +39,14 @@ class Integrator {
   // values. @throws std::runtime_error naming the failing solver call.
   void advance(std::size_t i, const core::VehicleModel& m, VehicleRuntime& v, double t0,
                double t1) {
-    // A segment starts at an event, where the held packets may have changed: q and q̇ must be
-    // recomputed (the disturbance, a function of t alone, stays valid).
-    cache_[i].held_changed();
     do_advance(i, m, v, t0, t1);
   }
+  // A packet changed vehicle i's held predictions: q and q̇ in its time-terms cache depend on
+  // them and are recomputed at the next evaluation. Nothing else is needed at a segment start:
+  // the cache is keyed on the exact t, and samples and triggers change only the measurement and
+  // the input, which it does not hold — so the first stage of a segment reuses the last stage
+  // of the one before, bit for bit (a third of the q, q̇ evaluations of a run).
+  void packets_changed(std::size_t i) noexcept { cache_[i].held_changed(); }
   // The held values of vehicle i changed at its current time (a sample, a trigger, a packet):
   // its solution is not smooth there. Multistep methods restart; one-step methods need not.
   virtual void held_changed(std::size_t /*i*/) noexcept {}
