@@ -1,6 +1,13 @@
 # Warnings are PRIVATE: consumers of the installed package never inherit them.
 function(platoon_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # GCC and Clang note that a 32-byte vector's calling convention depends on AVX wherever a
+  # function with one is instantiated. simd::Lanes4 only crosses always-inlined functions
+  # (core/simd.hpp, core/src/controller.cpp), so no call ever uses that convention; the note
+  # is noise here (and the public headers instantiate none, so users never see it).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wno-psabi)
+  endif()
   if(PLATOON_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -76,42 +76,112 @@ Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref
 namespace {
 
 using simd::Lanes;
+using simd::Lanes4;
 
-// axis_terms of both axes in lanes (lane a = axis a, simd.hpp): every operation is the
-// scalar formula's, applied to both axes at once.
-struct TermLanes {
-  Lanes qdot, z1, z2, alpha, nn, tanh_z2, u_bar;
-  Lanes psi[kMaxBasis];
+// N vehicles' both axes in one vector: lane 2v + a holds vehicle v's axis a (simd.hpp). N = 1
+// is every caller's but one; N = 2 is the fused pair of the AVX2 right-hand side
+// (vehicle_rhs_two), which evaluates two vehicles' laws with the instructions of one. Every
+// lane operation is the scalar formula's, so a vehicle's results do not depend on N.
+template <int N>
+struct Batch {
+  using V = std::conditional_t<N == 1, Lanes, Lanes4>;
+  const VehicleModel* m[N];
+  const double* x[N];
+  int stride;
+  int basis;  // ℓ, the same for every vehicle of the batch
+
+  // f(v, a) in lane 2v + a.
+  template <class F>
+  [[gnu::always_inline]] static V lanes(F f) noexcept {
+    if constexpr (N == 1)
+      return V{f(0, 0), f(0, 1)};
+    else
+      return V{f(0, 0), f(0, 1), f(1, 0), f(1, 1)};
+  }
+  // State entry s of each axis block.
+  [[gnu::always_inline]] V load(int s) const noexcept {
+    return lanes([&](int v, int a) { return x[v][a * stride + s]; });
+  }
+  [[gnu::always_inline]] void store(double* const dx[N], int s, V value) const noexcept {
+    for (int v = 0; v < N; ++v)
+      for (int a = 0; a < kAxes; ++a) dx[v][a * stride + s] = value[2 * v + a];
+  }
+  [[gnu::always_inline]] V gain(double ControllerGains::*g) const noexcept {
+    return lanes([&](int v, int) { return m[v]->gains.*g; });
+  }
+  [[gnu::always_inline]] V gain(double (ControllerGains::*g)[2]) const noexcept {
+    return lanes([&](int v, int a) { return (m[v]->gains.*g)[a]; });
+  }
+  [[gnu::always_inline]] static V held(const HeldInputs* const in[N],
+                                       double (HeldInputs::*f)[2]) noexcept {
+    return lanes([&](int v, int a) { return (in[v]->*f)[a]; });
+  }
 };
 
+// axis_terms in lanes.
+template <class V>
+struct TermLanes {
+  V qdot, z1, z2, alpha, nn, tanh_z2, u_bar;
+  V psi[kMaxBasis];
+};
+
+// Ŵᵀ Ψ(v̂) and Ψ: one vehicle through its network's evaluate (with the direct formula where
+// the recurrence does not apply); two through the recurrence in four lanes, or false when either
+// network or input needs the direct formula (the caller then evaluates them one by one).
+template <int N, class V>
+[[gnu::always_inline]] inline bool network(const Batch<N>& b, V v_hat, TermLanes<V>& a) noexcept {
+  if constexpr (N == 1) {
+    a.nn = b.m[0]->rbf.evaluate(v_hat, b.x[0] + slot::w, b.x[0] + b.stride + slot::w, a.psi);
+    return true;
+  } else {
+    const RbfNetwork::Recurrence r0 = b.m[0]->rbf.recurrence(), r1 = b.m[1]->rbf.recurrence();
+    if (!r0.ready || !r1.ready) return false;
+    const auto both = [](double c0, double c1) { return V{c0, c0, c1, c1}; };
+    const double* const w[4] = {b.x[0] + slot::w, b.x[0] + b.stride + slot::w, b.x[1] + slot::w,
+                                b.x[1] + b.stride + slot::w};
+    simd::Mask4 ok;
+    a.nn = RbfNetwork::recurrence_lanes(
+        v_hat, both(r0.mu0, r1.mu0), both(r0.inv_width, r1.inv_width), both(r0.spacing, r1.spacing),
+        both(r0.ratio_step, r1.ratio_step), b.m[0]->rbf.count, w, a.psi, ok);
+    return simd::all(ok);
+  }
+}
+
+// The terms at the batch's states with desired trajectories d[2v + axis]; false only for a pair
+// whose networks need the direct formula (network above).
 // WithUBar false: the right-hand side does not need ū. (Unrolling for a compile-time ℓ = 5 was
 // tried and was ~20 % slower: the unrolled Ψ exhausted the 16 vector registers.)
-// Stride: the layout's entries per axis when known at compile time (kPaperStride), else 0.
-template <bool WithUBar = true, int Stride = 0>
-[[gnu::always_inline]] inline TermLanes term_lanes(const VehicleModel& m, const double* x,
-                                                   const Desired d[2]) noexcept {
-  const int stride = Stride != 0 ? Stride : paper_stride(m);
-  const ControllerGains& g = m.gains;
-  const Lanes p_hat = simd::load(x, stride, slot::p_hat),
-              v_hat = simd::load(x, stride, slot::v_hat), phi = simd::load(x, stride, slot::phi),
-              varphi = simd::load(x, stride, slot::varphi),
-              theta = simd::load(x, stride, slot::theta);
-  TermLanes a;
-  a.qdot = Lanes{d[0].qdot, d[1].qdot};
-  a.z1 = p_hat - Lanes{d[0].q, d[1].q};
-  a.alpha = -simd::pair(g.K1) * a.z1;
+template <bool WithUBar, int N, class V = typename Batch<N>::V>
+[[gnu::always_inline]] inline bool batch_terms(const Batch<N>& b, const Desired* d,
+                                               TermLanes<V>& a) noexcept {
+  const V p_hat = b.load(slot::p_hat), v_hat = b.load(slot::v_hat), phi = b.load(slot::phi),
+          varphi = b.load(slot::varphi), theta = b.load(slot::theta);
+  a.qdot = Batch<N>::lanes([&](int v, int ax) { return d[2 * v + ax].qdot; });
+  a.z1 = p_hat - Batch<N>::lanes([&](int v, int ax) { return d[2 * v + ax].q; });
+  a.alpha = -b.gain(&ControllerGains::K1) * a.z1;
   a.z2 = v_hat - phi - varphi;
-  a.nn = m.rbf.evaluate(v_hat, x + slot::w, x + stride + slot::w, a.psi);
-  a.tanh_z2 = simd::tanh(a.z2 / g.epsilon);
+  if (!network(b, v_hat, a)) return false;
+  a.tanh_z2 = simd::detail::tanh_of(a.z2 / b.gain(&ControllerGains::epsilon));
   // ū = −z1 − K2 z2 + C1(q̇ − φ) + C2(α − ϕ) − Ŵᵀ Ψ(v̂) − Θ̂ tanh(z2/ε)  (docs/model.md §8)
   if constexpr (WithUBar)
-    a.u_bar = -a.z1 - simd::pair(g.K2) * a.z2 + g.C1 * (a.qdot - phi) + g.C2 * (a.alpha - varphi) -
-              a.nn - theta * a.tanh_z2;
+    a.u_bar = -a.z1 - b.gain(&ControllerGains::K2) * a.z2 +
+              b.gain(&ControllerGains::C1) * (a.qdot - phi) +
+              b.gain(&ControllerGains::C2) * (a.alpha - varphi) - a.nn - theta * a.tanh_z2;
+  return true;
+}
+
+// One vehicle's terms (stride: its layout's, or a compile-time one).
+template <bool WithUBar = true, int Stride = 0>
+[[gnu::always_inline]] inline TermLanes<Lanes> term_lanes(const VehicleModel& m, const double* x,
+                                                          const Desired d[2]) noexcept {
+  const Batch<1> b{{&m}, {x}, Stride != 0 ? Stride : paper_stride(m), m.rbf.count};
+  TermLanes<Lanes> a;
+  batch_terms<WithUBar>(b, d, a);
   return a;
 }
 
-[[gnu::always_inline]] inline TermLanes to_lanes(const AxisTerms t[2], int basis) noexcept {
-  TermLanes a;
+[[gnu::always_inline]] inline TermLanes<Lanes> to_lanes(const AxisTerms t[2], int basis) noexcept {
+  TermLanes<Lanes> a;
   a.qdot = Lanes{t[0].d.qdot, t[1].d.qdot};
   a.z1 = Lanes{t[0].z1, t[1].z1};
   a.z2 = Lanes{t[0].z2, t[1].z2};
@@ -125,30 +195,41 @@ template <bool WithUBar = true, int Stride = 0>
 
 // Observer (§6), command filters and adaptive laws (§8) on both axes; writes the controller
 // entries of dx (p̂ … Ŵ), not the truth's.
+template <int N, class V>
+[[gnu::always_inline]] inline void batch_controller_rhs(const Batch<N>& b,
+                                                        const HeldInputs* const in[N],
+                                                        const TermLanes<V>& a,
+                                                        double* const dx[N]) noexcept {
+  const V p_hat = b.load(slot::p_hat), v_hat = b.load(slot::v_hat), phi = b.load(slot::phi),
+          varphi = b.load(slot::varphi), theta = b.load(slot::theta);
+  const V innov = Batch<N>::held(in, &HeldInputs::p_meas) - p_hat;
+  b.store(dx, slot::p_hat, v_hat + b.gain(&ControllerGains::L1) * innov);
+  b.store(dx, slot::v_hat,
+          Batch<N>::held(in, &HeldInputs::u) + a.nn + b.gain(&ControllerGains::L2) * innov);
+  b.store(dx, slot::phi, b.gain(&ControllerGains::C1) * (a.qdot - phi));
+  b.store(dx, slot::varphi, b.gain(&ControllerGains::C2) * (a.alpha - varphi));
+  b.store(dx, slot::theta,
+          b.gain(&ControllerGains::gamma_Theta) *
+              (a.z2 * a.tanh_z2 - b.gain(&ControllerGains::sigma_Theta) * theta));
+  const V gamma = b.gain(&ControllerGains::Gamma), sigma = b.gain(&ControllerGains::sigma_W);
+  for (int k = 0; k < b.basis; ++k)
+    b.store(dx, slot::w + k, gamma * (a.psi[k] * a.z2 - sigma * b.load(slot::w + k)));
+}
+
+// One vehicle's.
 template <int Stride = 0>
 [[gnu::always_inline]] inline void controller_rhs(const VehicleModel& m, const HeldInputs& in,
-                                                  const double* x, const TermLanes& a,
+                                                  const double* x, const TermLanes<Lanes>& a,
                                                   double* dx) noexcept {
-  const int stride = Stride != 0 ? Stride : paper_stride(m);
-  const ControllerGains& g = m.gains;
-  const Lanes p_hat = simd::load(x, stride, slot::p_hat),
-              v_hat = simd::load(x, stride, slot::v_hat), phi = simd::load(x, stride, slot::phi),
-              varphi = simd::load(x, stride, slot::varphi),
-              theta = simd::load(x, stride, slot::theta);
-  const Lanes innov = simd::pair(in.p_meas) - p_hat;
-  simd::store(dx, stride, slot::p_hat, v_hat + g.L1 * innov);
-  simd::store(dx, stride, slot::v_hat, simd::pair(in.u) + a.nn + g.L2 * innov);
-  simd::store(dx, stride, slot::phi, g.C1 * (a.qdot - phi));
-  simd::store(dx, stride, slot::varphi, g.C2 * (a.alpha - varphi));
-  simd::store(dx, stride, slot::theta, g.gamma_Theta * (a.z2 * a.tanh_z2 - g.sigma_Theta * theta));
-  for (int k = 0; k < m.rbf.count; ++k)
-    simd::store(dx, stride, slot::w + k,
-                g.Gamma * (a.psi[k] * a.z2 - g.sigma_W * simd::load(x, stride, slot::w + k)));
+  const Batch<1> b{{&m}, {x}, Stride != 0 ? Stride : paper_stride(m), m.rbf.count};
+  const HeldInputs* const held[1] = {&in};
+  double* const out[1] = {dx};
+  batch_controller_rhs(b, held, a, out);
 }
 
 [[gnu::always_inline]] inline void axis_terms_body(const VehicleModel& m, const double* x,
                                                    const Desired d[2], AxisTerms out[2]) noexcept {
-  const TermLanes a = term_lanes(m, x, d);
+  const TermLanes<Lanes> a = term_lanes(m, x, d);
   for (int axis = 0; axis < kAxes; ++axis) {
     AxisTerms& t = out[axis];
     t.d = d[axis];
@@ -249,13 +330,10 @@ void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& re
 
 namespace {
 
-template <int Stride = 0>
-[[gnu::always_inline]] inline void vehicle_rhs_body(const VehicleModel& m, const HeldInputs& in,
-                                                    const TimeTermsCache& tt, const double* x,
-                                                    double* dx) noexcept {
-  const int stride = Stride != 0 ? Stride : paper_stride(m);
-  const Desired d[kAxes] = {tt.desired(0), tt.desired(1)};
-  const TermLanes a = term_lanes<false, Stride>(m, x, d);
+// The truth's derivatives (docs/model.md §3): the point-mass inlined, another plant by its call.
+[[gnu::always_inline]] inline void plant_rhs(const VehicleModel& m, const HeldInputs& in,
+                                             const TimeTermsCache& tt, int stride, const double* x,
+                                             double* dx) noexcept {
   if (m.point_mass) {  // the point-mass plant's rhs, inlined (docs/model.md §3)
     for (int axis = 0; axis < kAxes; ++axis) {
       const double* xa = x + axis * stride;
@@ -270,11 +348,38 @@ template <int Stride = 0>
       plant.rhs(m.plant, axis, x + axis * stride, in.u[axis], tt.disturbance(axis),
                 dx + axis * stride);
   }
+}
+
+template <int Stride = 0>
+[[gnu::always_inline]] inline void vehicle_rhs_body(const VehicleModel& m, const HeldInputs& in,
+                                                    const TimeTermsCache& tt, const double* x,
+                                                    double* dx) noexcept {
+  const int stride = Stride != 0 ? Stride : paper_stride(m);
+  const Desired d[kAxes] = {tt.desired(0), tt.desired(1)};
+  const TermLanes<Lanes> a = term_lanes<false, Stride>(m, x, d);
+  plant_rhs(m, in, tt, stride, x, dx);
   controller_rhs<Stride>(m, in, x, a, dx);
 }
 
 // ℓ = 5, the paper's network and every built-in scenario's: 12 entries per axis.
-constexpr int kPaperStride = axis_size(5);
+constexpr int kPaperBasis = 5, kPaperStride = axis_size(kPaperBasis);
+
+// Two vehicles of layout kPaperStride in four lanes; false (nothing written) when their
+// networks need the direct formula.
+[[gnu::always_inline]] inline bool vehicle_rhs_pair_body(const VehicleModel* const m[2],
+                                                         const HeldInputs* const in[2],
+                                                         TimeTermsCache* const tt[2],
+                                                         const double* const x[2],
+                                                         double* const dx[2]) noexcept {
+  const Batch<2> b{{m[0], m[1]}, {x[0], x[1]}, kPaperStride, kPaperBasis};
+  const Desired d[2 * kAxes] = {tt[0]->desired(0), tt[0]->desired(1), tt[1]->desired(0),
+                                tt[1]->desired(1)};
+  TermLanes<Lanes4> a;
+  if (!batch_terms<false>(b, d, a)) return false;
+  for (int v = 0; v < 2; ++v) plant_rhs(*m[v], *in[v], *tt[v], kPaperStride, x[v], dx[v]);
+  batch_controller_rhs(b, in, a, dx);
+  return true;
+}
 
 }  // namespace
 
@@ -312,6 +417,38 @@ void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const He
     paper_rhs_avx2(m, ref, in, tt, t, x, dx);
   else
     paper_rhs_sse2(m, ref, in, tt, t, x, dx);
+}
+
+namespace {
+// Two vehicles' caches and right-hand sides, fused in four AVX2 lanes when both have the
+// paper's layout (ℓ = 5) and the recurrence applies; otherwise one by one. Under SSE2 a
+// four-lane vector is two registers, which spilled: the pair is then evaluated one by one.
+PLATOON_TARGET_AVX2 void paper_rhs_two_avx2(const VehicleModel* const m[2],
+                                            const ReferenceTrajectory& ref,
+                                            const HeldInputs* const in[2],
+                                            TimeTermsCache* const tt[2], const double t[2],
+                                            const double* const x[2],
+                                            double* const dx[2]) noexcept {
+  for (int v = 0; v < 2; ++v) TimeTermsUpdate::update(*tt[v], *m[v], ref, *in[v], t[v]);
+  if (m[0]->rbf.count == 5 && m[1]->rbf.count == 5 && vehicle_rhs_pair_body(m, in, tt, x, dx))
+    return;
+  for (int v = 0; v < 2; ++v) {
+    if (m[v]->rbf.count == 5)
+      vehicle_rhs_body<kPaperStride>(*m[v], *in[v], *tt[v], x[v], dx[v]);
+    else
+      vehicle_rhs_body(*m[v], *in[v], *tt[v], x[v], dx[v]);
+  }
+}
+}  // namespace
+
+void vehicle_rhs_two(const VehicleModel* const m[2], const ReferenceTrajectory& ref,
+                     const HeldInputs* const in[2], TimeTermsCache* const tt[2], const double t[2],
+                     const double* const x[2], double* const dx[2]) noexcept {
+  if (avx2()) {
+    paper_rhs_two_avx2(m, ref, in, tt, t, x, dx);
+  } else {
+    for (int v = 0; v < 2; ++v) paper_rhs_sse2(*m[v], ref, *in[v], *tt[v], t[v], x[v], dx[v]);
+  }
 }
 
 void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,

@@ -12,6 +12,7 @@
 
 #include "platoon/core/error.hpp"
 #include "platoon/core/noise.hpp"
+#include "platoon/core/prefetch.hpp"
 #include "platoon/rt_executor/interrupt.hpp"
 
 namespace platoon::rt {
@@ -182,8 +183,23 @@ void Executor::handle_sample(const Event& e, Sink&) {
   const double t = seconds(tick);
   double r[2] = {NAN, NAN};
   if (distance) r[0] = model_.reference.at(t, 0).p, r[1] = model_.reference.at(t, 1).p;
-  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-    advance(i, tick);
+  const std::size_t n = vehicles_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // Vehicles in pairs (the integrator may step them together: Integrator::advance_two). The
+    // results are advance(i)'s then advance(i + 1)'s; vehicle i + 1 is already at the instant
+    // when vehicle i is sampled, which reads only vehicles up to i.
+    if ((i & 1) == 0 && i + 1 < n) {
+      // The next pair's data (~1.2 KiB each) is on its way while this pair integrates: at
+      // 10,000 vehicles it comes from memory (core/prefetch.hpp).
+      for (std::size_t j = i + 2; j < std::min(i + 4, n); ++j) {
+        core::prefetch(vehicles_[j]);
+        core::prefetch(model_.vehicles[j]);
+        integrator_->prefetch(j);
+      }
+      advance_two(i, i + 1, tick);
+    } else {
+      advance(i, tick);
+    }
     if (!within_bounds(i, tick, distance ? r : nullptr)) return;  // the loop stops the run here
     VehicleRuntime& v = vehicles_[i];
     if (sensor_faults_ && active(sensor_down_[i], tick)) {  // dropout: the ZOH keeps p̃
@@ -214,6 +230,32 @@ void Executor::handle_sample(const Event& e, Sink&) {
   if (observe_samples_) queue_->insert(tick, Phase::record, 0, kObserve, 0);
   if (tick + T_ticks_ < duration_ticks_)
     queue_->insert(tick + T_ticks_, Phase::sample, 0, kSample, 0);
+}
+
+void Executor::prefetch_for(const Event& next) const noexcept {
+  if (next.key.vehicle == 0) return;  // a sample or record instant: all vehicles, in order
+  const std::size_t i = next.key.vehicle - 1;
+  core::prefetch(vehicles_[i]);
+  core::prefetch(model_.vehicles[i]);
+  integrator_->prefetch(i);
+  if (next.kind == kTrigger && link_offset_[i] < link_offset_[i + 1]) {
+    const std::size_t receiver = links_[link_offset_[i]].receiver;
+    core::prefetch(vehicles_[receiver]);
+    integrator_->prefetch(receiver);
+  }
+}
+
+void Executor::advance_two(std::size_t i, std::size_t j, std::int64_t tick) {
+  VehicleRuntime &vi = vehicles_[i], &vj = vehicles_[j];
+  if (vi.tick == tick || vj.tick == tick) {
+    advance(i, tick);
+    advance(j, tick);
+    return;
+  }
+  assert(tick > vi.tick && tick > vj.tick);
+  integrator_->advance_two(i, model_.vehicles[i], vi, seconds(vi.tick), j, model_.vehicles[j], vj,
+                           seconds(vj.tick), seconds(tick));
+  vi.tick = vj.tick = tick;
 }
 
 double Executor::sensed_position(std::size_t i, int axis, double t) const noexcept {
@@ -408,6 +450,10 @@ void Executor::loop(Pacer& pacer, Sink& sink, RunResult& res, Fingerprint& fp) {
     }
     const Event e = queue_->pop();
     if (e.key.tick >= duration_ticks_) break;  // events at exactly t = duration are not run
+    // Triggers and packets visit vehicles in no order, which at 10,000 vehicles misses the
+    // caches on every one: the next event's vehicle and its first receiver are fetched while
+    // this one is handled (core/prefetch.hpp).
+    if (!queue_->empty()) prefetch_for(queue_->peek());
     // Kept in release builds: one compare per event, and a broken queue must not go unnoticed.
     if (e.key.tick < now_) throw std::logic_error("event queue returned an event in the past");
     now_ = e.key.tick;

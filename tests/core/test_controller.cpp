@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <random>
 
 #include "platoon/core/plant_model.hpp"
 #include "platoon/core/platoon.hpp"
@@ -260,4 +261,43 @@ TEST(Controller, InlinedPointMassEqualsTheRegisteredPlant) {
   m.plant_model = &plant_model("point-mass");
   vehicle_rhs(m, ref, in, 1.25, x.data(), dispatched.data());
   EXPECT_EQ(std::memcmp(inlined.data(), dispatched.data(), sizeof inlined), 0);
+}
+
+// The fused pair (vehicle_rhs_two: two vehicles in four AVX2 lanes, or one by one) gives each
+// vehicle's vehicle_rhs bits: two different vehicles of `linear` at different times and random
+// states, inputs far from the centres (the recurrence's fallback), and ℓ = 3 (not fused).
+TEST(Controller, PairedRhsGivesEachVehiclesBits) {
+  const Scenario s = linear_scenario();
+  const PlatoonModel pm = build_platoon(s);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int basis : {5, 3}) {
+    VehicleModel a = pm.vehicles[1], b = pm.vehicles[3];
+    b.gains.K1[0] = 2.5;  // the lanes carry each vehicle's own gains
+    b.gains.Gamma = 7.0;
+    if (basis != 5) a.rbf = b.rbf = RbfNetwork::evenly_spaced(basis, -12, 12, 2.5);
+    const HeldInputs ha = initial_held(pm, s, 1), hb = initial_held(pm, s, 3);
+    for (int trial = 0; trial < 300; ++trial) {
+      StateVector xa{}, xb{};
+      for (int j = 0; j < a.state_size(); ++j) {
+        xa[static_cast<std::size_t>(j)] = 10.0 * u(rng);
+        xb[static_cast<std::size_t>(j)] = 10.0 * u(rng);
+      }
+      if (trial % 7 == 0) xa[slot::v_hat] = 200.0;  // |d_0| > 26: the direct formula
+      const double ta = 0.37 + 0.01 * trial, tb = 0.5 + 0.013 * trial;
+      StateVector one_a{}, one_b{}, two_a{}, two_b{};
+      TimeTermsCache ca, cb, pa, pb;
+      vehicle_rhs(a, pm.reference, ha, ca, ta, xa.data(), one_a.data());
+      vehicle_rhs(b, pm.reference, hb, cb, tb, xb.data(), one_b.data());
+      const VehicleModel* const m[2] = {&a, &b};
+      const HeldInputs* const in[2] = {&ha, &hb};
+      TimeTermsCache* const tt[2] = {&pa, &pb};
+      const double t[2] = {ta, tb};
+      const double* const x[2] = {xa.data(), xb.data()};
+      double* const dx[2] = {two_a.data(), two_b.data()};
+      vehicle_rhs_two(m, pm.reference, in, tt, t, x, dx);
+      ASSERT_EQ(std::memcmp(one_a.data(), two_a.data(), sizeof one_a), 0) << basis << " " << trial;
+      ASSERT_EQ(std::memcmp(one_b.data(), two_b.data(), sizeof one_b), 0) << basis << " " << trial;
+    }
+  }
 }

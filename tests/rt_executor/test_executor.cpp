@@ -5,6 +5,7 @@
 
 #include "platoon/rt_executor/csv_sink.hpp"
 #include "platoon/rt_executor/executor.hpp"
+#include "platoon/rt_executor/integrator.hpp"
 #include "platoon/rt_executor/metrics.hpp"
 
 using namespace platoon;
@@ -265,5 +266,46 @@ TEST(Executor, MetricsWithoutHoldErrorChangeNothingElse) {
     EXPECT_EQ(f.min_interval, l.min_interval);
     EXPECT_EQ(f.max_long_error, l.max_long_error);
     EXPECT_EQ(f.rms_long_error, l.rms_long_error);
+  }
+}
+
+// Integrator::advance_two (the executor's pairs at sample instants) gives advance()'s bits for
+// each vehicle: rk4 in lockstep (one step each, different lengths; three steps each) and out of
+// it (one step against two), and cvode, which advances them one after the other.
+TEST(Integrator, AdvanceTwoEqualsTwoAdvances) {
+  for (const char* kind : {"rk4", "cvode"}) {
+    core::Scenario s = core::linear_scenario();
+    s.integrator.kind = kind;
+    const core::PlatoonModel pm = core::build_platoon(s);
+    std::vector<rt::VehicleRuntime> one(pm.vehicles.size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+      one[i].held = core::initial_held(pm, s, static_cast<int>(i));
+      one[i].x = core::initial_state(pm, s, static_cast<int>(i), one[i].held);
+    }
+    std::vector<rt::VehicleRuntime> two = one;
+    auto a = rt::make_integrator(pm, one, s.integrator),
+         b = rt::make_integrator(pm, two, s.integrator);
+    // (t0 of vehicle 1, t0 of vehicle 2, t1): n = 1 and 1, 3 and 3, 1 and 2.
+    const double segments[][3] = {
+        {0.0, 0.0003, 0.001}, {0.001, 0.0012, 0.0035}, {0.0035, 0.0021, 0.004}};
+    double t0[2] = {0.0, 0.0};
+    for (const auto& seg : segments) {
+      for (int v = 0; v < 2; ++v) {
+        const std::size_t i = 1 + 2 * static_cast<std::size_t>(v);
+        if (seg[v] > t0[v]) {  // bring both runs to the segment's start one by one
+          a->advance(i, pm.vehicles[i], one[i], t0[v], seg[v]);
+          b->advance(i, pm.vehicles[i], two[i], t0[v], seg[v]);
+        }
+        t0[v] = seg[v];
+      }
+      a->advance(1, pm.vehicles[1], one[1], seg[0], seg[2]);
+      a->advance(3, pm.vehicles[3], one[3], seg[1], seg[2]);
+      b->advance_two(1, pm.vehicles[1], two[1], seg[0], 3, pm.vehicles[3], two[3], seg[1], seg[2]);
+      t0[0] = t0[1] = seg[2];
+      for (std::size_t i : {1, 3})
+        ASSERT_EQ(std::memcmp(one[i].x.data(), two[i].x.data(), sizeof one[i].x), 0)
+            << kind << ", vehicle " << i << ", t1 = " << seg[2];
+    }
+    EXPECT_EQ(a->stats().rhs_evals, b->stats().rhs_evals) << kind;
   }
 }

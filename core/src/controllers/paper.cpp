@@ -50,6 +50,11 @@ class Paper final : public ControllerFamily {
            TimeTermsCache& tt, double t, const double* x, double* dx) const noexcept override {
     vehicle_rhs(m, ref, in, tt, t, x, dx);
   }
+  void rhs_two(const VehicleModel* const m[2], const ReferenceTrajectory& ref,
+               const HeldInputs* const in[2], TimeTermsCache* const tt[2], const double t[2],
+               const double* const x[2], double* const dx[2]) const noexcept override {
+    vehicle_rhs_two(m, ref, in, tt, t, x, dx);
+  }
   void control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                double t, const double* x, AxisTerms terms[2]) const noexcept override {
     ideal_control(m, ref, in, t, x, terms);

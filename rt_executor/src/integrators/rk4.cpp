@@ -55,6 +55,48 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
     else
       step_body<0>(i, m, held, t, h, x);
   }
+
+ public:
+  // Steps of two vehicles in lockstep, stage by stage, so that each stage's two right-hand sides
+  // are one rhs_two call (the paper family fuses them in AVX2 lanes). Every vehicle's operations
+  // are step()'s, so the results are too.
+  void step_two(std::size_t i, const core::VehicleModel& mi, const core::HeldInputs& heldi,
+                double ti, double hi, double* xi, std::size_t j, const core::VehicleModel& mj,
+                const core::HeldInputs& heldj, double tj, double hj, double* xj) {
+    if (avx2_ && mi.state_size() == kPaperSize && mj.state_size() == kPaperSize) {
+      step_two_avx2(i, mi, heldi, ti, hi, xi, j, mj, heldj, tj, hj, xj);
+    } else {
+      step(i, mi, heldi, ti, hi, xi);
+      step(j, mj, heldj, tj, hj, xj);
+    }
+  }
+
+ private:
+  PLATOON_TARGET_AVX2 void step_two_avx2(std::size_t i, const core::VehicleModel& mi,
+                                         const core::HeldInputs& heldi, double ti, double hi,
+                                         double* xi, std::size_t j, const core::VehicleModel& mj,
+                                         const core::HeldInputs& heldj, double tj, double hj,
+                                         double* xj) {
+    constexpr int size = kPaperSize;
+    core::StateVector k1i, k2i, k3i, k4i, yi, k1j, k2j, k3j, k4j, yj;
+    rhs_two(i, j, mi, mj, heldi, heldj, ti, tj, xi, xj, k1i.data(), k1j.data());
+    for (int n = 0; n < size; ++n) yi[n] = xi[n] + 0.5 * hi * k1i[n];
+    for (int n = 0; n < size; ++n) yj[n] = xj[n] + 0.5 * hj * k1j[n];
+    rhs_two(i, j, mi, mj, heldi, heldj, ti + 0.5 * hi, tj + 0.5 * hj, yi.data(), yj.data(),
+            k2i.data(), k2j.data());
+    for (int n = 0; n < size; ++n) yi[n] = xi[n] + 0.5 * hi * k2i[n];
+    for (int n = 0; n < size; ++n) yj[n] = xj[n] + 0.5 * hj * k2j[n];
+    rhs_two(i, j, mi, mj, heldi, heldj, ti + 0.5 * hi, tj + 0.5 * hj, yi.data(), yj.data(),
+            k3i.data(), k3j.data());
+    for (int n = 0; n < size; ++n) yi[n] = xi[n] + hi * k3i[n];
+    for (int n = 0; n < size; ++n) yj[n] = xj[n] + hj * k3j[n];
+    rhs_two(i, j, mi, mj, heldi, heldj, ti + hi, tj + hj, yi.data(), yj.data(), k4i.data(),
+            k4j.data());
+    for (int n = 0; n < size; ++n)
+      xi[n] += hi / 6.0 * (k1i[n] + 2.0 * k2i[n] + 2.0 * k3i[n] + k4i[n]);
+    for (int n = 0; n < size; ++n)
+      xj[n] += hj / 6.0 * (k1j[n] + 2.0 * k2j[n] + 2.0 * k3j[n] + k4j[n]);
+  }
   bool avx2_ = core::avx2();
 };
 

@@ -215,6 +215,14 @@ void vehicle_rhs(const VehicleModel& m, const HeldInputs& in, const TimeTermsCac
 void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                  TimeTermsCache& tt, double t, const double* x, double* dx) noexcept;
 
+// Two vehicles' right-hand sides, each at its own t with its own cache: the same results as
+// two vehicle_rhs calls, bit for bit, fused into one evaluation in four AVX2 lanes where both
+// vehicles have the paper's layout with ℓ = 5 (an integrator that advances two vehicles in
+// lockstep calls it: rt::Integrator::advance_two).
+void vehicle_rhs_two(const VehicleModel* const m[2], const ReferenceTrajectory& ref,
+                     const HeldInputs* const in[2], TimeTermsCache* const tt[2], const double t[2],
+                     const double* const x[2], double* const dx[2]) noexcept;
+
 // ū(t) on both axes (docs/model.md §8); the second form also returns the shared terms, which
 // control_derivative can reuse (one evaluation fewer per trigger).
 void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,

@@ -72,6 +72,16 @@ class ControllerFamily {
   // dx/dt at t; tt is the vehicle's time-terms cache (the integrator keeps one per vehicle).
   virtual void rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                    TimeTermsCache& tt, double t, const double* x, double* dx) const noexcept = 0;
+  // rhs() of two vehicles (each at its own t, with its own cache) in one call: what an
+  // integrator advancing two vehicles in lockstep calls (rt::Integrator::advance_two). A family
+  // may fuse the two evaluations (the paper's does, in four AVX2 lanes); the results must be
+  // rhs()'s, bit for bit.
+  virtual void rhs_two(const VehicleModel* const m[2], const ReferenceTrajectory& ref,
+                       const HeldInputs* const in[2], TimeTermsCache* const tt[2],
+                       const double t[2], const double* const x[2],
+                       double* const dx[2]) const noexcept {
+    for (int v = 0; v < 2; ++v) rhs(*m[v], ref, *in[v], *tt[v], t[v], x[v], dx[v]);
+  }
   // ū(t) on both axes and the terms sinks log (z1: the tracking or spacing error, z2: its
   // rate, d: the desired trajectory).
   virtual void control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,

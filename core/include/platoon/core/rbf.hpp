@@ -53,26 +53,54 @@ struct RbfNetwork {
                                                      const double* w_y,
                                                      simd::Lanes* psi) const noexcept {
     using simd::Lanes;
-    if (!recurrence_ || !prepared_.matches(*this)) [[unlikely]]
+    if (!recurrence_ready()) [[unlikely]]
       return evaluate_direct(z, w_x, w_y, psi, Lanes{0.0, 0.0}, simd::Mask{0, 0});
-    const Lanes d0 = (z - centres[0]) * inv_width_;
-    const Lanes e = 2.0 * spacing_ * d0;
-    const simd::Mask ok = (d0 * d0 < 676.0) & (simd::abs(e) < 700.0);
-    Lanes p, r;
-    simd::exp2(-d0 * d0, e - spacing_ * spacing_, p, r);
-    // The sum in the same pass: reading ψ back from memory right after storing it stalled on
-    // store forwarding (~10 % of a run).
-    Lanes s = {0.0, 0.0};
-    psi[0] = p;
-    s += Lanes{w_x[0], w_y[0]} * p;
-    for (int k = 1; k < count; ++k) {
-      p *= r;
-      r *= ratio_step_;
-      psi[k] = p;
-      s += Lanes{w_x[k], w_y[k]} * p;
-    }
+    const double* const w[2] = {w_x, w_y};
+    simd::Mask ok;
+    const Lanes s = recurrence_lanes(z, simd::splat<Lanes>(centres[0]),
+                                     simd::splat<Lanes>(inv_width_), simd::splat<Lanes>(spacing_),
+                                     simd::splat<Lanes>(ratio_step_), count, w, psi, ok);
     if (!simd::all(ok)) [[unlikely]]
       return evaluate_direct(z, w_x, w_y, psi, s, ok);
+    return s;
+  }
+
+  // The recurrence's constants, for an evaluation of several vehicles' networks in one vector
+  // (the fused pair, core/src/controller.cpp); ready false: use evaluate().
+  struct Recurrence {
+    bool ready;
+    double mu0, inv_width, spacing, ratio_step;
+  };
+  Recurrence recurrence() const noexcept {
+    return {recurrence_ready(), centres[0], inv_width_, spacing_, ratio_step_};
+  }
+
+  // The recurrence on lanes of any width (simd::Lanes, simd::Lanes4): lane l evaluates input
+  // z[l] with the constants in lane l of mu0 … ratio_step and the weights w[l][0..count); fills
+  // psi and returns Ŵᵀ Ψ. `ok` is false in a lane whose input is too far from the centres for
+  // the recurrence (its results are then not valid: use the direct formula). The same
+  // operations, lane by lane, as the scalar derivation above.
+  template <class V, class M>
+  [[gnu::always_inline]] static inline V recurrence_lanes(V z, V mu0, V inv_width, V spacing,
+                                                          V ratio_step, int count,
+                                                          const double* const w[], V* psi,
+                                                          M& ok) noexcept {
+    const V d0 = (z - mu0) * inv_width;
+    const V e = 2.0 * spacing * d0;
+    ok = (d0 * d0 < 676.0) & (simd::abs(e) < 700.0);
+    V p, r;
+    simd::exp_two(-d0 * d0, e - spacing * spacing, p, r);
+    // The sum in the same pass: reading ψ back from memory right after storing it stalled on
+    // store forwarding (~10 % of a run).
+    V s = {};
+    psi[0] = p;
+    s += weights<V>(w, 0) * p;
+    for (int k = 1; k < count; ++k) {
+      p *= r;
+      r *= ratio_step;
+      psi[k] = p;
+      s += weights<V>(w, k) * p;
+    }
     return s;
   }
 
@@ -101,6 +129,16 @@ struct RbfNetwork {
       s[lane] = sum;
     }
     return s;
+  }
+
+  bool recurrence_ready() const noexcept { return recurrence_ && prepared_.matches(*this); }
+  // (w[0][k], w[1][k], …): weight k of each lane.
+  template <class V>
+  [[gnu::always_inline]] static V weights(const double* const w[], int k) noexcept {
+    if constexpr (simd::kLanesOf<V> == 2)
+      return V{w[0][k], w[1][k]};
+    else
+      return V{w[0][k], w[1][k], w[2][k], w[3][k]};
   }
 
   // The network evenly_spaced() prepared the recurrence for; a caller that edits count, width

@@ -20,17 +20,34 @@
 // functions are defined everywhere, and only the common case is branch-free.
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 namespace platoon::core::simd {
 
 typedef double Lanes __attribute__((vector_size(16)));
 typedef std::uint64_t Bits __attribute__((vector_size(16)));
 typedef std::int64_t Mask __attribute__((vector_size(16)));  // a comparison: −1 true, 0 false
-// Two pairs at once (exp2 below): one 256-bit register under AVX2, two 128-bit ones under SSE2,
-// the same IEEE operations either way. Only used inside always-inlined code, so no function
-// passes one by value (which would depend on the instruction set's calling convention).
+// Four lanes: two pairs at once (exp2 below), or two vehicles' axes (the fused pair of
+// core/src/controller.cpp). One 256-bit register under AVX2, two 128-bit ones under SSE2, the
+// same IEEE operations either way. Only used inside always-inlined code, so no function passes
+// one by value (which would depend on the instruction set's calling convention).
 typedef double Lanes4 __attribute__((vector_size(32)));
 typedef std::uint64_t Bits4 __attribute__((vector_size(32)));
+typedef std::int64_t Mask4 __attribute__((vector_size(32)));
+
+// The bit vector of a lane vector V (Lanes or Lanes4).
+template <class V>
+using BitsOf = std::conditional_t<sizeof(V) == sizeof(Lanes), Bits, Bits4>;
+template <class V>
+inline constexpr unsigned kLanesOf = sizeof(V) / sizeof(double);
+// Every lane v (a broadcast: V{} + v would be an addition, and turn −0 into +0).
+template <class V>
+[[gnu::always_inline]] inline V splat(double v) noexcept {
+  if constexpr (sizeof(V) == sizeof(Lanes))
+    return V{v, v};
+  else
+    return V{v, v, v, v};
+}
 
 // Lane a of an interleaved pair of axis blocks: (x[s], x[stride + s]).
 inline Lanes load(const double* x, int stride, int s) noexcept {
@@ -43,16 +60,22 @@ inline void store(double* x, int stride, int s, Lanes v) noexcept {
 inline Lanes pair(const double (&v)[2]) noexcept {
   return Lanes{v[0], v[1]};
 }
-inline bool all(Mask m) noexcept {
-  return (m[0] & m[1]) != 0;
+// Whether every lane of a comparison is true.
+template <class M>
+[[gnu::always_inline]] inline bool all(const M& m) noexcept {
+  auto r = m[0];
+  for (unsigned j = 1; j < sizeof(M) / sizeof(r); ++j) r &= m[j];
+  return r != 0;
 }
-inline Lanes abs(Lanes x) noexcept {
-  return (Lanes)((Bits)x & Bits{~(1ULL << 63), ~(1ULL << 63)});
+template <class V>
+[[gnu::always_inline]] inline V abs(V x) noexcept {
+  return (V)((BitsOf<V>)x & ~(BitsOf<V>{} + (1ULL << 63)));
 }
 // |a| with the sign of s.
-inline Lanes copysign(Lanes a, Lanes s) noexcept {
-  const Bits sign{1ULL << 63, 1ULL << 63};
-  return (Lanes)(((Bits)a & ~sign) | ((Bits)s & sign));
+template <class V>
+[[gnu::always_inline]] inline V copysign(V a, V s) noexcept {
+  const BitsOf<V> sign = BitsOf<V>{} + (1ULL << 63);
+  return (V)(((BitsOf<V>)a & ~sign) | ((BitsOf<V>)s & sign));
 }
 
 namespace detail {
@@ -77,10 +100,10 @@ struct PartsOf {
 using Parts = PartsOf<Lanes>;
 // V is Lanes or Lanes4 and B its bit vector; every lane is computed alike, so a lane's result
 // does not depend on the width it was computed in.
-template <class V, class B>
-[[gnu::always_inline]] inline PartsOf<V> parts_of(V x) noexcept {
+template <class V, class B = BitsOf<V>>
+[[gnu::always_inline]] inline void parts_of(const V& x, PartsOf<V>& out) noexcept {
   const V kd = x * kInvLn2N + kShift;
-  const B k = (B)kd - (B)(V{} + kShift);  // round(x·128/ln 2), two's complement
+  const B k = (B)kd - (B)(V{} + kShift);  // round(x·128/ln 2), two's complement (folded)
   const V n = kd - kShift;
   const V r = (x - n * kLn2NHi) - n * kLn2NLo;
   // e^r − 1 to degree 6 in Estrin's form: half the dependent operations of Horner's, and the
@@ -95,14 +118,57 @@ template <class V, class B>
     scale_bits[j] = e.scale_bits;
     tail[j] = e.tail;
   }
-  return {(V)(scale_bits + (k << 45)), tail + p};
+  out = {(V)(scale_bits + (k << 45)), tail + p};
 }
 inline Parts parts(Lanes x) noexcept {
-  return parts_of<Lanes, Bits>(x);
+  Parts e;
+  parts_of(x, e);
+  return e;
 }
 
-inline bool in_range(Lanes x) noexcept {
+template <class V>
+[[gnu::always_inline]] inline bool in_range(const V& x) noexcept {
   return all(abs(x) <= kLimit);  // false for NaN
+}
+
+// Lane by lane through libm: the fallback outside the table's range.
+template <class V, class F>
+[[gnu::always_inline]] inline V each_lane(V x, F f) noexcept {
+  for (unsigned j = 0; j < kLanesOf<V>; ++j) x[j] = f(x[j]);
+  return x;
+}
+
+template <class V>
+[[gnu::always_inline]] inline V exp_of(V x) noexcept {
+  if (!in_range(x)) [[unlikely]]
+    return each_lane(x, [](double v) { return std::exp(v); });
+  PartsOf<V> e;
+  parts_of(x, e);
+  return e.scale + e.scale * e.correction;
+}
+
+// tanh|y| = (1 − E)/(1 + E) with E = e^(−2|y|): below |y| = 1/32 its Taylor polynomial of
+// degree 9 (first omitted term below 10⁻¹⁷ |y|); up to ln2/2 as −t/(t + 2) with
+// t = E − 1 = expm1(−2|y|) (where 1 − E would cancel); above it from E (where t → −1 would
+// double t's relative error). One evaluation of the parts serves both.
+template <class V>
+[[gnu::always_inline]] inline V tanh_of(V y) noexcept {
+  V a = abs(y);
+  a = a > 40.0 ? V{} + 40.0 : a;  // tanh(40) is 1 in double; NaN stays NaN
+  const V x = -2.0 * a;
+  if (!in_range(x)) [[unlikely]]
+    return each_lane(y, [](double v) { return std::tanh(v); });  // NaN
+  PartsOf<V> e;
+  parts_of(x, e);
+  const V sc = e.scale * e.correction;
+  const V t = (e.scale - 1.0) + sc, big = e.scale + sc;  // E − 1 and E
+  const auto middle = a < 0x1.62e42fefa39efp-2;          // ln2/2
+  const V num = middle ? -t : 1.0 - big, den = middle ? t + 2.0 : 1.0 + big;
+  const V a2 = a * a;
+  const V taylor =
+      a + a * a2 *
+              ((-1.0 / 3.0 + a2 * (2.0 / 15.0)) + a2 * a2 * (-17.0 / 315.0 + a2 * (62.0 / 2835.0)));
+  return copysign(a < 1.0 / 32.0 ? taylor : num / den, y);
 }
 
 // e^x − 1 from the parts: for |x| < 1/64 the Taylor polynomial of degree 8 (first omitted
@@ -122,10 +188,7 @@ inline Lanes expm1_from(Lanes x, const Parts& e) noexcept {
 }  // namespace detail
 
 inline Lanes exp(Lanes x) noexcept {
-  if (!detail::in_range(x)) [[unlikely]]
-    return Lanes{std::exp(x[0]), std::exp(x[1])};
-  const detail::Parts e = detail::parts(x);
-  return e.scale + e.scale * e.correction;
+  return detail::exp_of(x);
 }
 
 // e^a and e^b in one evaluation of four lanes (the RBF's two exponentials of both axes): the
@@ -137,8 +200,8 @@ inline Lanes exp(Lanes x) noexcept {
     eb = exp(b);
     return;
   }
-  const detail::PartsOf<Lanes4> e =
-      detail::parts_of<Lanes4, Bits4>(__builtin_shufflevector(a, b, 0, 1, 2, 3));
+  detail::PartsOf<Lanes4> e;
+  detail::parts_of(__builtin_shufflevector(a, b, 0, 1, 2, 3), e);
   const Lanes4 v = e.scale + e.scale * e.correction;
   ea = __builtin_shufflevector(v, v, 0, 1);
   eb = __builtin_shufflevector(v, v, 2, 3);
@@ -150,26 +213,22 @@ inline Lanes expm1(Lanes x) noexcept {
   return detail::expm1_from(x, detail::parts(x));
 }
 
-// tanh|y| = (1 − E)/(1 + E) with E = e^(−2|y|): below |y| = 1/32 its Taylor polynomial of
-// degree 9 (first omitted term below 10⁻¹⁷ |y|); up to ln2/2 as −t/(t + 2) with
-// t = E − 1 = expm1(−2|y|) (where 1 − E would cancel); above it from E (where t → −1 would
-// double t's relative error). One evaluation of the parts serves both.
+// tanh on every lane (detail::tanh_of; four lanes through it directly).
 inline Lanes tanh(Lanes y) noexcept {
-  Lanes a = abs(y);
-  a = a > 40.0 ? Lanes{40.0, 40.0} : a;  // tanh(40) is 1 in double; NaN stays NaN
-  const Lanes x = -2.0 * a;
-  if (!detail::in_range(x)) [[unlikely]]
-    return Lanes{std::tanh(y[0]), std::tanh(y[1])};  // NaN
-  const detail::Parts e = detail::parts(x);
-  const Lanes sc = e.scale * e.correction;
-  const Lanes t = (e.scale - 1.0) + sc, big = e.scale + sc;  // E − 1 and E
-  const auto middle = a < 0x1.62e42fefa39efp-2;              // ln2/2
-  const Lanes num = middle ? -t : 1.0 - big, den = middle ? t + 2.0 : 1.0 + big;
-  const Lanes a2 = a * a;
-  const Lanes taylor =
-      a + a * a2 *
-              ((-1.0 / 3.0 + a2 * (2.0 / 15.0)) + a2 * a2 * (-17.0 / 315.0 + a2 * (62.0 / 2835.0)));
-  return copysign(a < 1.0 / 32.0 ? taylor : num / den, y);
+  return detail::tanh_of(y);
+}
+
+// e^a and e^b for a lane vector of any width: one four-lane evaluation for two pairs (exp2),
+// two for two four-lane vectors. A template, so that a four-lane instantiation happens only
+// where one is used (core/src/controller.cpp), not in every file that includes this header.
+template <class V>
+[[gnu::always_inline]] inline void exp_two(const V& a, const V& b, V& ea, V& eb) noexcept {
+  if constexpr (kLanesOf<V> == 2) {
+    exp2(a, b, ea, eb);
+  } else {
+    ea = detail::exp_of(a);
+    eb = detail::exp_of(b);
+  }
 }
 
 // The scalar forms: lane 0 of the same computation, so a scalar caller and a lane caller get

@@ -147,6 +147,10 @@ class Executor {
   template <class Pacer>
   void loop(Pacer& pacer, Sink& sink, RunResult& res, Fingerprint& fp);
   void advance(std::size_t i, std::int64_t tick);
+  // Asks for the data the handler of `next` will touch (core/prefetch.hpp).
+  void prefetch_for(const Event& next) const noexcept;
+  // advance(i, tick) and advance(j, tick) in one integrator call (Integrator::advance_two).
+  void advance_two(std::size_t i, std::size_t j, std::int64_t tick);
   void handle_sample(const Event& e, Sink& sink);
   void handle_trigger(const Event& e, Sink& sink);
   void handle_check(const Event& e, Sink& sink);
