@@ -80,7 +80,8 @@ using simd::Lanes4;
 
 // N vehicles' both axes in one vector: lane 2v + a holds vehicle v's axis a (simd.hpp). N = 1
 // is every caller's but one; N = 2 is the fused pair of the AVX2 right-hand side
-// (vehicle_rhs_two), which evaluates two vehicles' laws with the instructions of one. Every
+// (vehicle_rhs_two), whose vector instructions serve two vehicles (filling and emptying the
+// lanes does not: a pair costs ~1.9 single evaluations in instructions, docs/benchmarks.md). Every
 // lane operation is the scalar formula's, so a vehicle's results do not depend on N.
 template <int N>
 struct Batch {
