@@ -365,6 +365,17 @@ template <int Stride = 0>
 // ℓ = 5, the paper's network and every built-in scenario's: 12 entries per axis.
 constexpr int kPaperBasis = 5, kPaperStride = axis_size(kPaperBasis);
 
+// vehicle_rhs_body with the compile-time layout when the vehicle has it.
+[[gnu::always_inline]] inline void vehicle_rhs_any_layout(const VehicleModel& m,
+                                                          const HeldInputs& in,
+                                                          const TimeTermsCache& tt, const double* x,
+                                                          double* dx) noexcept {
+  if (m.rbf.count == kPaperBasis)
+    vehicle_rhs_body<kPaperStride>(m, in, tt, x, dx);
+  else
+    vehicle_rhs_body(m, in, tt, x, dx);
+}
+
 // Two vehicles of layout kPaperStride in four lanes; false (nothing written) when their
 // networks need the direct formula.
 [[gnu::always_inline]] inline bool vehicle_rhs_pair_body(const VehicleModel* const m[2],
@@ -395,19 +406,13 @@ namespace {
 void paper_rhs_sse2(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                     TimeTermsCache& tt, double t, const double* x, double* dx) noexcept {
   TimeTermsUpdate::update(tt, m, ref, in, t);
-  if (m.rbf.count == 5)
-    vehicle_rhs_body<kPaperStride>(m, in, tt, x, dx);
-  else
-    vehicle_rhs_body(m, in, tt, x, dx);
+  vehicle_rhs_any_layout(m, in, tt, x, dx);
 }
 PLATOON_TARGET_AVX2 void paper_rhs_avx2(const VehicleModel& m, const ReferenceTrajectory& ref,
                                         const HeldInputs& in, TimeTermsCache& tt, double t,
                                         const double* x, double* dx) noexcept {
   TimeTermsUpdate::update(tt, m, ref, in, t);
-  if (m.rbf.count == 5)
-    vehicle_rhs_body<kPaperStride>(m, in, tt, x, dx);
-  else
-    vehicle_rhs_body(m, in, tt, x, dx);
+  vehicle_rhs_any_layout(m, in, tt, x, dx);
 }
 
 }  // namespace
@@ -431,13 +436,11 @@ PLATOON_TARGET_AVX2 void paper_rhs_two_avx2(const VehicleModel* const m[2],
                                             const double* const x[2],
                                             double* const dx[2]) noexcept {
   for (int v = 0; v < 2; ++v) TimeTermsUpdate::update(*tt[v], *m[v], ref, *in[v], t[v]);
-  if (m[0]->rbf.count == 5 && m[1]->rbf.count == 5 && vehicle_rhs_pair_body(m, in, tt, x, dx))
+  if (m[0]->rbf.count == kPaperBasis && m[1]->rbf.count == kPaperBasis &&
+      vehicle_rhs_pair_body(m, in, tt, x, dx))
     return;
   for (int v = 0; v < 2; ++v) {
-    if (m[v]->rbf.count == 5)
-      vehicle_rhs_body<kPaperStride>(*m[v], *in[v], *tt[v], x[v], dx[v]);
-    else
-      vehicle_rhs_body(*m[v], *in[v], *tt[v], x[v], dx[v]);
+    vehicle_rhs_any_layout(*m[v], *in[v], *tt[v], x[v], dx[v]);
   }
 }
 }  // namespace

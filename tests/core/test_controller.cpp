@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -21,6 +22,14 @@ VehicleModel lone_vehicle() {
 }
 ReferenceTrajectory still_reference() {
   return ReferenceTrajectory({0.0, 0.0, {}}, {0.0, 0.0, {}});
+}
+// A packet sent at t_s with p̂, v̂, u on (x, y).
+Packet sent(double t_s, std::array<double, 2> p_hat, std::array<double, 2> v_hat,
+            std::array<double, 2> u) {
+  Packet pk;
+  pk.t_s = t_s;
+  for (int a = 0; a < 2; ++a) pk.p_hat[a] = p_hat[a], pk.v_hat[a] = v_hat[a], pk.u[a] = u[a];
+  return pk;
 }
 
 }  // namespace
@@ -73,12 +82,7 @@ TEST(Controller, DesiredTrajectoryFromOneNeighbour) {
   m.c = 1.0;
   m.delta[0] = -10.0;
   HeldInputs in;
-  Packet pk;
-  pk.t_s = 2.0;
-  pk.p_hat[0] = 100.0;
-  pk.v_hat[0] = 12.0;
-  pk.u[0] = 0.5;
-  in.neighbours = {pk};
+  in.neighbours = {sent(2.0, {100.0, 0.0}, {12.0, 0.0}, {0.5, 0.0})};
   const Desired d = desired_trajectory(m, still_reference(), in, 4.0, 0);
   EXPECT_DOUBLE_EQ(d.q, -10.0 + 100.0 + 12.0 * 2.0 + 0.5 * 0.5 * 4.0);
   EXPECT_DOUBLE_EQ(d.qdot, 12.0 + 0.5 * 2.0);
@@ -162,14 +166,7 @@ TEST(Controller, ConsensusWeightReciprocalGivesTheDivisionsBits) {
   VehicleModel m = lone_vehicle();
   m.in = {NeighbourLink{1, {-3.0, 0.5}}};
   HeldInputs in;
-  Packet pk;
-  pk.t_s = 0.3;
-  pk.p_hat[0] = 101.7;
-  pk.v_hat[0] = 12.3;
-  pk.u[0] = 0.07;
-  pk.p_hat[1] = 5.1;
-  pk.v_hat[1] = -0.2;
-  in.neighbours = {pk};
+  in.neighbours = {sent(0.3, {101.7, 5.1}, {12.3, -0.2}, {0.07, 0.0})};
   for (double c : {1.0, 2.0, 3.0, 4.0, 0.5}) {
     m.set_consensus_weight(c);
     EXPECT_EQ(m.inv_c != 0.0, c != 3.0) << c;

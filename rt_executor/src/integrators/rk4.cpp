@@ -23,7 +23,7 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
   }
 
  private:
-  static constexpr int kPaperSize = core::kAxes * core::axis_size(5);
+  static constexpr int kPaperSize = core::kAxes * core::axis_size(5);  // ℓ = 5
   // Size: the state size when known at compile time (the paper family with ℓ = 5, the most
   // common layout: loops without remainders), or 0 for m.state_size().
   template <int Size>
@@ -33,12 +33,24 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
     const int size = Size != 0 ? Size : m.state_size();
     core::StateVector k1, k2, k3, k4, y;
     rhs(i, m, held, t, x, k1.data());
-    for (int j = 0; j < size; ++j) y[j] = x[j] + 0.5 * h * k1[j];
+    stage_input(y, x, 0.5 * h, k1, size);
     rhs(i, m, held, t + 0.5 * h, y.data(), k2.data());
-    for (int j = 0; j < size; ++j) y[j] = x[j] + 0.5 * h * k2[j];
+    stage_input(y, x, 0.5 * h, k2, size);
     rhs(i, m, held, t + 0.5 * h, y.data(), k3.data());
-    for (int j = 0; j < size; ++j) y[j] = x[j] + h * k3[j];
+    stage_input(y, x, h, k3, size);
     rhs(i, m, held, t + h, y.data(), k4.data());
+    combine(x, h, k1, k2, k3, k4, size);
+  }
+  // A stage's input y = x + a k (a = h/2 or h).
+  [[gnu::always_inline]] static void stage_input(core::StateVector& y, const double* x, double a,
+                                                 const core::StateVector& k, int size) noexcept {
+    for (int j = 0; j < size; ++j) y[j] = x[j] + a * k[j];
+  }
+  // x ← x + h/6 (k1 + 2 k2 + 2 k3 + k4).
+  [[gnu::always_inline]] static void combine(double* x, double h, const core::StateVector& k1,
+                                             const core::StateVector& k2,
+                                             const core::StateVector& k3,
+                                             const core::StateVector& k4, int size) noexcept {
     for (int j = 0; j < size; ++j) x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
   }
   void step_sse2(std::size_t i, const core::VehicleModel& m, const core::HeldInputs& held, double t,
@@ -80,22 +92,20 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
     constexpr int size = kPaperSize;
     core::StateVector k1i, k2i, k3i, k4i, yi, k1j, k2j, k3j, k4j, yj;
     rhs_two(i, j, mi, mj, heldi, heldj, ti, tj, xi, xj, k1i.data(), k1j.data());
-    for (int n = 0; n < size; ++n) yi[n] = xi[n] + 0.5 * hi * k1i[n];
-    for (int n = 0; n < size; ++n) yj[n] = xj[n] + 0.5 * hj * k1j[n];
+    stage_input(yi, xi, 0.5 * hi, k1i, size);
+    stage_input(yj, xj, 0.5 * hj, k1j, size);
     rhs_two(i, j, mi, mj, heldi, heldj, ti + 0.5 * hi, tj + 0.5 * hj, yi.data(), yj.data(),
             k2i.data(), k2j.data());
-    for (int n = 0; n < size; ++n) yi[n] = xi[n] + 0.5 * hi * k2i[n];
-    for (int n = 0; n < size; ++n) yj[n] = xj[n] + 0.5 * hj * k2j[n];
+    stage_input(yi, xi, 0.5 * hi, k2i, size);
+    stage_input(yj, xj, 0.5 * hj, k2j, size);
     rhs_two(i, j, mi, mj, heldi, heldj, ti + 0.5 * hi, tj + 0.5 * hj, yi.data(), yj.data(),
             k3i.data(), k3j.data());
-    for (int n = 0; n < size; ++n) yi[n] = xi[n] + hi * k3i[n];
-    for (int n = 0; n < size; ++n) yj[n] = xj[n] + hj * k3j[n];
+    stage_input(yi, xi, hi, k3i, size);
+    stage_input(yj, xj, hj, k3j, size);
     rhs_two(i, j, mi, mj, heldi, heldj, ti + hi, tj + hj, yi.data(), yj.data(), k4i.data(),
             k4j.data());
-    for (int n = 0; n < size; ++n)
-      xi[n] += hi / 6.0 * (k1i[n] + 2.0 * k2i[n] + 2.0 * k3i[n] + k4i[n]);
-    for (int n = 0; n < size; ++n)
-      xj[n] += hj / 6.0 * (k1j[n] + 2.0 * k2j[n] + 2.0 * k3j[n] + k4j[n]);
+    combine(xi, hi, k1i, k2i, k3i, k4i, size);
+    combine(xj, hj, k1j, k2j, k3j, k4j, size);
   }
   bool avx2_ = core::avx2();
 };
