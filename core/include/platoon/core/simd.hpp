@@ -18,7 +18,9 @@
 //
 // Lanes whose argument is outside [−708, 708] (or NaN) are evaluated by libm instead, so the
 // functions are defined everywhere, and only the common case is branch-free.
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
@@ -40,6 +42,52 @@ template <class V>
 using BitsOf = std::conditional_t<sizeof(V) == sizeof(Lanes), Bits, Bits4>;
 template <class V>
 inline constexpr unsigned kLanesOf = sizeof(V) / sizeof(double);
+
+namespace detail {
+// The lane maths' constants, each in four lanes, read from memory the compiler cannot see into
+// (core/src/simd.cpp). Why: GCC 12 loads a vector constant {c, c} it knows by broadcasting c
+// (vmovddup, vbroadcastsd), one instruction per use, where a constant read from memory folds
+// into the arithmetic instruction as its operand; ~40 of a right-hand side's ~550
+// instructions were such broadcasts (docs/benchmarks.md, "Speed, third pass"). The values are
+// the named constants below; the operations and so the results are the same.
+enum class K : unsigned {
+  inv_ln2n,
+  shift,
+  ln2n_hi,
+  ln2n_lo,
+  limit,
+  half,
+  sixth,
+  c24,   // 1/24
+  c120,  // 1/120
+  c720,  // 1/720
+  one,
+  two,
+  minus_two,
+  forty,
+  half_ln2,     // ln 2/2
+  tanh_taylor,  // 1/32
+  t3,           // −1/3
+  t5,           // 2/15
+  t7,           // −17/315
+  t9,           // 62/2835
+  sign,         // the sign bit (a bit pattern, read through bits<B>)
+  not_sign,     // every bit but the sign
+  count
+};
+struct alignas(32) Splat {
+  double v[4];
+};
+inline constexpr std::size_t kConstants = static_cast<std::size_t>(K::count);
+extern const std::array<Splat, kConstants> kSplats;
+// Constant i in every lane of V (Lanes, Lanes4) or of its bit vector.
+template <class V>
+[[gnu::always_inline]] inline V k(K i) noexcept {
+  V v;
+  __builtin_memcpy(&v, kSplats[static_cast<std::size_t>(i)].v, sizeof v);
+  return v;
+}
+}  // namespace detail
 // Every lane v (a broadcast: V{} + v would be an addition, and turn −0 into +0).
 template <class V>
 [[gnu::always_inline]] inline V splat(double v) noexcept {
@@ -69,13 +117,13 @@ template <class M>
 }
 template <class V>
 [[gnu::always_inline]] inline V abs(V x) noexcept {
-  return (V)((BitsOf<V>)x & ~(BitsOf<V>{} + (1ULL << 63)));
+  return (V)((BitsOf<V>)x & detail::k<BitsOf<V>>(detail::K::not_sign));
 }
 // |a| with the sign of s.
 template <class V>
 [[gnu::always_inline]] inline V copysign(V a, V s) noexcept {
-  const BitsOf<V> sign = BitsOf<V>{} + (1ULL << 63);
-  return (V)(((BitsOf<V>)a & ~sign) | ((BitsOf<V>)s & sign));
+  using B = BitsOf<V>;
+  return (V)(((B)a & detail::k<B>(detail::K::not_sign)) | ((B)s & detail::k<B>(detail::K::sign)));
 }
 
 namespace detail {
@@ -102,23 +150,24 @@ using Parts = PartsOf<Lanes>;
 // does not depend on the width it was computed in.
 template <class V, class B = BitsOf<V>>
 [[gnu::always_inline]] inline void parts_of(const V& x, PartsOf<V>& out) noexcept {
-  const V kd = x * kInvLn2N + kShift;
-  const B k = (B)kd - (B)(V{} + kShift);  // round(x·128/ln 2), two's complement (folded)
-  const V n = kd - kShift;
-  const V r = (x - n * kLn2NHi) - n * kLn2NLo;
+  const V shift = k<V>(K::shift);
+  const V kd = x * k<V>(K::inv_ln2n) + shift;
+  const B n128 = (B)kd - (B)shift;  // round(x·128/ln 2), two's complement (folded)
+  const V n = kd - shift;
+  const V r = (x - n * k<V>(K::ln2n_hi)) - n * k<V>(K::ln2n_lo);
   // e^r − 1 to degree 6 in Estrin's form: half the dependent operations of Horner's, and the
   // right-hand side's critical path (v̂ → Ψ → v̂̇, every RK4 stage) runs through it.
   const V r2 = r * r, r4 = r2 * r2;
-  const V p = r + r2 * (0.5 + r * (1.0 / 6.0)) +
-              r4 * ((1.0 / 24.0 + r * (1.0 / 120.0)) + r2 * (1.0 / 720.0));
+  const V p = r + r2 * (k<V>(K::half) + r * k<V>(K::sixth)) +
+              r4 * ((k<V>(K::c24) + r * k<V>(K::c120)) + r2 * k<V>(K::c720));
   B scale_bits;
   V tail;
   for (unsigned j = 0; j < sizeof(V) / sizeof(double); ++j) {
-    const ExpEntry& e = kExpTable[k[j] & 127];
+    const ExpEntry& e = kExpTable[n128[j] & 127];
     scale_bits[j] = e.scale_bits;
     tail[j] = e.tail;
   }
-  out = {(V)(scale_bits + (k << 45)), tail + p};
+  out = {(V)(scale_bits + (n128 << 45)), tail + p};
 }
 inline Parts parts(Lanes x) noexcept {
   Parts e;
@@ -128,7 +177,7 @@ inline Parts parts(Lanes x) noexcept {
 
 template <class V>
 [[gnu::always_inline]] inline bool in_range(const V& x) noexcept {
-  return all(abs(x) <= kLimit);  // false for NaN
+  return all(abs(x) <= k<V>(K::limit));  // false for NaN
 }
 
 // Lane by lane through libm: the fallback outside the table's range.
@@ -154,21 +203,21 @@ template <class V>
 template <class V>
 [[gnu::always_inline]] inline V tanh_of(V y) noexcept {
   V a = abs(y);
-  a = a > 40.0 ? V{} + 40.0 : a;  // tanh(40) is 1 in double; NaN stays NaN
-  const V x = -2.0 * a;
+  const V forty = k<V>(K::forty), one = k<V>(K::one);
+  a = a > forty ? forty : a;  // tanh(40) is 1 in double; NaN stays NaN
+  const V x = k<V>(K::minus_two) * a;
   if (!in_range(x)) [[unlikely]]
     return each_lane(y, [](double v) { return std::tanh(v); });  // NaN
   PartsOf<V> e;
   parts_of(x, e);
   const V sc = e.scale * e.correction;
-  const V t = (e.scale - 1.0) + sc, big = e.scale + sc;  // E − 1 and E
-  const auto middle = a < 0x1.62e42fefa39efp-2;          // ln2/2
-  const V num = middle ? -t : 1.0 - big, den = middle ? t + 2.0 : 1.0 + big;
+  const V t = (e.scale - one) + sc, big = e.scale + sc;  // E − 1 and E
+  const auto middle = a < k<V>(K::half_ln2);
+  const V num = middle ? -t : one - big, den = middle ? t + k<V>(K::two) : one + big;
   const V a2 = a * a;
   const V taylor =
-      a + a * a2 *
-              ((-1.0 / 3.0 + a2 * (2.0 / 15.0)) + a2 * a2 * (-17.0 / 315.0 + a2 * (62.0 / 2835.0)));
-  return copysign(a < 1.0 / 32.0 ? taylor : num / den, y);
+      a + a * a2 * ((k<V>(K::t3) + a2 * k<V>(K::t5)) + a2 * a2 * (k<V>(K::t7) + a2 * k<V>(K::t9)));
+  return copysign(a < k<V>(K::tanh_taylor) ? taylor : num / den, y);
 }
 
 // e^x − 1 from the parts: for |x| < 1/64 the Taylor polynomial of degree 8 (first omitted
