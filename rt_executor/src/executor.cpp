@@ -50,6 +50,7 @@ Executor::Executor(const core::Scenario& s, ExecutorOptions o)
       policy_needs_udot_(policy_.needs_control_derivative()),
       policy_checks_(policy_.checks_at_samples()),
       senses_gap_(model_.family->senses_gap()),
+      channel_immediate_(channel_.immediate()),
       T_ticks_(to_ticks(s.measurement.T)),
       duration_ticks_(to_ticks(s.duration)),
       record_ticks_(to_ticks(s.metrics.record_interval)) {
@@ -258,6 +259,31 @@ void Executor::advance_two(std::size_t i, std::size_t j, std::int64_t tick) {
   vi.tick = vj.tick = tick;
 }
 
+void Executor::advance_sender_and_receivers(std::size_t i, std::int64_t tick) {
+  // With an immediate channel, deliver() below advances each receiver outside a fault to this
+  // instant; doing it now, in pairs with the sender, gives the same bits (a vehicle's segment
+  // reads only its own state and held inputs, which the trigger changes only after) and halves
+  // the single-vehicle segments between sample instants (docs/benchmarks.md, "Speed, third
+  // pass").
+  if (!channel_immediate_) {
+    advance(i, tick);
+    return;
+  }
+  std::size_t waiting = i;  // a vehicle still to advance, awaiting a partner
+  bool odd = true;
+  for (std::uint32_t l = link_offset_[i]; l < link_offset_[i + 1]; ++l) {
+    const std::size_t r = links_[l].receiver;
+    if (vehicles_[r].tick == tick || (link_faults_ && link_faulted(l, i, tick))) continue;
+    if (odd) {
+      advance_two(waiting, r, tick);
+    } else {
+      waiting = r;
+    }
+    odd = !odd;
+  }
+  if (odd) advance(waiting, tick);
+}
+
 double Executor::sensed_position(std::size_t i, int axis, double t) const noexcept {
   // observer.innovation: predecessor samples vehicle i−1, which this sample instant has already
   // advanced (vehicles are visited in order), and AV1 the reference (docs/model.md §6).
@@ -291,7 +317,7 @@ void Executor::handle_trigger(const Event& e, Sink& sink) {
 
 void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended_by, Sink& sink) {
   // Real time: the handler's cost is split into integration and sinks (docs/realtime.md).
-  timed(trigger_integration_, [&] { advance(i, tick); });
+  timed(trigger_integration_, [&] { advance_sender_and_receivers(i, tick); });
   const core::VehicleModel& m = model_.vehicles[i];
   VehicleRuntime& v = vehicles_[i];
   const core::TriggerParams& tp = model_.trigger;

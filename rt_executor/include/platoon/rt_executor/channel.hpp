@@ -3,6 +3,7 @@
 // Gilbert–Elliott bursts). Every draw is keyed by (seed, link, packet sequence), so a link's
 // fate never depends on other links or on event order. Gilbert–Elliott keeps one state per
 // link, advanced once per packet on that link (packets on a link are sent in time order).
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,11 @@ class Channel {
   Channel(const core::ChannelSpec& spec, std::uint64_t seed, std::size_t links);
   // The fate of packet `seq` on `link`. Counts sent and dropped.
   Transmission transmit(std::size_t link, std::uint64_t seq) noexcept;
+  // Every packet arrives at the instant it is sent: no loss model, no delay, no jitter.
+  bool immediate() const noexcept {
+    return spec_.loss == core::LossModel::none && spec_.jitter == 0.0 &&
+           std::llround(spec_.delay * 1e9) == 0;
+  }
   void count_delivered() noexcept { ++counters_.delivered; }
   void count_stale() noexcept { ++counters_.stale; }
   void count_faulted() noexcept { ++counters_.faulted; }

@@ -151,6 +151,9 @@ class Executor {
   void prefetch_for(const Event& next) const noexcept;
   // advance(i, tick) and advance(j, tick) in one integrator call (Integrator::advance_two).
   void advance_two(std::size_t i, std::size_t j, std::int64_t tick);
+  // At vehicle i's trigger: i and every receiver its packet reaches at this instant (which
+  // deliver() would advance one by one), advanced in pairs.
+  void advance_sender_and_receivers(std::size_t i, std::int64_t tick);
   void handle_sample(const Event& e, Sink& sink);
   void handle_trigger(const Event& e, Sink& sink);
   void handle_check(const Event& e, Sink& sink);
@@ -178,6 +181,7 @@ class Executor {
   const core::TriggerPolicy& policy_;
   const bool policy_needs_udot_, policy_checks_;  // read once: two virtual calls fewer per event
   const bool senses_gap_;                         // the family's range sensor (docs/model.md §13)
+  const bool channel_immediate_;  // Channel::immediate(): a trigger's receivers at its instant
   std::int64_t T_ticks_, duration_ticks_, record_ticks_;
   std::int64_t now_ = 0;
   std::optional<Divergence> divergence_;
