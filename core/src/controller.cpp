@@ -27,11 +27,16 @@ std::string state_name(int j, int stride) {
 
 namespace {
 
-[[gnu::always_inline]] inline void desired_body(const VehicleModel& m,
-                                                const ReferenceTrajectory& ref,
-                                                const HeldInputs& in, double t,
-                                                Desired d[2]) noexcept {
-  using simd::Lanes;
+using simd::Lanes;
+
+// q and q̇ of both axes, in lanes.
+struct DesiredLanes {
+  Lanes q, qdot;
+};
+
+[[gnu::always_inline]] inline DesiredLanes desired_body(const VehicleModel& m,
+                                                        const ReferenceTrajectory& ref,
+                                                        const HeldInputs& in, double t) noexcept {
   Lanes sp = {0.0, 0.0}, sv = {0.0, 0.0};
   for (std::size_t k = 0; k < m.in.size(); ++k) {
     // predict_neighbour on both axes (the same operations in the same order)
@@ -54,16 +59,16 @@ namespace {
     sp /= m.c;
     sv /= m.c;
   }
-  const Lanes q = simd::pair(m.delta) + sp, qdot = sv;
-  d[0] = {q[0], qdot[0]};
-  d[1] = {q[1], qdot[1]};
+  return {simd::pair(m.delta) + sp, sv};
 }
 
 }  // namespace
 
 void desired_trajectories(const VehicleModel& m, const ReferenceTrajectory& ref,
                           const HeldInputs& in, double t, Desired d[2]) noexcept {
-  desired_body(m, ref, in, t, d);
+  const DesiredLanes l = desired_body(m, ref, in, t);
+  d[0] = {l.q[0], l.qdot[0]};
+  d[1] = {l.q[1], l.qdot[1]};
 }
 
 Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref,
@@ -75,7 +80,6 @@ Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref
 
 namespace {
 
-using simd::Lanes;
 using simd::Lanes4;
 
 // N vehicles' both axes in one vector: lane 2v + a holds vehicle v's axis a (simd.hpp). N = 1
@@ -113,6 +117,13 @@ struct Batch {
   [[gnu::always_inline]] V gain(double (ControllerGains::*g)[2]) const noexcept {
     return lanes([&](int v, int a) { return (m[v]->gains.*g)[a]; });
   }
+  // Each vehicle's two lanes side by side.
+  [[gnu::always_inline]] static V join(const Lanes (&l)[N]) noexcept {
+    if constexpr (N == 1)
+      return l[0];
+    else
+      return __builtin_shufflevector(l[0], l[1], 0, 1, 2, 3);
+  }
   [[gnu::always_inline]] static V held(const HeldInputs* const in[N],
                                        double (HeldInputs::*f)[2]) noexcept {
     return lanes([&](int v, int a) { return (in[v]->*f)[a]; });
@@ -148,17 +159,17 @@ template <int N, class V>
   }
 }
 
-// The terms at the batch's states with desired trajectories d[2v + axis]; false only for a pair
-// whose networks need the direct formula (network above).
+// The terms at the batch's states with desired trajectories q, q̇ (lane 2v + axis); false only
+// for a pair whose networks need the direct formula (network above).
 // WithUBar false: the right-hand side does not need ū. (Unrolling for a compile-time ℓ = 5 was
 // tried and was ~20 % slower: the unrolled Ψ exhausted the 16 vector registers.)
 template <bool WithUBar, int N, class V = typename Batch<N>::V>
-[[gnu::always_inline]] inline bool batch_terms(const Batch<N>& b, const Desired* d,
+[[gnu::always_inline]] inline bool batch_terms(const Batch<N>& b, V q, V qdot,
                                                TermLanes<V>& a) noexcept {
   const V p_hat = b.load(slot::p_hat), v_hat = b.load(slot::v_hat), phi = b.load(slot::phi),
           varphi = b.load(slot::varphi), theta = b.load(slot::theta);
-  a.qdot = Batch<N>::lanes([&](int v, int ax) { return d[2 * v + ax].qdot; });
-  a.z1 = p_hat - Batch<N>::lanes([&](int v, int ax) { return d[2 * v + ax].q; });
+  a.qdot = qdot;
+  a.z1 = p_hat - q;
   a.alpha = -b.gain(&ControllerGains::K1) * a.z1;
   a.z2 = v_hat - phi - varphi;
   if (!network(b, v_hat, a)) return false;
@@ -174,10 +185,10 @@ template <bool WithUBar, int N, class V = typename Batch<N>::V>
 // One vehicle's terms (stride: its layout's, or a compile-time one).
 template <bool WithUBar = true, int Stride = 0>
 [[gnu::always_inline]] inline TermLanes<Lanes> term_lanes(const VehicleModel& m, const double* x,
-                                                          const Desired d[2]) noexcept {
+                                                          const DesiredLanes& d) noexcept {
   const Batch<1> b{{&m}, {x}, Stride != 0 ? Stride : paper_stride(m), m.rbf.count};
   TermLanes<Lanes> a;
-  batch_terms<WithUBar>(b, d, a);
+  batch_terms<WithUBar>(b, d.q, d.qdot, a);
   return a;
 }
 
@@ -229,11 +240,12 @@ template <int Stride = 0>
 }
 
 [[gnu::always_inline]] inline void axis_terms_body(const VehicleModel& m, const double* x,
-                                                   const Desired d[2], AxisTerms out[2]) noexcept {
+                                                   const DesiredLanes& d,
+                                                   AxisTerms out[2]) noexcept {
   const TermLanes<Lanes> a = term_lanes(m, x, d);
   for (int axis = 0; axis < kAxes; ++axis) {
     AxisTerms& t = out[axis];
-    t.d = d[axis];
+    t.d = {d.q[axis], d.qdot[axis]};
     t.z1 = a.z1[axis];
     t.z2 = a.z2[axis];
     t.alpha = a.alpha[axis];
@@ -248,7 +260,7 @@ template <int Stride = 0>
 
 void axis_terms(const VehicleModel& m, const double* x, const Desired d[2],
                 AxisTerms out[2]) noexcept {
-  axis_terms_body(m, x, d, out);
+  axis_terms_body(m, x, {Lanes{d[0].q, d[1].q}, Lanes{d[0].qdot, d[1].qdot}}, out);
 }
 
 // Members of TimeTermsCache, as static functions a dispatched body can inline.
@@ -271,7 +283,9 @@ struct TimeTermsUpdate {
                                                    const HeldInputs& in, double t) noexcept {
     if (!c.disturbance_valid_ || t != c.t_disturbance_) disturbance(c, m.plant, t);
     if (!c.desired_valid_ || t != c.t_desired_) {
-      desired_body(m, ref, in, t, c.desired_);
+      const DesiredLanes d = desired_body(m, ref, in, t);
+      c.desired_q_ = d.q;
+      c.desired_qdot_ = d.qdot;
       c.t_desired_ = t;
       c.desired_valid_ = true;
     }
@@ -356,8 +370,7 @@ template <int Stride = 0>
                                                     const TimeTermsCache& tt, const double* x,
                                                     double* dx) noexcept {
   const int stride = Stride != 0 ? Stride : paper_stride(m);
-  const Desired d[kAxes] = {tt.desired(0), tt.desired(1)};
-  const TermLanes<Lanes> a = term_lanes<false, Stride>(m, x, d);
+  const TermLanes<Lanes> a = term_lanes<false, Stride>(m, x, {tt.desired_q(), tt.desired_qdot()});
   plant_rhs(m, in, tt, stride, x, dx);
   controller_rhs<Stride>(m, in, x, a, dx);
 }
@@ -384,10 +397,10 @@ constexpr int kPaperBasis = 5, kPaperStride = axis_size(kPaperBasis);
                                                          const double* const x[2],
                                                          double* const dx[2]) noexcept {
   const Batch<2> b{{m[0], m[1]}, {x[0], x[1]}, kPaperStride, kPaperBasis};
-  const Desired d[2 * kAxes] = {tt[0]->desired(0), tt[0]->desired(1), tt[1]->desired(0),
-                                tt[1]->desired(1)};
+  const Lanes q[2] = {tt[0]->desired_q(), tt[1]->desired_q()},
+              qdot[2] = {tt[0]->desired_qdot(), tt[1]->desired_qdot()};
   TermLanes<Lanes4> a;
-  if (!batch_terms<false>(b, d, a)) return false;
+  if (!batch_terms<false>(b, Batch<2>::join(q), Batch<2>::join(qdot), a)) return false;
   for (int v = 0; v < 2; ++v) plant_rhs(*m[v], *in[v], *tt[v], kPaperStride, x[v], dx[v]);
   batch_controller_rhs(b, in, a, dx);
   return true;
@@ -463,9 +476,7 @@ void vehicle_rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const He
 
 void ideal_control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                    double t, const double* x, double u_bar[2]) noexcept {
-  Desired d[kAxes];
-  desired_trajectories(m, ref, in, t, d);
-  const Lanes u = term_lanes(m, x, d).u_bar;
+  const Lanes u = term_lanes(m, x, desired_body(m, ref, in, t)).u_bar;
   u_bar[0] = u[0];
   u_bar[1] = u[1];
 }
@@ -479,9 +490,7 @@ namespace {
                                                       const HeldInputs& in, double t,
                                                       const double* x,
                                                       AxisTerms terms[2]) noexcept {
-  Desired d[kAxes];
-  desired_body(m, ref, in, t, d);
-  axis_terms_body(m, x, d, terms);
+  axis_terms_body(m, x, desired_body(m, ref, in, t), terms);
 }
 void ideal_control_sse2(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
                         double t, const double* x, AxisTerms terms[2]) noexcept {
@@ -509,9 +518,7 @@ PLATOON_TARGET_AVX2 void ideal_control_avx2(const VehicleModel& m, const Referen
     ya[slot::v] = xa[slot::v];
     for (int s = slot::p_hat; s < stride; ++s) ya[s] = xa[s] + h * da[s];
   }
-  Desired next[kAxes];
-  desired_body(m, ref, in, t + h, next);
-  const Lanes ub = term_lanes(m, y.data(), next).u_bar;
+  const Lanes ub = term_lanes(m, y.data(), desired_body(m, ref, in, t + h)).u_bar;
   for (int axis = 0; axis < kAxes; ++axis) u_dot[axis] = (ub[axis] - terms[axis].u_bar) / h;
 }
 void control_derivative_sse2(const VehicleModel& m, const ReferenceTrajectory& ref,

@@ -188,7 +188,11 @@ class TimeTermsCache {
     set_disturbance(p, t);
   }
   double disturbance(int axis) const noexcept { return disturbance_[axis]; }
-  const Desired& desired(int axis) const noexcept { return desired_[axis]; }
+  Desired desired(int axis) const noexcept { return {desired_q_[axis], desired_qdot_[axis]}; }
+  // (q_x, q_y) and (q̇_x, q̇_y): the lanes the right-hand side reads (a vector load each; the
+  // two Desired structs read into four lanes stalled on store forwarding).
+  simd::Lanes desired_q() const noexcept { return desired_q_; }
+  simd::Lanes desired_qdot() const noexcept { return desired_qdot_; }
 
  private:
   // The bodies of update() and set_disturbance(), which the dispatched right-hand side inlines
@@ -198,7 +202,7 @@ class TimeTermsCache {
   double t_disturbance_ = 0.0, t_desired_ = 0.0;
   bool disturbance_valid_ = false, desired_valid_ = false;
   double disturbance_[2] = {0, 0};
-  Desired desired_[2];
+  simd::Lanes desired_q_ = {0, 0}, desired_qdot_ = {0, 0};
   // sin and cos of the three disturbance angles at t_anchor_ (see update_disturbance), and the
   // plant's sines and rotation window (0.01/max|ω_k|) as of that anchor: a cache serves one
   // vehicle, whose plant does not change.
