@@ -56,7 +56,11 @@ Executor::Executor(const core::Scenario& s, ExecutorOptions o)
       record_ticks_(to_ticks(s.metrics.record_interval)) {
   const std::size_t n = model_.vehicles.size();
   vehicles_.resize(n);  // never resized again: an integrator may wrap each x in place
+  noise_prefix_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < core::kAxes; ++a)
+      noise_prefix_[i][static_cast<std::size_t>(a)] =
+          core::measurement_prefix(s.seed, model_.vehicles[i].id, a);
     vehicles_[i].held = core::initial_held(model_, s, static_cast<int>(i));
     vehicles_[i].x = core::initial_state(model_, s, static_cast<int>(i), vehicles_[i].held);
   }
@@ -185,17 +189,28 @@ void Executor::handle_sample(const Event& e, Sink&) {
   double r[2] = {NAN, NAN};
   if (distance) r[0] = model_.reference.at(t, 0).p, r[1] = model_.reference.at(t, 1).p;
   const std::size_t n = vehicles_.size();
+  for (std::size_t j = 0; j < std::min<std::size_t>(4, n); ++j) {  // the loop fetches from i + 4
+    core::prefetch(vehicles_[j]);
+    core::prefetch(model_.vehicles[j]);
+    integrator_->prefetch(j);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     // Vehicles in pairs (the integrator may step them together: Integrator::advance_two). The
     // results are advance(i)'s then advance(i + 1)'s; vehicle i + 1 is already at the instant
     // when vehicle i is sampled, which reads only vehicles up to i.
     if ((i & 1) == 0 && i + 1 < n) {
-      // The next pair's data (~1.2 KiB each) is on its way while this pair integrates: at
-      // 10,000 vehicles it comes from memory (core/prefetch.hpp).
-      for (std::size_t j = i + 2; j < std::min(i + 4, n); ++j) {
+      // Data ahead of its use, while this pair integrates: at 10,000 vehicles it comes from
+      // memory (core/prefetch.hpp). The pair after next's objects (~1.2 KiB each), and the next
+      // pair's neighbour packets and in-links, separate heap blocks whose addresses are read
+      // from those objects (fetched one pair ago, so reading them does not miss).
+      for (std::size_t j = i + 4; j < std::min(i + 6, n); ++j) {
         core::prefetch(vehicles_[j]);
         core::prefetch(model_.vehicles[j]);
         integrator_->prefetch(j);
+      }
+      for (std::size_t j = i + 2; j < std::min(i + 4, n); ++j) {
+        core::prefetch_array(vehicles_[j].held.neighbours);
+        core::prefetch_array(model_.vehicles[j].in);
       }
       advance_two(i, i + 1, tick);
     } else {
@@ -209,11 +224,9 @@ void Executor::handle_sample(const Event& e, Sink&) {
       continue;
     }
     double noise[2], offset[2] = {0.0, 0.0};
-    for (int a = 0; a < core::kAxes; ++a) {
-      noise[a] =
-          core::measurement_noise(scenario_.seed, model_.vehicles[i].id, a, k, model_.zeta_bar);
-      v.held.p_meas[a] = sensed_position(i, a, t) + noise[a];
-    }
+    for (int a = 0; a < core::kAxes; ++a)
+      noise[a] = core::measurement_noise(noise_prefix_[i][a], k, model_.zeta_bar);
+    for (int a = 0; a < core::kAxes; ++a) v.held.p_meas[a] = sensed_position(i, a, t) + noise[a];
     if (sensor_faults_ && !sensor_offsets_[i].empty()) {  // bias and spikes
       sensor_offset(i, k, tick, offset);
       for (int a = 0; a < core::kAxes; ++a) v.held.p_meas[a] += offset[a];

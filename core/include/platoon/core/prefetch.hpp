@@ -13,4 +13,13 @@ inline void prefetch(const T& object) noexcept {
   for (std::size_t offset = 0; offset < sizeof(T); offset += 64) __builtin_prefetch(p + offset);
 }
 
+// The elements of a contiguous container (std::vector), from its data pointer: the caller must
+// have the container object itself in cache, or reading the pointer misses.
+template <class C>
+inline void prefetch_array(const C& c) noexcept {
+  const char* p = reinterpret_cast<const char*>(c.data());
+  const std::size_t bytes = c.size() * sizeof(*c.data());
+  for (std::size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(p + offset);
+}
+
 }  // namespace platoon::core

@@ -181,6 +181,8 @@ class Executor {
   const core::TriggerPolicy& policy_;
   const bool policy_needs_udot_, policy_checks_;  // read once: two virtual calls fewer per event
   const bool senses_gap_;                         // the family's range sensor (docs/model.md §13)
+  // core::measurement_prefix of each vehicle and axis: a sample's draw is then one round.
+  std::vector<std::array<std::uint64_t, core::kAxes>> noise_prefix_;
   const bool channel_immediate_;  // Channel::immediate(): a trigger's receivers at its instant
   std::int64_t T_ticks_, duration_ticks_, record_ticks_;
   std::int64_t now_ = 0;
