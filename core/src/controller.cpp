@@ -298,8 +298,8 @@ void TimeTermsUpdate::rotate(TimeTermsCache& c, const PlantParams& p, double t) 
   double s[3];
   if (c.anchored_ && dt >= 0.0 && dt <= c.window_) {
     // Horner in x² with the Taylor coefficients as constants (multiplications only: the
-    // divisions by 6, 20, 42, … were ~8 % of a run), angles 0 and 1 in two lanes. |x| ≤ 0.01,
-    // so the first omitted terms, x⁹/9! and x¹⁰/10!, are below 10⁻²⁴.
+    // divisions by 6, 20, 42, … were ~8 % of a run). |x| ≤ 0.01, so the first omitted terms,
+    // x⁹/9! and x¹⁰/10!, are below 10⁻²⁴.
     constexpr double s3 = -1.0 / 6.0, s5 = 1.0 / 120.0, s7 = -1.0 / 5040.0;
     constexpr double c2 = -0.5, c4 = 1.0 / 24.0, c6 = -1.0 / 720.0, c8 = 1.0 / 40320.0;
     const auto turn = [&](auto x, auto sin_a, auto cos_a) {
@@ -308,12 +308,16 @@ void TimeTermsUpdate::rotate(TimeTermsCache& c, const PlantParams& p, double t) 
       const auto cx = 1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * c8)));
       return sin_a * cx + cos_a * sx;
     };
-    const simd::Lanes s01 = turn(simd::Lanes{d.omega[0], d.omega[1]} * dt,
-                                 simd::Lanes{c.anchor_sin_[0], c.anchor_sin_[1]},
-                                 simd::Lanes{c.anchor_cos_[0], c.anchor_cos_[1]});
-    s[0] = s01[0];
-    s[1] = s01[1];
-    s[2] = turn(d.omega[2] * dt, c.anchor_sin_[2], c.anchor_cos_[2]);
+    // The three angles in one four-lane vector (one AVX2 register; the scalar third angle was
+    // ~20 instructions per update).
+    using simd::Lanes4;
+    const Lanes4 s012 =
+        turn(Lanes4{d.omega[0], d.omega[1], d.omega[2], d.omega[2]} * dt,
+             Lanes4{c.anchor_sin_[0], c.anchor_sin_[1], c.anchor_sin_[2], c.anchor_sin_[2]},
+             Lanes4{c.anchor_cos_[0], c.anchor_cos_[1], c.anchor_cos_[2], c.anchor_cos_[2]});
+    s[0] = s012[0];
+    s[1] = s012[1];
+    s[2] = s012[2];
   } else {
     c.sines_ = disturbance_sines(p);
     const double w_max =
