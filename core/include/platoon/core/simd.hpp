@@ -75,17 +75,30 @@ enum class K : unsigned {
   not_sign,     // every bit but the sign
   count
 };
-struct alignas(32) Splat {
+// A union, so that a two- or four-lane constant is read as its own type (GCC defines reading
+// a union member other than the one written), and k returns a reference: a vector returned by
+// value would make every file including this header note -Wpsabi.
+union alignas(32) Splat {
   double v[4];
+  Lanes l2;
+  Lanes4 l4;
+  Bits b2;
+  Bits4 b4;
 };
 inline constexpr std::size_t kConstants = static_cast<std::size_t>(K::count);
 extern const std::array<Splat, kConstants> kSplats;
-// Constant i in every lane of V (Lanes, Lanes4) or of its bit vector.
+// Constant i in every lane of V (Lanes, Lanes4 or their bit vectors).
 template <class V>
-[[gnu::always_inline]] inline V k(K i) noexcept {
-  V v;
-  __builtin_memcpy(&v, kSplats[static_cast<std::size_t>(i)].v, sizeof v);
-  return v;
+[[gnu::always_inline]] inline const V& k(K i) noexcept {
+  const Splat& c = kSplats[static_cast<std::size_t>(i)];
+  if constexpr (std::is_same_v<V, Lanes>)
+    return c.l2;
+  else if constexpr (std::is_same_v<V, Lanes4>)
+    return c.l4;
+  else if constexpr (std::is_same_v<V, Bits>)
+    return c.b2;
+  else
+    return c.b4;
 }
 }  // namespace detail
 // Every lane v (a broadcast: V{} + v would be an addition, and turn −0 into +0).
