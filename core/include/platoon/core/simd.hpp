@@ -121,12 +121,24 @@ inline void store(double* x, int stride, int s, Lanes v) noexcept {
 inline Lanes pair(const double (&v)[2]) noexcept {
   return Lanes{v[0], v[1]};
 }
-// Whether every lane of a comparison is true.
+// Whether every lane of a comparison (each lane all ones or all zeros) is true.
 template <class M>
 [[gnu::always_inline]] inline bool all(const M& m) noexcept {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  // movmskpd gathers a two-lane half's sign bits in one instruction, SSE2 so valid under both
+  // instruction sets (core/isa.hpp); ANDing the extracted lanes took ~8 for four lanes, and the
+  // range and recurrence checks run several times per right-hand side.
+  if constexpr (sizeof(M) == sizeof(Lanes)) {
+    return __builtin_ia32_movmskpd((Lanes)m) == 3;
+  } else {
+    const Mask lo = __builtin_shufflevector(m, m, 0, 1), hi = __builtin_shufflevector(m, m, 2, 3);
+    return (__builtin_ia32_movmskpd((Lanes)lo) & __builtin_ia32_movmskpd((Lanes)hi)) == 3;
+  }
+#else
   auto r = m[0];
   for (unsigned j = 1; j < sizeof(M) / sizeof(r); ++j) r &= m[j];
   return r != 0;
+#endif
 }
 template <class V>
 [[gnu::always_inline]] inline V abs(V x) noexcept {
