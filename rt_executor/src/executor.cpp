@@ -13,6 +13,7 @@
 #include "platoon/core/error.hpp"
 #include "platoon/core/noise.hpp"
 #include "platoon/core/prefetch.hpp"
+#include "platoon/core/simd.hpp"
 #include "platoon/rt_executor/interrupt.hpp"
 
 namespace platoon::rt {
@@ -22,8 +23,6 @@ namespace {
 std::int64_t to_ticks(double seconds) {
   return static_cast<std::int64_t>(std::llround(seconds * 1e9));
 }
-
-constexpr std::uint32_t kExpHi = 0x7ff00000U;  // the exponent bits in a double's high word
 
 // The event kinds' names, in Executor::Kind order (divergence diagnostics, realtime.json).
 constexpr const char* kKindNames[] = {"sample", "trigger", "check", "packet", "record", "observe"};
@@ -126,36 +125,67 @@ std::string Divergence::message() const {
                      signal, value, last_events);
 }
 
+namespace {
+
+// Whether x[0 .. n) are all finite. x·0 is ±0 for a finite x and NaN for ±inf or NaN, so the sum
+// of the products is ±0 exactly when every entry is finite (the terms are zeros: no overflow);
+// two lanes, a multiplication and an addition per pair of entries, unrolled for the paper's
+// size (std::isfinite per entry, and then a screen of the array's words, each cost ~2–3 % of a
+// `linear` run).
+template <int N>
+[[gnu::always_inline]] inline bool finite_sum(const double* x, int n) noexcept {
+  const int size = N != 0 ? N : n;
+  core::simd::Lanes zeros = {0.0, 0.0};
+  for (int j = 0; j + 1 < size; j += 2) {
+    core::simd::Lanes pair;
+    std::memcpy(&pair, x + j, sizeof pair);
+    zeros += pair * 0.0;
+  }
+  if (size % 2 != 0) zeros[0] += x[size - 1] * 0.0;
+  return zeros[0] + zeros[1] == 0.0;
+}
+[[gnu::always_inline]] inline bool all_finite(const double* x, int n) noexcept {
+  constexpr int kPaperSize = core::kAxes * core::axis_size(5);
+  return n == kPaperSize ? finite_sum<kPaperSize>(x, n) : finite_sum<0>(x, n);
+}
+
+}  // namespace
+
 bool Executor::within_bounds(std::size_t i, std::int64_t tick, const double r[2]) {
+  const VehicleRuntime& v = vehicles_[i];
+  const core::VehicleModel& m = model_.vehicles[i];
+  if (all_finite(v.x.data(), m.state_size())) [[likely]] {
+    if (r == nullptr) return true;
+    const int stride = m.axis_stride();
+    bool inside = true;
+    for (int a = 0; a < core::kAxes; ++a) {
+      const double err = v.x[static_cast<std::size_t>(a * stride + core::slot::p)] -
+                         (r[a] + m.delta[static_cast<std::size_t>(a)]);
+      inside = inside && std::fabs(err) <= scenario_.metrics.divergence_bound;
+    }
+    if (inside) return true;
+  }
+  diagnose_divergence(i, tick, r);
+  return false;
+}
+
+void Executor::diagnose_divergence(std::size_t i, std::int64_t tick, const double r[2]) {
   static_assert(std::size(kKindNames) == kKinds, "a name for every event kind");
   const VehicleRuntime& v = vehicles_[i];
   const core::VehicleModel& m = model_.vehicles[i];
   const int n = m.state_size(), stride = m.axis_stride();
-  // Not finite ⇔ all 11 exponent bits set. Fast screen: test every 32-bit word of the fixed-size
-  // array for that pattern in its bits 20–30 (std::isfinite per entry cost ~3 % of a `linear`
-  // run). A high word with the pattern is a non-finite double; a low word can have it by chance
-  // (mantissa bits), so a flagged screen is confirmed exactly.
-  std::uint32_t words[2 * core::kMaxStateSize];
-  std::memcpy(words, v.x.data(), sizeof words);
-  std::uint32_t flagged = 0;
-  // (w & 0x7ff00000) + 0x00100000 carries into bit 31 exactly when all 11 bits are set: and,
-  // add, or only, which SSE2 has for 32-bit lanes (a compare-to-bool did not vectorise).
-  for (const std::uint32_t w : words) flagged |= (w & kExpHi) + 0x00100000U;
   int bad = -1, axis = -1;  // the first non-finite entry; the axis beyond the distance bound
-  if (flagged & 0x80000000U)
-    for (int j = 0; j < n && bad < 0; ++j)
-      if (!std::isfinite(v.x[static_cast<std::size_t>(j)])) bad = j;
+  for (int j = 0; j < n && bad < 0; ++j)
+    if (!std::isfinite(v.x[static_cast<std::size_t>(j)])) bad = j;
   double value = 0;
   if (bad >= 0) {
     value = v.x[static_cast<std::size_t>(bad)];
   } else {
-    if (r == nullptr) return true;
-    for (int a = 0; a < core::kAxes && axis < 0; ++a) {
+    for (int a = 0; a < core::kAxes && axis < 0 && r != nullptr; ++a) {
       const double err = v.x[static_cast<std::size_t>(a * stride + core::slot::p)] -
                          (r[a] + m.delta[static_cast<std::size_t>(a)]);
       if (!(std::fabs(err) <= scenario_.metrics.divergence_bound)) axis = a, value = err;
     }
-    if (axis < 0) return true;
   }
   // recent_next_ counts every dispatched event; the ring holds the last min(count, 8), oldest
   // at recent_next_ % 8 once it has wrapped.
@@ -174,7 +204,6 @@ bool Executor::within_bounds(std::size_t i, std::int64_t tick, const double r[2]
                      " [m] (bound metrics.divergence_bound = " +
                      fmt::format("{}", scenario_.metrics.divergence_bound) + ")",
       value, seconds(tick), last};
-  return false;
 }
 
 void Executor::handle_sample(const Event& e, Sink&) {

@@ -164,6 +164,9 @@ class Executor {
   // At a sample instant, after vehicle i was advanced: false (and divergence_ set) when it
   // diverged. r: the reference positions, or null to check finiteness only.
   bool within_bounds(std::size_t i, std::int64_t tick, const double r[2]);
+  // The slow path of within_bounds: which entry or axis, and the last events (divergence_).
+  [[gnu::noinline, gnu::cold]] void diagnose_divergence(std::size_t i, std::int64_t tick,
+                                                        const double r[2]);
   [[noreturn]] void refuse_event_budget(std::uint64_t events, std::uint64_t budget) const;
   void deliver(std::uint32_t link, const core::Packet& pk, std::int64_t tick, Sink& sink);
 
