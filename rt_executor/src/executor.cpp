@@ -218,11 +218,8 @@ void Executor::handle_sample(const Event& e, Sink&) {
   double r[2] = {NAN, NAN};
   if (distance) r[0] = model_.reference.at(t, 0).p, r[1] = model_.reference.at(t, 1).p;
   const std::size_t n = vehicles_.size();
-  for (std::size_t j = 0; j < std::min<std::size_t>(4, n); ++j) {  // the loop fetches from i + 4
-    core::prefetch(vehicles_[j]);
-    core::prefetch(model_.vehicles[j]);
-    integrator_->prefetch(j);
-  }
+  for (std::size_t j = 0; j < std::min<std::size_t>(4, n); ++j)  // the loop fetches from i + 4
+    prefetch_vehicle(j);
   for (std::size_t i = 0; i < n; ++i) {
     // Vehicles in pairs (the integrator may step them together: Integrator::advance_two). The
     // results are advance(i)'s then advance(i + 1)'s; vehicle i + 1 is already at the instant
@@ -232,11 +229,7 @@ void Executor::handle_sample(const Event& e, Sink&) {
       // memory (core/prefetch.hpp). The pair after next's objects (~1.2 KiB each), and the next
       // pair's neighbour packets and in-links, separate heap blocks whose addresses are read
       // from those objects (fetched one pair ago, so reading them does not miss).
-      for (std::size_t j = i + 4; j < std::min(i + 6, n); ++j) {
-        core::prefetch(vehicles_[j]);
-        core::prefetch(model_.vehicles[j]);
-        integrator_->prefetch(j);
-      }
+      for (std::size_t j = i + 4; j < std::min(i + 6, n); ++j) prefetch_vehicle(j);
       for (std::size_t j = i + 2; j < std::min(i + 4, n); ++j) {
         core::prefetch_array(vehicles_[j].held.neighbours);
         core::prefetch_array(model_.vehicles[j].in);
@@ -275,12 +268,16 @@ void Executor::handle_sample(const Event& e, Sink&) {
     queue_->insert(tick + T_ticks_, Phase::sample, 0, kSample, 0);
 }
 
-void Executor::prefetch_for(const Event& next) const noexcept {
-  if (next.key.vehicle == 0) return;  // a sample or record instant: all vehicles, in order
-  const std::size_t i = next.key.vehicle - 1;
+void Executor::prefetch_vehicle(std::size_t i) const noexcept {
   core::prefetch(vehicles_[i]);
   core::prefetch(model_.vehicles[i]);
   integrator_->prefetch(i);
+}
+
+void Executor::prefetch_for(const Event& next) const noexcept {
+  if (next.key.vehicle == 0) return;  // a sample or record instant: all vehicles, in order
+  const std::size_t i = next.key.vehicle - 1;
+  prefetch_vehicle(i);
   if (next.kind == kTrigger && link_offset_[i] < link_offset_[i + 1]) {
     const std::size_t receiver = links_[link_offset_[i]].receiver;
     core::prefetch(vehicles_[receiver]);

@@ -71,7 +71,7 @@ enum class K : unsigned {
   t5,           // 2/15
   t7,           // −17/315
   t9,           // 62/2835
-  sign,         // the sign bit (a bit pattern, read through bits<B>)
+  sign,         // the sign bit (a bit pattern: read as k<Bits> or k<Bits4>)
   not_sign,     // every bit but the sign
   count
 };

@@ -149,6 +149,8 @@ class Executor {
   void advance(std::size_t i, std::int64_t tick);
   // Asks for the data the handler of `next` will touch (core/prefetch.hpp).
   void prefetch_for(const Event& next) const noexcept;
+  // Vehicle i's objects: its runtime, its model and its integrator cache.
+  void prefetch_vehicle(std::size_t i) const noexcept;
   // advance(i, tick) and advance(j, tick) in one integrator call (Integrator::advance_two).
   void advance_two(std::size_t i, std::size_t j, std::int64_t tick);
   // At vehicle i's trigger: i and every receiver its packet reaches at this instant (which
