@@ -379,9 +379,6 @@ template <int Stride = 0>
   controller_rhs<Stride>(m, in, x, a, dx);
 }
 
-// ℓ = 5, the paper's network and every built-in scenario's: 12 entries per axis.
-constexpr int kPaperBasis = 5, kPaperStride = axis_size(kPaperBasis);
-
 // vehicle_rhs_body with the compile-time layout when the vehicle has it.
 [[gnu::always_inline]] inline void vehicle_rhs_any_layout(const VehicleModel& m,
                                                           const HeldInputs& in,

@@ -145,8 +145,8 @@ template <int N>
   return zeros[0] + zeros[1] == 0.0;
 }
 [[gnu::always_inline]] inline bool all_finite(const double* x, int n) noexcept {
-  constexpr int kPaperSize = core::kAxes * core::axis_size(5);
-  return n == kPaperSize ? finite_sum<kPaperSize>(x, n) : finite_sum<0>(x, n);
+  using core::kPaperStateSize;
+  return n == kPaperStateSize ? finite_sum<kPaperStateSize>(x, n) : finite_sum<0>(x, n);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
   }
 
  private:
-  static constexpr int kPaperSize = core::kAxes * core::axis_size(5);  // ℓ = 5
+  static constexpr int kPaperSize = core::kPaperStateSize;
   // Size: the state size when known at compile time (the paper family with ℓ = 5, the most
   // common layout: loops without remainders), or 0 for m.state_size().
   template <int Size>

@@ -28,6 +28,10 @@ constexpr int axis_size(int basis) {
   return slot::w + basis;
 }
 inline constexpr int kMaxStateSize = kAxes * axis_size(kMaxBasis);
+// ℓ = 5, the paper's network and every built-in scenario's: the layout the hot paths compile for
+// (12 entries per axis block, 24 in all).
+inline constexpr int kPaperBasis = 5, kPaperStride = axis_size(kPaperBasis),
+                     kPaperStateSize = kAxes * kPaperStride;
 // The name of state entry j in a layout of `stride` entries per axis ("v_hat_x", "W_y[2]"), for
 // diagnostics.
 std::string state_name(int j, int stride);

@@ -110,14 +110,6 @@ template <class V>
     return V{v, v, v, v};
 }
 
-// Lane a of an interleaved pair of axis blocks: (x[s], x[stride + s]).
-inline Lanes load(const double* x, int stride, int s) noexcept {
-  return Lanes{x[s], x[stride + s]};
-}
-inline void store(double* x, int stride, int s, Lanes v) noexcept {
-  x[s] = v[0];
-  x[stride + s] = v[1];
-}
 inline Lanes pair(const double (&v)[2]) noexcept {
   return Lanes{v[0], v[1]};
 }
