@@ -1,14 +1,14 @@
 include(GoogleTest)
 
 platoon_add_test(test_core
-  SOURCES core/test_reference.cpp core/test_noise.cpp core/test_rbf.cpp core/test_simd.cpp core/test_controller.cpp
+  SOURCES core/test_reference.cpp core/test_noise.cpp core/test_rbf.cpp core/test_simd.cpp core/test_controller.cpp core/test_reference_rhs.cpp
           core/test_trigger.cpp core/test_topology.cpp core/test_scenario.cpp
   LIBS platoon::core LABELS core)
 
 platoon_add_test(test_rt_executor
   SOURCES rt_executor/test_event_queue.cpp rt_executor/test_channel.cpp rt_executor/test_executor.cpp
           rt_executor/test_fast_nvector.cpp rt_executor/test_faults.cpp
-          rt_executor/test_controllers.cpp
+          rt_executor/test_controllers.cpp rt_executor/test_conformance.cpp
   LIBS platoon::rt_executor rapidcheck rapidcheck_gtest LABELS rt_executor
   # rapidcheck: an explicit case count per property (not the library default).
   ENV "RC_PARAMS=max_success=100")

@@ -13,10 +13,19 @@ Registry<ControllerFamily>& controller_families() {
   return registry;
 }
 
-const ControllerFamily& family_of(const VehicleModel& m) noexcept {
-  if (m.controller) return *m.controller;
-  static const ControllerFamily* const paper = controller_families().find("paper");
-  return *paper;
+std::string state_name(const VehicleModel& m, int j) {
+  const int a = j / m.stride, k = j % m.stride;
+  const PlantModel& plant = plant_of(m);
+  const EntryName e =
+      k < plant.size() ? EntryName{plant.entry_name(k)} : family_of(m).entry_name(m, k);
+  std::string name(e.base);
+  name += a == 0 ? "_x" : "_y";
+  if (e.index >= 0) {
+    name += '[';
+    name += std::to_string(e.index);
+    name += ']';
+  }
+  return name;
 }
 
 }  // namespace platoon::core

@@ -1,5 +1,4 @@
 #include "plants/builtin.hpp"
-#include "platoon/core/controller.hpp"
 #include "platoon/core/plant_model.hpp"
 
 namespace platoon::core {

@@ -1,5 +1,8 @@
 #include "platoon/core/platoon.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "platoon/core/noise.hpp"
 
 namespace platoon::core {
@@ -19,8 +22,6 @@ PlatoonModel build_platoon(const Scenario& s) {
   pm.family = &controller_family(s.controller.family);
   pm.plant = &plant_model(s.plant.kind);
   const int n = static_cast<int>(s.vehicles.size());
-  const RbfNetwork rbf = RbfNetwork::evenly_spaced(s.controller.rbf.count, s.controller.rbf.lo,
-                                                   s.controller.rbf.hi, s.controller.rbf.width);
   pm.vehicles.resize(n);
   pm.out.resize(n);
   for (int i = 1; i <= n; ++i) {
@@ -45,11 +46,6 @@ PlatoonModel build_platoon(const Scenario& s) {
     m.plant.du_max[1] = s.plant.du_max[1];
     for (const ForcePulse& f : s.faults.force_pulses)
       if (f.vehicle == i) m.plant.pulses.push_back({f.start, f.end, {f.force[0], f.force[1]}});
-    const ControllerSpec& c = s.controller;
-    m.gains = ControllerGains{{c.K1[0], c.K1[1]}, {c.K2[0], c.K2[1]}, c.C1,     c.C2,
-                              s.observer.L1,      s.observer.L2,      c.Gamma,  c.sigma_W,
-                              c.gamma_Theta,      c.sigma_Theta,      c.epsilon};
-    m.rbf = rbf;
     m.delta[0] = vs.delta[0];
     m.delta[1] = vs.delta[1];
     m.b = topo.pinned(i) ? 1.0 : 0.0;
@@ -59,9 +55,14 @@ PlatoonModel build_platoon(const Scenario& s) {
     pm.out[i - 1] = topo.out_neighbours(i);
     m.controller = pm.family;
     m.plant_model = pm.plant;
-    m.point_mass = pm.plant == &plant_model("point-mass");
     pm.family->configure(s, m);
     m.stride = pm.family->axis_stride(m);
+    if (m.stride < pm.plant->size() || m.stride > kMaxAxisStride)
+      throw std::logic_error(
+          "controller family '" + s.controller.family + "' lays out " + std::to_string(m.stride) +
+          " entries per axis on plant '" + s.plant.kind + "' (" + std::to_string(pm.plant->size()) +
+          " of them the plant's); a state block holds " + std::to_string(pm.plant->size()) +
+          " to " + std::to_string(kMaxAxisStride));
   }
   pm.headway = n > 0 ? pm.family->headway(pm.vehicles.front()) : 0.0;
   return pm;

@@ -5,14 +5,17 @@
 #include <cmath>
 #include <limits>
 
+#include "platoon/core/paper_controller.hpp"
+
 namespace platoon::proofs {
 
-using core::slot::p;
-using core::slot::p_hat;
-using core::slot::theta;
-using core::slot::v;
-using core::slot::v_hat;
-using core::slot::w;
+// The Lyapunov function of the paper's proof reads the paper family's state and gains.
+using core::paper_slot::p;
+using core::paper_slot::p_hat;
+using core::paper_slot::theta;
+using core::paper_slot::v;
+using core::paper_slot::v_hat;
+using core::paper_slot::w;
 
 Eigen::MatrixXd solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q) {
   const Eigen::Index n = A.rows();
@@ -67,20 +70,21 @@ IdealWeights fit_ideal_weights(const core::RbfNetwork& rbf, const core::PlantPar
 double lyapunov_term(const core::VehicleModel& m, const rt::SampleRow& row,
                      const Eigen::Matrix2d& P_o, const AxisWeights& ideal, bool with_weights) {
   const int stride = m.axis_stride();
+  const core::PaperConstants& pc = core::paper_constants(m);
   double V = 0;
   for (int a = 0; a < core::kAxes; ++a) {
     const double* x = row.x.data() + a * stride;
     Eigen::Vector2d e(x[p] - x[p_hat], x[v] - x[v_hat]);
     V += 0.5 * row.z1[a] * row.z1[a] + 0.5 * row.z2[a] * row.z2[a] + 0.5 * e.dot(P_o * e);
     if (!with_weights) continue;
-    if (m.gains.Gamma > 0)
-      for (int k = 0; k < m.rbf.count; ++k) {
+    if (pc.gains.Gamma > 0)
+      for (int k = 0; k < pc.rbf.count; ++k) {
         const double wt = ideal[a].w[static_cast<std::size_t>(k)] - x[w + k];
-        V += 0.5 * wt * wt / m.gains.Gamma;
+        V += 0.5 * wt * wt / pc.gains.Gamma;
       }
-    if (m.gains.gamma_Theta > 0) {
+    if (pc.gains.gamma_Theta > 0) {
       const double tt = ideal[a].theta - x[theta];
-      V += 0.5 * tt * tt / m.gains.gamma_Theta;
+      V += 0.5 * tt * tt / pc.gains.gamma_Theta;
     }
   }
   return V;
@@ -95,7 +99,8 @@ LyapunovSeries lyapunov_series(const core::PlatoonModel& pm, const rt::Recording
   s.t.resize(K);
   s.V.assign(K, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Matrix2d P_o = observer_lyapunov(pm.vehicles[i].gains.L1, pm.vehicles[i].gains.L2);
+    const Eigen::Matrix2d P_o = observer_lyapunov(core::paper_constants(pm.vehicles[i]).gains.L1,
+                                                  core::paper_constants(pm.vehicles[i]).gains.L2);
     for (std::size_t k = 0; k < K; ++k)
       s.V[k] += lyapunov_term(pm.vehicles[i], rec.samples[i][k], P_o, ideal[i], with_weights);
   }

@@ -15,6 +15,7 @@
 #include "platoon/core/prefetch.hpp"
 #include "platoon/core/simd.hpp"
 #include "platoon/rt_executor/interrupt.hpp"
+#include "state_size.hpp"
 
 namespace platoon::rt {
 
@@ -129,7 +130,7 @@ namespace {
 
 // Whether x[0 .. n) are all finite. x·0 is ±0 for a finite x and NaN for ±inf or NaN, so the sum
 // of the products is ±0 exactly when every entry is finite (the terms are zeros: no overflow);
-// two lanes, a multiplication and an addition per pair of entries, unrolled for the paper's
+// two lanes, a multiplication and an addition per pair of entries, unrolled for the state's
 // size (std::isfinite per entry, and then a screen of the array's words, each cost ~2–3 % of a
 // `linear` run).
 template <int N>
@@ -145,8 +146,8 @@ template <int N>
   return zeros[0] + zeros[1] == 0.0;
 }
 [[gnu::always_inline]] inline bool all_finite(const double* x, int n) noexcept {
-  using core::kPaperStateSize;
-  return n == kPaperStateSize ? finite_sum<kPaperStateSize>(x, n) : finite_sum<0>(x, n);
+  return with_state_size(n,
+                         [&](auto size) PLATOON_INLINE_LAMBDA { return finite_sum<size()>(x, n); });
 }
 
 }  // namespace
@@ -199,7 +200,7 @@ void Executor::diagnose_divergence(std::size_t i, std::int64_t tick, const doubl
   }
   divergence_ = Divergence{
       m.id,
-      bad >= 0 ? core::state_name(bad, stride)
+      bad >= 0 ? core::state_name(m, bad)
                : std::string("distance from the formation point, ") + (axis == 0 ? "x" : "y") +
                      " [m] (bound metrics.divergence_bound = " +
                      fmt::format("{}", scenario_.metrics.divergence_bound) + ")",

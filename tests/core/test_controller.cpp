@@ -5,6 +5,7 @@
 #include <cstring>
 #include <random>
 
+#include "platoon/core/paper_controller.hpp"
 #include "platoon/core/plant_model.hpp"
 #include "platoon/core/platoon.hpp"
 
@@ -14,8 +15,7 @@ namespace {
 
 // A vehicle with no neighbours, pinned to a reference at rest at 0, and no learning.
 VehicleModel lone_vehicle() {
-  VehicleModel m;
-  m.rbf = RbfNetwork::evenly_spaced(5, -12, 12, 2.5);
+  VehicleModel m = paper_vehicle(RbfNetwork::evenly_spaced(5, -12, 12, 2.5));
   m.b = 1.0;
   m.c = 1.0;
   return m;
@@ -41,14 +41,14 @@ Packet sent(double t_s, std::array<double, 2> p_hat, std::array<double, 2> v_hat
 // (20 − 100 t) e^{−10 t}, whose L1 norm is 1 + 2e^{−2} ≈ 1.271, so |e_p − curve| ≤ 1.271 v T.
 TEST(Observer, ErrorDecaysLikeDoublePoleAtMinusTen) {
   VehicleModel m = lone_vehicle();
-  m.gains.Gamma = 0.0;
+  paper_constants(m).gains.Gamma = 0.0;
   const auto ref = still_reference();
   HeldInputs in;
   const double v = 10.0, ep0 = 1.0, ev0 = 0.5;
   StateVector x{};
   const int s = m.axis_stride();
-  x[slot::p_hat] = -ep0;  // truth p(0) = 0
-  x[slot::v_hat] = v - ev0;
+  x[paper_slot::p_hat] = -ep0;  // truth p(0) = 0
+  x[paper_slot::v_hat] = v - ev0;
   const double T = 1e-3, h = T / 10;
   for (int k = 0; k < 1000; ++k) {
     in.p_meas[0] = v * k * T;  // exact sample of the truth, held for one period
@@ -63,11 +63,11 @@ TEST(Observer, ErrorDecaysLikeDoublePoleAtMinusTen) {
       vehicle_rhs(m, ref, in, t + h / 2, y.data(), k3.data());
       for (int i = 0; i < 2 * s; ++i) y[i] = x[i] + h * k3[i];
       vehicle_rhs(m, ref, in, t + h, y.data(), k4.data());
-      for (int i = slot::p_hat; i <= slot::v_hat; ++i)
+      for (int i = paper_slot::p_hat; i <= paper_slot::v_hat; ++i)
         x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
     }
     const double t = (k + 1) * T;
-    const double ep = v * t - x[slot::p_hat];
+    const double ep = v * t - x[paper_slot::p_hat];
     const double want = (ep0 + (ev0 - 10 * ep0) * t) * std::exp(-10 * t);
     ASSERT_NEAR(ep, want, (1.0 + 2.0 * std::exp(-2.0)) * v * T) << "t = " << t;
   }
@@ -94,10 +94,10 @@ TEST(Controller, IdealControlByHand) {
   VehicleModel m = lone_vehicle();
   HeldInputs in;
   StateVector x{};
-  x[slot::p_hat] = 1.0;
-  x[slot::v_hat] = 2.0;
-  x[slot::varphi] = -1.0;
-  x[slot::theta] = 0.5;
+  x[paper_slot::p_hat] = 1.0;
+  x[paper_slot::v_hat] = 2.0;
+  x[paper_slot::varphi] = -1.0;
+  x[paper_slot::theta] = 0.5;
   double u[2];
   ideal_control(m, still_reference(), in, 0.0, x.data(), u);
   EXPECT_NEAR(u[0], -1.0 - 105.0 + 8.0 * (-0.5) - 0.5 * std::tanh(30.0), 1e-12);
@@ -241,8 +241,8 @@ TEST(Controller, RotatedDisturbanceMatchesDirectSines) {
   }
 }
 
-// The paper's right-hand side inlines the point-mass plant (VehicleModel::point_mass); through
-// the registered plant it must give the same bits.
+// The paper's right-hand side inlines the point-mass plant (PaperConstants::inline_point_mass);
+// through the registered plant it must give the same bits.
 TEST(Controller, InlinedPointMassEqualsTheRegisteredPlant) {
   VehicleModel m = lone_vehicle();
   const auto ref = still_reference();
@@ -254,8 +254,7 @@ TEST(Controller, InlinedPointMassEqualsTheRegisteredPlant) {
   for (int j = 0; j < m.state_size(); ++j) x[static_cast<std::size_t>(j)] = 0.1 * (j + 1);
   StateVector inlined{}, dispatched{};
   vehicle_rhs(m, ref, in, 1.25, x.data(), inlined.data());
-  m.point_mass = false;
-  m.plant_model = &plant_model("point-mass");
+  paper_constants(m).inline_point_mass = false;
   vehicle_rhs(m, ref, in, 1.25, x.data(), dispatched.data());
   EXPECT_EQ(std::memcmp(inlined.data(), dispatched.data(), sizeof inlined), 0);
 }
@@ -270,9 +269,11 @@ TEST(Controller, PairedRhsGivesEachVehiclesBits) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int basis : {5, 3}) {
     VehicleModel a = pm.vehicles[1], b = pm.vehicles[3];
-    b.gains.K1[0] = 2.5;  // the lanes carry each vehicle's own gains
-    b.gains.Gamma = 7.0;
-    if (basis != 5) a.rbf = b.rbf = RbfNetwork::evenly_spaced(basis, -12, 12, 2.5);
+    paper_constants(b).gains.K1[0] = 2.5;  // the lanes carry each vehicle's own gains
+    paper_constants(b).gains.Gamma = 7.0;
+    if (basis != 5)
+      paper_constants(a).rbf = paper_constants(b).rbf =
+          RbfNetwork::evenly_spaced(basis, -12, 12, 2.5);
     const HeldInputs ha = initial_held(pm, s, 1), hb = initial_held(pm, s, 3);
     for (int trial = 0; trial < 300; ++trial) {
       StateVector xa{}, xb{};
@@ -280,7 +281,7 @@ TEST(Controller, PairedRhsGivesEachVehiclesBits) {
         xa[static_cast<std::size_t>(j)] = 10.0 * u(rng);
         xb[static_cast<std::size_t>(j)] = 10.0 * u(rng);
       }
-      if (trial % 7 == 0) xa[slot::v_hat] = 200.0;  // |d_0| > 26: the direct formula
+      if (trial % 7 == 0) xa[paper_slot::v_hat] = 200.0;  // |d_0| > 26: the direct formula
       const double ta = 0.37 + 0.01 * trial, tb = 0.5 + 0.013 * trial;
       StateVector one_a{}, one_b{}, two_a{}, two_b{};
       TimeTermsCache ca, cb, pa, pb;

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "platoon/core/paper_controller.hpp"
 #include "platoon/io/scenario_io.hpp"
 #include "platoon/proofs_numeric/random_case.hpp"
 #include "platoon/proofs_numeric/verification.hpp"
@@ -68,7 +69,7 @@ struct Trace {
       r.x[static_cast<std::size_t>(st + core::slot::p)] =
           pm.reference.at(r.t, 1).p + pm.vehicles[0].delta[1];
       for (int a = 0; a < 2; ++a)  // perfect estimates: no observer-error term in V
-        r.x[static_cast<std::size_t>(a * st + core::slot::p_hat)] =
+        r.x[static_cast<std::size_t>(a * st + core::paper_slot::p_hat)] =
             r.x[static_cast<std::size_t>(a * st + core::slot::p)];
       r.z1[0] = z(r.t);
       rec.samples[0].push_back(r);
@@ -201,7 +202,7 @@ TEST(C3, UltimateBound) {
   EXPECT_NEAR(v[0].time, 16.0, 1e-9);
   Trace nan;
   nan.samples([](double) { return 0.0; }, [](double) { return 0.0; });
-  nan.rec.samples[0][1800].x[core::slot::v_hat] = NAN;
+  nan.rec.samples[0][1800].x[core::paper_slot::v_hat] = NAN;
   v = nan.check("C3");
   EXPECT_FALSE(v[0].pass);
   EXPECT_FALSE(v[1].pass);

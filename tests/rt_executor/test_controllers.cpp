@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "platoon/core/controller_family.hpp"
 #include "platoon/core/error.hpp"
@@ -151,4 +152,32 @@ TEST(Controllers, MismatchedPlantOrTopologyIsRefusedByName) {
     set(bad);
     EXPECT_NE(error_of(bad).find(field), std::string::npos) << field << ": " << error_of(bad);
   }
+}
+
+// A diverging vehicle is reported with its own family's and plant's state names. With a time
+// headway of 10 µs, the CACC filter h ξ̇ = −ξ + k_p e + k_d ė + u_{i−1} has its pole at
+// −10⁵ s⁻¹, and rk4's 1 ms step multiplies ξ by |R(−100)| ≈ 4·10⁶ per step: ξ overflows within
+// ~50 ms, long before the next periodic trigger (T_p = 1 s) could hand it to the plant, so ξ of
+// a follower's x axis is the first entry that is not finite. (Named by the paper's layout, the
+// fourth entry of a block was "v_hat".)
+TEST(Controllers, DivergenceNamesTheFamilysOwnState) {
+  core::Scenario s = base_for(core::controller_family("cacc"));
+  s.duration = 1.0;
+  s.metrics.t_settle = 0.5;
+  s.controller.cacc.h = 1e-5;
+  s.trigger.T_p = 1.0;
+  rt::Executor ex(s);
+  rt::Sink none;
+  const rt::RunResult r = ex.run(none);
+  ASSERT_TRUE(r.divergence.has_value());
+  EXPECT_GE(r.divergence->vehicle, 2);
+  EXPECT_LT(r.divergence->t, 0.2);
+  EXPECT_EQ(r.divergence->signal, "xi_x") << r.divergence->message();
+  // The names of every entry of a CACC vehicle on linear-lag, axis by axis.
+  const core::PlatoonModel pm = core::build_platoon(s);
+  std::vector<std::string> names;
+  for (int j = 0; j < pm.vehicles[1].state_size(); ++j)
+    names.push_back(core::state_name(pm.vehicles[1], j));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"p_x", "v_x", "a_x", "xi_x", "p_y", "v_y", "a_y", "xi_y"}));
 }

@@ -23,6 +23,18 @@ namespace platoon::core {
 
 namespace {
 
+// The family's per-vehicle constants (VehicleModel::constants).
+struct CaccGains {
+  double k_p = 0.2, k_d = 0.7, h = 0.5;
+  double lane_kp = 1.0, lane_kd = 2.0;
+  bool feedforward = true;  // false: ACC (no u_{i−1} term)
+  double d_r = 0.0;         // standstill distance δ_{i−1,x} − δ_{i,x} [m]
+  int predecessor = -1;     // index into VehicleModel::in of AV<id−1>'s link; −1: none
+};
+const CaccGains& gains_of(const VehicleModel& m) noexcept {
+  return m.constants.get<CaccGains>();
+}
+
 class Cacc final : public ControllerFamily {
  public:
   explicit Cacc(bool feedforward) : feedforward_(feedforward) {}
@@ -86,17 +98,20 @@ class Cacc final : public ControllerFamily {
     const CaccSpec& c = s.controller.cacc;
     const double d_r =
         m.id > 1 ? s.vehicles[static_cast<std::size_t>(m.id - 2)].delta[0] - m.delta[0] : 0.0;
-    m.cacc = {c.k_p, c.k_d, c.h, c.lane_kp, c.lane_kd, feedforward_, d_r};
-    m.predecessor = -1;
+    CaccGains g{c.k_p, c.k_d, c.h, c.lane_kp, c.lane_kd, feedforward_, d_r, -1};
     for (std::size_t k = 0; k < m.in.size(); ++k)
-      if (m.in[k].j == m.id - 1) m.predecessor = static_cast<int>(k);
+      if (m.in[k].j == m.id - 1) g.predecessor = static_cast<int>(k);
+    m.constants.emplace(g);
   }
 
   int axis_stride(const VehicleModel& m) const noexcept override {
     return plant_of(m).size() + 1;  // the plant's entries, then ξ
   }
+  EntryName entry_name(const VehicleModel&, int) const noexcept override {
+    return {"xi"};  // the law's filter state ξ = ū (the one entry after the plant's)
+  }
   bool senses_gap() const noexcept override { return true; }
-  double headway(const VehicleModel& m) const noexcept override { return m.cacc.h; }
+  double headway(const VehicleModel& m) const noexcept override { return gains_of(m).h; }
 
   void initial_state(const PlatoonModel& pm, const Scenario& s, int index, const HeldInputs&,
                      double* x) const override {
@@ -118,9 +133,9 @@ class Cacc final : public ControllerFamily {
       plant.rhs(m.plant, a, x + a * stride, in.u[a], tt.disturbance(a), dx + a * stride);
       dx[a * stride + stride - 1] = 0.0;
     }
-    if (m.id > 1 && m.cacc.h > 0.0) {  // the filter h ξ̇ = −ξ + k_p e + k_d ė + u_{i−1}
+    if (m.id > 1 && gains_of(m).h > 0.0) {  // the filter h ξ̇ = −ξ + k_p e + k_d ė + u_{i−1}
       const Law l = follower_law(m, in, x);
-      dx[stride - 1] = (l.target - x[stride - 1]) / m.cacc.h;
+      dx[stride - 1] = (l.target - x[stride - 1]) / gains_of(m).h;
     }
   }
 
@@ -136,13 +151,14 @@ class Cacc final : public ControllerFamily {
         at.z1 = l.e;
         at.z2 = l.e_dot;
         at.d = {xa[slot::p] + l.e, xa[slot::v] + l.e_dot};
-        at.u_bar = m.cacc.h > 0.0 ? xa[stride - 1] : l.target;
+        at.u_bar = gains_of(m).h > 0.0 ? xa[stride - 1] : l.target;
         continue;
       }
       // AV1's longitudinal tracking and every vehicle's lane keeping: PD on the reference.
       const ReferenceSample r = ref.at(t, a);
-      const double kp = a == 0 ? m.cacc.k_p : m.cacc.lane_kp;
-      const double kd = a == 0 ? m.cacc.k_d : m.cacc.lane_kd;
+      const CaccGains& g = gains_of(m);
+      const double kp = a == 0 ? g.k_p : g.lane_kp;
+      const double kd = a == 0 ? g.k_d : g.lane_kd;
       at.d = {r.p + m.delta[a], r.v};
       at.z1 = at.d.q - in.p_meas[a];
       at.z2 = r.v - xa[slot::v];
@@ -170,12 +186,12 @@ class Cacc final : public ControllerFamily {
     double e, e_dot, target;  // target: k_p e + k_d ė + u_{i−1}
   };
   Law follower_law(const VehicleModel& m, const HeldInputs& in, const double* x) const noexcept {
-    const CaccGains& g = m.cacc;
+    const CaccGains& g = gains_of(m);
     Law l;
     l.e = in.gap - g.d_r - g.h * x[slot::v];
     l.e_dot = in.gap_rate - g.h * x[plant_of(m).acceleration_slot()];
     const double u_prev =
-        g.feedforward ? in.neighbours[static_cast<std::size_t>(m.predecessor)].u[0] : 0.0;
+        g.feedforward ? in.neighbours[static_cast<std::size_t>(g.predecessor)].u[0] : 0.0;
     l.target = g.k_p * l.e + g.k_d * l.e_dot + u_prev;
     return l;
   }

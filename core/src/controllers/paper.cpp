@@ -2,13 +2,45 @@
 // and adaptive laws (§8), through the pure functions of core/controller.hpp.
 #include "builtin.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
+#include "platoon/core/paper_controller.hpp"
 #include "platoon/core/platoon.hpp"
 
 namespace platoon::core {
 
 namespace {
+
+namespace ps = paper_slot;
+
+// What C3 reports of the paper's state (docs/claims.md): the observer errors on either axis,
+// ‖Ŵ‖ over both axes' weights, and |Θ̂|.
+double observer_position_error(const VehicleModel& m, const double* x) noexcept {
+  const int st = m.axis_stride();
+  return std::max(std::fabs(x[ps::p] - x[ps::p_hat]), std::fabs(x[st + ps::p] - x[st + ps::p_hat]));
+}
+double observer_velocity_error(const VehicleModel& m, const double* x) noexcept {
+  const int st = m.axis_stride();
+  return std::max(std::fabs(x[ps::v] - x[ps::v_hat]), std::fabs(x[st + ps::v] - x[st + ps::v_hat]));
+}
+double weight_norm(const VehicleModel& m, const double* x) noexcept {
+  const int st = m.axis_stride();
+  double wn = 0;
+  for (int a = 0; a < kAxes; ++a)
+    for (int k = 0; k < paper_constants(m).rbf.count; ++k)
+      wn += x[a * st + ps::w + k] * x[a * st + ps::w + k];
+  return std::sqrt(wn);
+}
+double theta_magnitude(const VehicleModel& m, const double* x) noexcept {
+  const int st = m.axis_stride();
+  return std::max(std::fabs(x[ps::theta]), std::fabs(x[st + ps::theta]));
+}
+constexpr ReportedSignal kReported[] = {{"|p-p^|", observer_position_error},
+                                        {"|v-v^|", observer_velocity_error},
+                                        {"|W^|", weight_norm},
+                                        {"Theta^", theta_magnitude}};
 
 class Paper final : public ControllerFamily {
  public:
@@ -23,11 +55,30 @@ class Paper final : public ControllerFamily {
            "and needs a plant of 2 states per axis such as point-mass; '" +
            std::string(plant.name()) + "' has " + std::to_string(plant.size());
   }
-  int axis_stride(const VehicleModel& m) const noexcept override { return axis_size(m.rbf.count); }
-  int estimate_slot(int which) const noexcept override {
-    return which == 0 ? slot::p_hat : slot::v_hat;
+  // The gains of controller and observer, and the network, the same for every vehicle.
+  void configure(const Scenario& s, VehicleModel& m) const override {
+    const ControllerSpec& c = s.controller;
+    PaperConstants pc;
+    pc.gains = ControllerGains{{c.K1[0], c.K1[1]}, {c.K2[0], c.K2[1]}, c.C1,     c.C2,
+                               s.observer.L1,      s.observer.L2,      c.Gamma,  c.sigma_W,
+                               c.gamma_Theta,      c.sigma_Theta,      c.epsilon};
+    pc.rbf = RbfNetwork::evenly_spaced(c.rbf.count, c.rbf.lo, c.rbf.hi, c.rbf.width);
+    pc.inline_point_mass = &plant_of(m) == &point_mass_plant();
+    m.constants.emplace(pc);
   }
-  bool adaptive_backstepping() const noexcept override { return true; }
+  int axis_stride(const VehicleModel& m) const noexcept override {
+    return axis_size(paper_constants(m).rbf.count);
+  }
+  EntryName entry_name(const VehicleModel&, int k) const noexcept override {
+    static constexpr std::string_view names[] = {"p",   "v",      "p_hat",    "v_hat",
+                                                 "phi", "varphi", "Theta_hat"};
+    if (k < ps::w) return {names[k]};
+    return {"W_hat", k - ps::w};
+  }
+  int estimate_slot(int which) const noexcept override {
+    return which == 0 ? ps::p_hat : ps::v_hat;
+  }
+  std::span<const ReportedSignal> reported_signals() const noexcept override { return kReported; }
 
   // Truth and estimates from the scenario, φ(0) = q̇_i(0), ϕ(0) = α(0), Ŵ(0) = 0, Θ̂(0) = 0
   // (docs/model.md §8).
@@ -39,11 +90,11 @@ class Paper final : public ControllerFamily {
     for (int a = 0; a < kAxes; ++a) {
       double* xa = x + a * stride;
       plant_of(m).initial_state(vs.p0[a], vs.v0[a], xa);
-      xa[slot::p_hat] = vs.p_hat0[a];
-      xa[slot::v_hat] = vs.v_hat0[a];
+      xa[ps::p_hat] = vs.p_hat0[a];
+      xa[ps::v_hat] = vs.v_hat0[a];
       const Desired d = desired_trajectory(m, pm.reference, held, 0.0, a);
-      xa[slot::phi] = d.qdot;
-      xa[slot::varphi] = -m.gains.K1[a] * (vs.p_hat0[a] - d.q);
+      xa[ps::phi] = d.qdot;
+      xa[ps::varphi] = -paper_constants(m).gains.K1[a] * (vs.p_hat0[a] - d.q);
     }
   }
   void rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
@@ -70,6 +121,15 @@ class Paper final : public ControllerFamily {
 
 std::unique_ptr<ControllerFamily> make_paper_controller() {
   return std::make_unique<Paper>();
+}
+
+VehicleModel paper_vehicle(const RbfNetwork& rbf, const ControllerGains& gains) {
+  VehicleModel m;
+  m.controller = &controller_family("paper");
+  m.plant_model = &point_mass_plant();
+  m.constants.emplace(PaperConstants{gains, rbf, true});
+  m.stride = axis_size(rbf.count);
+  return m;
 }
 
 }  // namespace platoon::core

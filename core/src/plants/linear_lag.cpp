@@ -16,6 +16,9 @@ class LinearLag final : public PlantModel {
   }
   int size() const noexcept override { return 3; }
   int acceleration_slot() const noexcept override { return 2; }
+  std::string_view entry_name(int k) const noexcept override {
+    return k == 2 ? "a" : PlantModel::entry_name(k);
+  }
   void rhs(const PlantParams& p, int, const double* xa, double u, double d,
            double* dxa) const noexcept override {
     dxa[0] = xa[1];

@@ -7,11 +7,7 @@ namespace platoon::proofs {
 namespace {
 
 using core::slot::p;
-using core::slot::p_hat;
-using core::slot::theta;
 using core::slot::v;
-using core::slot::v_hat;
-using core::slot::w;
 
 class C3Uub final : public Claim {
  public:
@@ -29,8 +25,10 @@ class C3Uub final : public Claim {
     for (std::size_t i = 0; i < n; ++i) {
       const core::VehicleModel& m = r.model.vehicles[i];
       const int st = m.axis_stride();
-      const bool paper = r.model.family->adaptive_backstepping();
-      double b_long = 0, b_lat = 0, b_z1 = 0, b_z2 = 0, b_ep = 0, b_ev = 0, b_w = 0, b_th = 0;
+      // The family's own signals (the paper's observer errors, ‖Ŵ‖, Θ̂), reported only.
+      const std::span<const core::ReportedSignal> signals = r.model.family->reported_signals();
+      std::vector<double> b_signal(signals.size(), 0.0);
+      double b_long = 0, b_lat = 0, b_z1 = 0, b_z2 = 0;
       double t_long = NAN, t_lat = NAN, settle_long = 0;
       bool finite = true;
       for (std::size_t k = 0; k < r.rec.samples[i].size(); ++k) {
@@ -46,28 +44,18 @@ class C3Uub final : public Claim {
         if (s.t < ms.t_settle) continue;
         if (std::fabs(e_long) > b_long) b_long = std::fabs(e_long), t_long = s.t;
         if (std::fabs(e_lat) > b_lat) b_lat = std::fabs(e_lat), t_lat = s.t;
-        double wn = 0;
         for (int a = 0; a < 2; ++a) {
-          const double* x = s.x.data() + a * st;
           b_z1 = std::max(b_z1, std::fabs(s.z1[a]));
           b_z2 = std::max(b_z2, std::fabs(s.z2[a]));
-          if (!paper) continue;  // the observer, Θ̂ and Ŵ exist in the paper's family only
-          b_ep = std::max(b_ep, std::fabs(x[p] - x[p_hat]));
-          b_ev = std::max(b_ev, std::fabs(x[v] - x[v_hat]));
-          b_th = std::max(b_th, std::fabs(x[theta]));
-          for (int k2 = 0; k2 < m.rbf.count; ++k2) wn += x[w + k2] * x[w + k2];
         }
-        b_w = std::max(b_w, std::sqrt(wn));
+        for (std::size_t j = 0; j < signals.size(); ++j)
+          b_signal[j] = std::max(b_signal[j], signals[j].value(m, s.x.data()));
       }
-      const std::string others =
-          paper ? fmt::format(
-                      "ultimate bounds after t_settle: |z1| {:.3g}, |z2| {:.3g}, |p-p^| "
-                      "{:.3g}, |v-v^| {:.3g}, |W^| {:.3g}, Theta^ {:.3g}; all finite: {}",
-                      b_z1, b_z2, b_ep, b_ev, b_w, b_th, finite ? "yes" : "NO")
-                : fmt::format(
-                      "ultimate bounds after t_settle: |z1| {:.3g}, |z2| {:.3g}; all "
-                      "finite: {}",
-                      b_z1, b_z2, finite ? "yes" : "NO");
+      std::string others =
+          fmt::format("ultimate bounds after t_settle: |z1| {:.3g}, |z2| {:.3g}", b_z1, b_z2);
+      for (std::size_t j = 0; j < signals.size(); ++j)
+        others += fmt::format(", {} {:.3g}", signals[j].label, b_signal[j]);
+      others += fmt::format("; all finite: {}", finite ? "yes" : "NO");
       const int av = static_cast<int>(i + 1);
       Verdict lg = make_verdict(name(), "ultimate |longitudinal error| [m]", av, b_long,
                                 Sense::at_most, ms.spacing_uub);

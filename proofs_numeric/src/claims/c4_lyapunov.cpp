@@ -2,6 +2,7 @@
 // (α, β) fitted so that β/α ≤ V(t_settle). Also a diagnostic row, reported: the same check on V
 // without the weight-error terms, which tells whether a failure comes from them.
 #include "builtin.hpp"
+#include "platoon/core/paper_controller.hpp"
 #include "platoon/proofs_numeric/numerics.hpp"
 
 namespace platoon::proofs {
@@ -76,10 +77,9 @@ class C4Lyapunov final : public Claim {
            "reported as a diagnostic";
   }
   bool explain_always() const noexcept override { return true; }
-  // V is built from the paper's z1, z2, observer errors, W̃ and Θ̃ (docs/claims.md C4).
-  bool applies_to(const core::ControllerFamily& f) const override {
-    return f.adaptive_backstepping();
-  }
+  // V is built from the paper's z1, z2, observer errors, W̃ and Θ̃ (docs/claims.md C4): a claim
+  // about the paper's family, which reads its state and constants.
+  bool applies_to(const core::ControllerFamily& f) const override { return f.name() == "paper"; }
   // Finding (2) of docs/verification.md: V ≈ ½‖W*‖²/Γ does not decay without persistent
   // excitation, so C4 fails on almost every case; it is reported there, not asserted.
   bool expected_on_random_cases(const RunRecord&) const override { return false; }
@@ -97,7 +97,8 @@ class C4Lyapunov final : public Claim {
           lo = std::min(lo, vel);
           hi = std::max(hi, vel);
         }
-        ideal[i][static_cast<std::size_t>(a)] = fit_ideal_weights(m.rbf, m.plant, a, lo, hi);
+        ideal[i][static_cast<std::size_t>(a)] =
+            fit_ideal_weights(core::paper_constants(m).rbf, m.plant, a, lo, hi);
       }
     }
     Fit d;

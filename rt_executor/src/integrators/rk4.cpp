@@ -1,5 +1,6 @@
 // `rk4`: the classic fourth-order Runge–Kutta method with a fixed step ≤ h_max (docs/model.md
 // §11); the segment loop is FixedStepIntegrator's.
+#include "../state_size.hpp"
 #include "builtin.hpp"
 #include "platoon/core/isa.hpp"
 
@@ -23,9 +24,8 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
   }
 
  private:
-  static constexpr int kPaperSize = core::kPaperStateSize;
-  // Size: the state size when known at compile time (the paper family with ℓ = 5, the most
-  // common layout: loops without remainders), or 0 for m.state_size().
+  // Size: the state size when known at compile time (with_state_size: loops without
+  // remainders), or 0 for m.state_size().
   template <int Size>
   [[gnu::always_inline]] inline void step_body(std::size_t i, const core::VehicleModel& m,
                                                const core::HeldInputs& held, double t, double h,
@@ -55,17 +55,15 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
   }
   void step_sse2(std::size_t i, const core::VehicleModel& m, const core::HeldInputs& held, double t,
                  double h, double* x) {
-    if (m.state_size() == kPaperSize)
-      step_body<kPaperSize>(i, m, held, t, h, x);
-    else
-      step_body<0>(i, m, held, t, h, x);
+    with_state_size(m.state_size(), [&](auto size) PLATOON_INLINE_LAMBDA {
+      step_body<size()>(i, m, held, t, h, x);
+    });
   }
   PLATOON_TARGET_AVX2 void step_avx2(std::size_t i, const core::VehicleModel& m,
                                      const core::HeldInputs& held, double t, double h, double* x) {
-    if (m.state_size() == kPaperSize)
-      step_body<kPaperSize>(i, m, held, t, h, x);
-    else
-      step_body<0>(i, m, held, t, h, x);
+    with_state_size(m.state_size(), [&](auto size) PLATOON_INLINE_LAMBDA {
+      step_body<size()>(i, m, held, t, h, x);
+    });
   }
 
  public:
@@ -75,7 +73,7 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
   void step_two(std::size_t i, const core::VehicleModel& mi, const core::HeldInputs& heldi,
                 double ti, double hi, double* xi, std::size_t j, const core::VehicleModel& mj,
                 const core::HeldInputs& heldj, double tj, double hj, double* xj) {
-    if (avx2_ && mi.state_size() == kPaperSize && mj.state_size() == kPaperSize) {
+    if (avx2_ && mi.state_size() == mj.state_size()) {
       step_two_avx2(i, mi, heldi, ti, hi, xi, j, mj, heldj, tj, hj, xj);
     } else {
       step(i, mi, heldi, ti, hi, xi);
@@ -89,7 +87,19 @@ class Rk4 final : public FixedStepIntegrator<Rk4> {
                                          double* xi, std::size_t j, const core::VehicleModel& mj,
                                          const core::HeldInputs& heldj, double tj, double hj,
                                          double* xj) {
-    constexpr int size = kPaperSize;
+    with_state_size(mi.state_size(), [&](auto size) PLATOON_INLINE_LAMBDA {
+      step_two_body<size()>(i, mi, heldi, ti, hi, xi, j, mj, heldj, tj, hj, xj);
+    });
+  }
+  // Both vehicles have one layout, of Size entries (0: known at run time only).
+  template <int Size>
+  [[gnu::always_inline]] inline void step_two_body(std::size_t i, const core::VehicleModel& mi,
+                                                   const core::HeldInputs& heldi, double ti,
+                                                   double hi, double* xi, std::size_t j,
+                                                   const core::VehicleModel& mj,
+                                                   const core::HeldInputs& heldj, double tj,
+                                                   double hj, double* xj) {
+    const int size = Size != 0 ? Size : mi.state_size();
     core::StateVector k1i, k2i, k3i, k4i, yi, k1j, k2j, k3j, k4j, yj;
     rhs_two(i, j, mi, mj, heldi, heldj, ti, tj, xi, xj, k1i.data(), k1j.data());
     stage_input(yi, xi, 0.5 * hi, k1i, size);

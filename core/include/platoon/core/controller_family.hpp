@@ -17,19 +17,36 @@
 //     control().
 // Every trigger policy works with every family: a policy sees only u, ū and u̇̂.
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "platoon/core/controller.hpp"
 #include "platoon/core/plant_model.hpp"
+#include "platoon/core/reference.hpp"
 #include "platoon/core/registry.hpp"
+#include "platoon/core/time_terms.hpp"
+#include "platoon/core/vehicle.hpp"
 
 namespace platoon::core {
 
 struct PlatoonModel;
 struct Scenario;
 class Topology;
+
+// The name of a state entry within an axis block: `base`, and an index for an entry of an
+// array (state_name adds the axis: "v_hat_x", "W_hat_y[2]").
+struct EntryName {
+  std::string_view base;
+  int index = -1;
+};
+
+// A signal of a family's own state whose ultimate bound C3 reports beside the formation errors
+// (the paper's observer errors, ‖Ŵ‖, Θ̂): a label, and its value at a vehicle's state x.
+struct ReportedSignal {
+  std::string_view label;
+  double (*value)(const VehicleModel& m, const double* x) noexcept;
+};
 
 class ControllerFamily {
  public:
@@ -49,11 +66,15 @@ class ControllerFamily {
   virtual std::vector<std::string> validation_errors(const Scenario&, const Topology*) const {
     return {};
   }
-  // Copies the family's constants from the scenario into m (after the common fields are set).
+  // Writes the family's constants into m.constants from the scenario (after the common fields,
+  // the plant and the links are set).
   virtual void configure(const Scenario&, VehicleModel&) const {}
 
-  // Entries per axis block: the plant's, then the family's.
+  // Entries per axis block: the plant's, then the family's (at most kMaxAxisStride).
   virtual int axis_stride(const VehicleModel& m) const noexcept = 0;
+  // The name of the family's entry k of an axis block (plant_of(m).size() <= k < stride), for
+  // diagnostics (state_name).
+  virtual EntryName entry_name(const VehicleModel& m, int k) const noexcept = 0;
   // Whether the sample instants refresh HeldInputs::gap and gap_rate (a range sensor).
   virtual bool senses_gap() const noexcept { return false; }
   // The slots of p̂ and v̂ within an axis block: what the packets carry and the csv/metrics call
@@ -62,9 +83,8 @@ class ControllerFamily {
   // The constant time headway h of the spacing policy p_{i−1} − p_i = d_r + h v_i (0: constant
   // spacing); the spacing error of metrics, C3 and C7 subtracts h v_i (platoon.hpp).
   virtual double headway(const VehicleModel&) const noexcept { return 0.0; }
-  // Whether the state holds the paper's observer, filters, Θ̂ and Ŵ (docs/model.md §6–§8): C3's
-  // bounded-state and C4's Lyapunov checks read them and apply only then.
-  virtual bool adaptive_backstepping() const noexcept { return false; }
+  // The signals of the family's state whose ultimate bounds C3 reports (none by default).
+  virtual std::span<const ReportedSignal> reported_signals() const noexcept { return {}; }
 
   // x(0) of vehicle `index` (the whole state vector, plant entries included).
   virtual void initial_state(const PlatoonModel& pm, const Scenario& s, int index,
@@ -102,8 +122,11 @@ inline const ControllerFamily& controller_family(std::string_view name) {
   return controller_families().get(name, "controller.family");
 }
 
-// The family of a model built by hand (nullptr) is the paper's.
-const ControllerFamily& family_of(const VehicleModel& m) noexcept;
+// A vehicle's family. Inline: sinks ask for it at every sample.
+inline const ControllerFamily& family_of(const VehicleModel& m) noexcept {
+  assert(m.controller != nullptr);
+  return *m.controller;
+}
 
 // Registers a family defined outside core from its own file:
 //   PLATOON_REGISTER_CONTROLLER(MyFamily);

@@ -22,6 +22,12 @@ class PlantModel {
   virtual std::string_view summary() const noexcept = 0;
   // Entries per axis (≥ 2: p, v, then the plant's own).
   virtual int size() const noexcept = 0;
+  // The name of entry k of an axis block (k < size()), for diagnostics: "p" and "v", then the
+  // plant's own.
+  virtual std::string_view entry_name(int k) const noexcept {
+    static constexpr std::string_view common[] = {"p", "v"};
+    return k < 2 ? common[k] : "plant_state";
+  }
   // The slot of the acceleration state, or −1 when the plant has none (a controller that reads
   // its own acceleration needs one).
   virtual int acceleration_slot() const noexcept { return -1; }
@@ -43,6 +49,9 @@ Registry<PlantModel>& plant_models();
 inline const PlantModel& plant_model(std::string_view name) {
   return plant_models().get(name, "plant.kind");
 }
+
+// The built-in point-mass plant (the paper's family inlines its right-hand side).
+const PlantModel& point_mass_plant() noexcept;
 
 // Registers a plant defined outside core from its own file:
 //   PLATOON_REGISTER_PLANT(MyPlant);

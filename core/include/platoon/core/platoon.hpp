@@ -4,11 +4,11 @@
 // state lives in the executor.
 #include <vector>
 
-#include "platoon/core/controller.hpp"
 #include "platoon/core/controller_family.hpp"
 #include "platoon/core/plant_model.hpp"
 #include "platoon/core/scenario.hpp"
 #include "platoon/core/trigger_policy.hpp"
+#include "platoon/core/vehicle.hpp"
 
 namespace platoon::core {
 
@@ -46,9 +46,8 @@ inline double lateral_error(const PlatoonModel& pm, std::size_t i, double p_y,
 // Validates first (throws InputError); then builds.
 PlatoonModel build_platoon(const Scenario& s);
 
-// x(0) of vehicle i (index into s.vehicles), by its controller family (for the paper's: truth,
-// estimates, φ(0) = q̇_i(0), ϕ(0) = α(0), Ŵ(0) = 0, Θ̂(0) = 0, docs/model.md §8), with the
-// neighbours' initial estimates and u_j = 0 (§5).
+// x(0) of vehicle i (index into s.vehicles), by its controller family (ControllerFamily::
+// initial_state), with the neighbours' initial estimates and u_j = 0 (docs/model.md §5).
 StateVector initial_state(const PlatoonModel& pm, const Scenario& s, int index,
                           const HeldInputs& held);
 // The initial held values: measurement p(0) + ζ(0), u = 0, neighbour packets at t = 0 and, for

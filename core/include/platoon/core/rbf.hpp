@@ -42,8 +42,10 @@ struct RbfNetwork {
   //
   // Evenly spaced centres, d_k = (z − μ_k)/η = d_0 − kΔ: ψ_{k+1}/ψ_k = exp(2Δd_k − Δ²)
   // = R s^k with R = exp(2Δd_0 − Δ²) and s = exp(−2Δ²) a constant, so two exponentials per
-  // call instead of ℓ (the RBFs were ~30 % of a run). The relative error is a few 1e-15, as
-  // for the direct formula, whose argument d² carries a rounding error of that size too. Far
+  // call instead of ℓ (the RBFs were ~30 % of a run). The relative error is up to ~4e-14 for
+  // v̂ in [−14, 14] (168 ε for ψ_4 at ℓ = 5, against long double), as for the direct formula
+  // (165 ε), whose argument d² carries a rounding error of d² ε: the exponents' roundings, not
+  // the method, set it (tests/core/test_reference_rhs.cpp bounds both by them). Far
   // from the centres (|d_0| ≥ 26, where ψ_0 would leave the normal range) a lane falls back to
   // the direct formula; the other lane keeps the recurrence.
   //

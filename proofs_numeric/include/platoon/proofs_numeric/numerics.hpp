@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "platoon/core/platoon.hpp"
+#include "platoon/core/rbf.hpp"
 #include "platoon/rt_executor/recorder.hpp"
 
 namespace platoon::proofs {

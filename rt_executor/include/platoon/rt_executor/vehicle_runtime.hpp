@@ -3,14 +3,14 @@
 // const, this is what changes. Only the executor writes it; integrators advance x, sinks read.
 #include <cstdint>
 
-#include "platoon/core/controller.hpp"
+#include "platoon/core/vehicle.hpp"
 #include "platoon/core/trigger.hpp"
 #include "platoon/rt_executor/event_queue.hpp"
 
 namespace platoon::rt {
 
 struct VehicleRuntime {
-  core::StateVector x{};     // truth, observer, filters, weights at time `tick`
+  core::StateVector x{};     // the plant's and the family's entries at time `tick`
   core::HeldInputs held;     // ZOH measurement, applied input, neighbour packets
   std::int64_t tick = 0;     // ns; the time x is at
   EventHandle next_trigger;  // pending scheduled trigger (self, periodic)

@@ -1,82 +1,33 @@
-#include "platoon/core/controller.hpp"
+// The paper family's laws (docs/model.md §6–§8): the observer, the command filters, the
+// adaptive laws and ū, in two-lane vectors (one lane per axis) and, for a pair of vehicles, in
+// four AVX2 lanes; each compiled for SSE2 and AVX2 (core/isa.hpp).
+#include <cmath>
 
-#include "platoon/core/controller_family.hpp"
+#include "../time_terms_body.hpp"
 #include "platoon/core/isa.hpp"
+#include "platoon/core/paper_controller.hpp"
 #include "platoon/core/plant_model.hpp"
 #include "platoon/core/simd.hpp"
 
-#include <cmath>
-
 namespace platoon::core {
-
-namespace {
-// The paper's layout (axis_size): what VehicleModel::axis_stride() is for this family, without
-// its branch for hand-built models (one per call of axis_terms, ~1 % of a run).
-int paper_stride(const VehicleModel& m) noexcept {
-  return axis_size(m.rbf.count);
-}
-}  // namespace
-
-std::string state_name(int j, int stride) {
-  static const char* const names[] = {"p", "v", "p_hat", "v_hat", "phi", "varphi", "Theta_hat"};
-  const int a = j / stride, k = j % stride;
-  const std::string axis = a == 0 ? "x" : "y";
-  if (k < slot::w) return std::string(names[k]) + "_" + axis;
-  return "W_hat_" + axis + "[" + std::to_string(k - slot::w) + "]";
-}
 
 namespace {
 
 using simd::Lanes;
 
-// q and q̇ of both axes, in lanes.
-struct DesiredLanes {
-  Lanes q, qdot;
-};
-
-[[gnu::always_inline]] inline DesiredLanes desired_body(const VehicleModel& m,
-                                                        const ReferenceTrajectory& ref,
-                                                        const HeldInputs& in, double t) noexcept {
-  Lanes sp = {0.0, 0.0}, sv = {0.0, 0.0};
-  for (std::size_t k = 0; k < m.in.size(); ++k) {
-    // predict_neighbour on both axes (the same operations in the same order)
-    const Packet& pk = in.neighbours[k];
-    const double s = t - pk.t_s;
-    const Lanes u = simd::pair(pk.u);
-    sp += simd::pair(pk.p_hat) + simd::pair(pk.v_hat) * s + 0.5 * u * s * s -
-          simd::pair(m.in[k].delta);
-    sv += simd::pair(pk.v_hat) + u * s;
-  }
-  if (m.b != 0.0) {
-    const ReferenceSample rx = ref.at(t, 0), ry = ref.at(t, 1);
-    sp += m.b * Lanes{rx.p, ry.p};
-    sv += m.b * Lanes{rx.v, ry.v};
-  }
-  if (m.inv_c != 0.0) {  // c a power of two: the same bits as the division (controller.hpp)
-    sp *= m.inv_c;
-    sv *= m.inv_c;
-  } else {
-    sp /= m.c;
-    sv /= m.c;
-  }
-  return {simd::pair(m.delta) + sp, sv};
+// The paper's layout (axis_size): VehicleModel::axis_stride() for this family, from the
+// constants the right-hand side reads anyway.
+[[gnu::always_inline]] inline int paper_stride(const VehicleModel& m) noexcept {
+  return axis_size(paper_constants(m).rbf.count);
+}
+[[gnu::always_inline]] inline const ControllerGains& gains_of(const VehicleModel& m) noexcept {
+  return paper_constants(m).gains;
+}
+[[gnu::always_inline]] inline const RbfNetwork& rbf_of(const VehicleModel& m) noexcept {
+  return paper_constants(m).rbf;
 }
 
 }  // namespace
-
-void desired_trajectories(const VehicleModel& m, const ReferenceTrajectory& ref,
-                          const HeldInputs& in, double t, Desired d[2]) noexcept {
-  const DesiredLanes l = desired_body(m, ref, in, t);
-  d[0] = {l.q[0], l.qdot[0]};
-  d[1] = {l.q[1], l.qdot[1]};
-}
-
-Desired desired_trajectory(const VehicleModel& m, const ReferenceTrajectory& ref,
-                           const HeldInputs& in, double t, int axis) noexcept {
-  Desired d[kAxes];
-  desired_trajectories(m, ref, in, t, d);
-  return d[axis];
-}
 
 namespace {
 
@@ -112,10 +63,10 @@ struct Batch {
       for (int a = 0; a < kAxes; ++a) dx[v][a * stride + s] = value[2 * v + a];
   }
   [[gnu::always_inline]] V gain(double ControllerGains::*g) const noexcept {
-    return lanes([&](int v, int) { return m[v]->gains.*g; });
+    return lanes([&](int v, int) { return gains_of(*m[v]).*g; });
   }
   [[gnu::always_inline]] V gain(double (ControllerGains::*g)[2]) const noexcept {
-    return lanes([&](int v, int a) { return (m[v]->gains.*g)[a]; });
+    return lanes([&](int v, int a) { return (gains_of(*m[v]).*g)[a]; });
   }
   // Each vehicle's two lanes side by side.
   [[gnu::always_inline]] static V join(const Lanes (&l)[N]) noexcept {
@@ -143,18 +94,20 @@ struct TermLanes {
 template <int N, class V>
 [[gnu::always_inline]] inline bool network(const Batch<N>& b, V v_hat, TermLanes<V>& a) noexcept {
   if constexpr (N == 1) {
-    a.nn = b.m[0]->rbf.evaluate(v_hat, b.x[0] + slot::w, b.x[0] + b.stride + slot::w, a.psi);
+    a.nn = rbf_of(*b.m[0]).evaluate(v_hat, b.x[0] + paper_slot::w,
+                                    b.x[0] + b.stride + paper_slot::w, a.psi);
     return true;
   } else {
-    const RbfNetwork::Recurrence r0 = b.m[0]->rbf.recurrence(), r1 = b.m[1]->rbf.recurrence();
+    const RbfNetwork::Recurrence r0 = rbf_of(*b.m[0]).recurrence(),
+                                 r1 = rbf_of(*b.m[1]).recurrence();
     if (!r0.ready || !r1.ready) return false;
     const auto both = [](double c0, double c1) { return V{c0, c0, c1, c1}; };
-    const double* const w[4] = {b.x[0] + slot::w, b.x[0] + b.stride + slot::w, b.x[1] + slot::w,
-                                b.x[1] + b.stride + slot::w};
+    const double* const w[4] = {b.x[0] + paper_slot::w, b.x[0] + b.stride + paper_slot::w,
+                                b.x[1] + paper_slot::w, b.x[1] + b.stride + paper_slot::w};
     simd::Mask4 ok;
     a.nn = RbfNetwork::recurrence_lanes(
         v_hat, both(r0.mu0, r1.mu0), both(r0.inv_width, r1.inv_width), both(r0.spacing, r1.spacing),
-        both(r0.ratio_step, r1.ratio_step), b.m[0]->rbf.count, w, a.psi, ok);
+        both(r0.ratio_step, r1.ratio_step), rbf_of(*b.m[0]).count, w, a.psi, ok);
     return simd::all(ok);
   }
 }
@@ -166,8 +119,9 @@ template <int N, class V>
 template <bool WithUBar, int N, class V = typename Batch<N>::V>
 [[gnu::always_inline]] inline bool batch_terms(const Batch<N>& b, V q, V qdot,
                                                TermLanes<V>& a) noexcept {
-  const V p_hat = b.load(slot::p_hat), v_hat = b.load(slot::v_hat), phi = b.load(slot::phi),
-          varphi = b.load(slot::varphi), theta = b.load(slot::theta);
+  const V p_hat = b.load(paper_slot::p_hat), v_hat = b.load(paper_slot::v_hat),
+          phi = b.load(paper_slot::phi), varphi = b.load(paper_slot::varphi),
+          theta = b.load(paper_slot::theta);
   a.qdot = qdot;
   a.z1 = p_hat - q;
   a.alpha = -b.gain(&ControllerGains::K1) * a.z1;
@@ -186,7 +140,7 @@ template <bool WithUBar, int N, class V = typename Batch<N>::V>
 template <bool WithUBar = true, int Stride = 0>
 [[gnu::always_inline]] inline TermLanes<Lanes> term_lanes(const VehicleModel& m, const double* x,
                                                           const DesiredLanes& d) noexcept {
-  const Batch<1> b{{&m}, {x}, Stride != 0 ? Stride : paper_stride(m), m.rbf.count};
+  const Batch<1> b{{&m}, {x}, Stride != 0 ? Stride : paper_stride(m), rbf_of(m).count};
   TermLanes<Lanes> a;
   batch_terms<WithUBar>(b, d.q, d.qdot, a);
   return a;
@@ -197,11 +151,12 @@ template <bool WithUBar = true, int Stride = 0>
   a.qdot = Lanes{t[0].d.qdot, t[1].d.qdot};
   a.z1 = Lanes{t[0].z1, t[1].z1};
   a.z2 = Lanes{t[0].z2, t[1].z2};
-  a.alpha = Lanes{t[0].alpha, t[1].alpha};
-  a.nn = Lanes{t[0].nn, t[1].nn};
-  a.tanh_z2 = Lanes{t[0].tanh_z2, t[1].tanh_z2};
+  a.alpha = Lanes{t[0].scratch[paper_terms::alpha], t[1].scratch[paper_terms::alpha]};
+  a.nn = Lanes{t[0].scratch[paper_terms::nn], t[1].scratch[paper_terms::nn]};
+  a.tanh_z2 = Lanes{t[0].scratch[paper_terms::tanh_z2], t[1].scratch[paper_terms::tanh_z2]};
   a.u_bar = Lanes{t[0].u_bar, t[1].u_bar};
-  for (int k = 0; k < basis; ++k) a.psi[k] = Lanes{t[0].psi[k], t[1].psi[k]};
+  for (int k = 0; k < basis; ++k)
+    a.psi[k] = Lanes{t[0].scratch[paper_terms::psi + k], t[1].scratch[paper_terms::psi + k]};
   return a;
 }
 
@@ -212,20 +167,21 @@ template <int N, class V>
                                                         const HeldInputs* const in[N],
                                                         const TermLanes<V>& a,
                                                         double* const dx[N]) noexcept {
-  const V p_hat = b.load(slot::p_hat), v_hat = b.load(slot::v_hat), phi = b.load(slot::phi),
-          varphi = b.load(slot::varphi), theta = b.load(slot::theta);
+  const V p_hat = b.load(paper_slot::p_hat), v_hat = b.load(paper_slot::v_hat),
+          phi = b.load(paper_slot::phi), varphi = b.load(paper_slot::varphi),
+          theta = b.load(paper_slot::theta);
   const V innov = Batch<N>::held(in, &HeldInputs::p_meas) - p_hat;
-  b.store(dx, slot::p_hat, v_hat + b.gain(&ControllerGains::L1) * innov);
-  b.store(dx, slot::v_hat,
+  b.store(dx, paper_slot::p_hat, v_hat + b.gain(&ControllerGains::L1) * innov);
+  b.store(dx, paper_slot::v_hat,
           Batch<N>::held(in, &HeldInputs::u) + a.nn + b.gain(&ControllerGains::L2) * innov);
-  b.store(dx, slot::phi, b.gain(&ControllerGains::C1) * (a.qdot - phi));
-  b.store(dx, slot::varphi, b.gain(&ControllerGains::C2) * (a.alpha - varphi));
-  b.store(dx, slot::theta,
+  b.store(dx, paper_slot::phi, b.gain(&ControllerGains::C1) * (a.qdot - phi));
+  b.store(dx, paper_slot::varphi, b.gain(&ControllerGains::C2) * (a.alpha - varphi));
+  b.store(dx, paper_slot::theta,
           b.gain(&ControllerGains::gamma_Theta) *
               (a.z2 * a.tanh_z2 - b.gain(&ControllerGains::sigma_Theta) * theta));
   const V gamma = b.gain(&ControllerGains::Gamma), sigma = b.gain(&ControllerGains::sigma_W);
   for (int k = 0; k < b.basis; ++k)
-    b.store(dx, slot::w + k, gamma * (a.psi[k] * a.z2 - sigma * b.load(slot::w + k)));
+    b.store(dx, paper_slot::w + k, gamma * (a.psi[k] * a.z2 - sigma * b.load(paper_slot::w + k)));
 }
 
 // One vehicle's.
@@ -233,7 +189,7 @@ template <int Stride = 0>
 [[gnu::always_inline]] inline void controller_rhs(const VehicleModel& m, const HeldInputs& in,
                                                   const double* x, const TermLanes<Lanes>& a,
                                                   double* dx) noexcept {
-  const Batch<1> b{{&m}, {x}, Stride != 0 ? Stride : paper_stride(m), m.rbf.count};
+  const Batch<1> b{{&m}, {x}, Stride != 0 ? Stride : paper_stride(m), rbf_of(m).count};
   const HeldInputs* const held[1] = {&in};
   double* const out[1] = {dx};
   batch_controller_rhs(b, held, a, out);
@@ -248,11 +204,11 @@ template <int Stride = 0>
     t.d = {d.q[axis], d.qdot[axis]};
     t.z1 = a.z1[axis];
     t.z2 = a.z2[axis];
-    t.alpha = a.alpha[axis];
-    t.nn = a.nn[axis];
-    t.tanh_z2 = a.tanh_z2[axis];
+    t.scratch[paper_terms::alpha] = a.alpha[axis];
+    t.scratch[paper_terms::nn] = a.nn[axis];
+    t.scratch[paper_terms::tanh_z2] = a.tanh_z2[axis];
     t.u_bar = a.u_bar[axis];
-    for (int k = 0; k < m.rbf.count; ++k) t.psi[k] = a.psi[k][axis];
+    for (int k = 0; k < rbf_of(m).count; ++k) t.scratch[paper_terms::psi + k] = a.psi[k][axis];
   }
 }
 
@@ -263,97 +219,13 @@ void axis_terms(const VehicleModel& m, const double* x, const Desired d[2],
   axis_terms_body(m, x, {Lanes{d[0].q, d[1].q}, Lanes{d[0].qdot, d[1].qdot}}, out);
 }
 
-// Members of TimeTermsCache, as static functions a dispatched body can inline.
-struct TimeTermsUpdate {
-  [[gnu::always_inline]] static inline void rotate(TimeTermsCache& c, const PlantParams& p,
-                                                   double t) noexcept;
-  [[gnu::always_inline]] static inline void disturbance(TimeTermsCache& c, const PlantParams& p,
-                                                        double t) noexcept {
-    if (p.d.ax1 == 0.0 && p.d.ax2 == 0.0 && p.d.ay == 0.0 && p.pulses.empty()) {
-      // No disturbance (cacc-string, the leader-only experiments): nothing to rotate.
-      c.disturbance_[0] = c.disturbance_[1] = 0.0;
-    } else {
-      rotate(c, p, t);
-    }
-    c.t_disturbance_ = t;
-    c.disturbance_valid_ = true;
-  }
-  [[gnu::always_inline]] static inline void update(TimeTermsCache& c, const VehicleModel& m,
-                                                   const ReferenceTrajectory& ref,
-                                                   const HeldInputs& in, double t) noexcept {
-    if (!c.disturbance_valid_ || t != c.t_disturbance_) disturbance(c, m.plant, t);
-    if (!c.desired_valid_ || t != c.t_desired_) {
-      const DesiredLanes d = desired_body(m, ref, in, t);
-      c.desired_q_ = d.q;
-      c.desired_qdot_ = d.qdot;
-      c.t_desired_ = t;
-      c.desired_valid_ = true;
-    }
-  }
-};
-
-void TimeTermsUpdate::rotate(TimeTermsCache& c, const PlantParams& p, double t) noexcept {
-  const double dt = t - c.t_anchor_;
-  const DisturbanceSines& d = c.sines_;
-  double s[3];
-  if (c.anchored_ && dt >= 0.0 && dt <= c.window_) {
-    // Horner in x² with the Taylor coefficients as constants (multiplications only: the
-    // divisions by 6, 20, 42, … were ~8 % of a run). |x| ≤ 0.01, so the first omitted terms,
-    // x⁹/9! and x¹⁰/10!, are below 10⁻²⁴.
-    constexpr double s3 = -1.0 / 6.0, s5 = 1.0 / 120.0, s7 = -1.0 / 5040.0;
-    constexpr double c2 = -0.5, c4 = 1.0 / 24.0, c6 = -1.0 / 720.0, c8 = 1.0 / 40320.0;
-    const auto turn = [&](auto x, auto sin_a, auto cos_a) {
-      const auto x2 = x * x;
-      const auto sx = x + x * x2 * (s3 + x2 * (s5 + x2 * s7));
-      const auto cx = 1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * c8)));
-      return sin_a * cx + cos_a * sx;
-    };
-    // The three angles in one four-lane vector (one AVX2 register; the scalar third angle was
-    // ~20 instructions per update).
-    using simd::Lanes4;
-    const Lanes4 s012 =
-        turn(Lanes4{d.omega[0], d.omega[1], d.omega[2], d.omega[2]} * dt,
-             Lanes4{c.anchor_sin_[0], c.anchor_sin_[1], c.anchor_sin_[2], c.anchor_sin_[2]},
-             Lanes4{c.anchor_cos_[0], c.anchor_cos_[1], c.anchor_cos_[2], c.anchor_cos_[2]});
-    s[0] = s012[0];
-    s[1] = s012[1];
-    s[2] = s012[2];
-  } else {
-    c.sines_ = disturbance_sines(p);
-    const double w_max =
-        std::fmax(std::fabs(d.omega[0]), std::fmax(std::fabs(d.omega[1]), std::fabs(d.omega[2])));
-    c.window_ = w_max > 0.0 ? 0.01 / w_max : HUGE_VAL;
-    for (int k = 0; k < 3; ++k) {
-      ::sincos(d.omega[k] * t + d.phase[k], &c.anchor_sin_[k], &c.anchor_cos_[k]);
-      s[k] = c.anchor_sin_[k];
-    }
-    c.t_anchor_ = t;
-    c.anchored_ = true;
-  }
-  for (int axis = 0; axis < kAxes; ++axis)
-    c.disturbance_[axis] = disturbance_from_sines(d, axis, s);
-  if (!p.pulses.empty())  // a fault (docs/model.md §3)
-    for (int axis = 0; axis < kAxes; ++axis) c.disturbance_[axis] += pulse_force(p, axis, t);
-}
-
-void TimeTermsCache::set_disturbance(const PlantParams& p, double t) noexcept {
-  TimeTermsUpdate::disturbance(*this, p, t);
-}
-
-// The hot path inlines this into the dispatched right-hand side (paper_rhs_* below); this
-// entry is for a caller that keeps its own cache.
-void TimeTermsCache::update(const VehicleModel& m, const ReferenceTrajectory& ref,
-                            const HeldInputs& in, double t) noexcept {
-  TimeTermsUpdate::update(*this, m, ref, in, t);
-}
-
 namespace {
 
 // The truth's derivatives (docs/model.md §3): the point-mass inlined, another plant by its call.
 [[gnu::always_inline]] inline void plant_rhs(const VehicleModel& m, const HeldInputs& in,
                                              const TimeTermsCache& tt, int stride, const double* x,
                                              double* dx) noexcept {
-  if (m.point_mass) {  // the point-mass plant's rhs, inlined (docs/model.md §3)
+  if (paper_constants(m).inline_point_mass) {  // the point-mass plant's rhs (docs/model.md §3)
     for (int axis = 0; axis < kAxes; ++axis) {
       const double* xa = x + axis * stride;
       double* dxa = dx + axis * stride;
@@ -384,7 +256,7 @@ template <int Stride = 0>
                                                           const HeldInputs& in,
                                                           const TimeTermsCache& tt, const double* x,
                                                           double* dx) noexcept {
-  if (m.rbf.count == kPaperBasis)
+  if (rbf_of(m).count == kPaperBasis)
     vehicle_rhs_body<kPaperStride>(m, in, tt, x, dx);
   else
     vehicle_rhs_body(m, in, tt, x, dx);
@@ -450,7 +322,7 @@ PLATOON_TARGET_AVX2 void paper_rhs_two_avx2(const VehicleModel* const m[2],
                                             const double* const x[2],
                                             double* const dx[2]) noexcept {
   for (int v = 0; v < 2; ++v) TimeTermsUpdate::update(*tt[v], *m[v], ref, *in[v], t[v]);
-  if (m[0]->rbf.count == kPaperBasis && m[1]->rbf.count == kPaperBasis &&
+  if (rbf_of(*m[0]).count == kPaperBasis && rbf_of(*m[1]).count == kPaperBasis &&
       vehicle_rhs_pair_body(m, in, tt, x, dx))
     return;
   for (int v = 0; v < 2; ++v) {
@@ -510,14 +382,14 @@ PLATOON_TARGET_AVX2 void ideal_control_avx2(const VehicleModel& m, const Referen
   // truth); the held measurement stays, the reference and predictions move to t + h.
   const int stride = paper_stride(m);
   StateVector d, y;
-  controller_rhs(m, in, x, to_lanes(terms, m.rbf.count), d.data());
+  controller_rhs(m, in, x, to_lanes(terms, rbf_of(m).count), d.data());
   for (int axis = 0; axis < kAxes; ++axis) {
     const double* xa = x + axis * stride;
     const double* da = d.data() + axis * stride;
     double* ya = y.data() + axis * stride;
     ya[slot::p] = xa[slot::p];
     ya[slot::v] = xa[slot::v];
-    for (int s = slot::p_hat; s < stride; ++s) ya[s] = xa[s] + h * da[s];
+    for (int s = paper_slot::p_hat; s < stride; ++s) ya[s] = xa[s] + h * da[s];
   }
   const Lanes ub = term_lanes(m, y.data(), desired_body(m, ref, in, t + h)).u_bar;
   for (int axis = 0; axis < kAxes; ++axis) u_dot[axis] = (ub[axis] - terms[axis].u_bar) / h;
