@@ -70,20 +70,29 @@ if(PLATOON_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Installable package: find_package(platoon) gives platoon::core, ::rt_executor, ::proofs_numeric.
+# Installable package: find_package(platoon) gives platoon::core, ::rt_executor,
+# ::proofs_numeric, ::io, ::sweep and platoon_add_cli(name your_files.cpp...), which builds the
+# `platoon` command with a user's own plug-ins linked in (tests/consumer does, out of tree).
 include(CMakePackageConfigHelpers)
-install(TARGETS platoon_core platoon_rt_executor platoon_proofs_numeric
+install(TARGETS platoon_core platoon_rt_executor platoon_proofs_numeric platoon_io platoon_sweep
         EXPORT platoonTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY core/include/ rt_executor/include/ proofs_numeric/include/
+install(DIRECTORY core/include/ rt_executor/include/ proofs_numeric/include/ io/include/
+                  sweep/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(PLATOON_CLI_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/platoon/cli)
+install(FILES cli/main.cpp cli/commands.cpp cli/verify.cpp cli/sweep.cpp cli/commands.hpp
+              cli/run_support.hpp
+        DESTINATION ${PLATOON_CLI_INSTALL_DIR})
+install(FILES cmake/platoonCli.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/platoon)
 install(TARGETS platoon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT platoonTargets NAMESPACE platoon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/platoon)
 configure_package_config_file(cmake/platoonConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/platoonConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/platoon)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/platoon
+  PATH_VARS PLATOON_CLI_INSTALL_DIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/platoonConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/platoonConfig.cmake

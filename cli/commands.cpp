@@ -4,11 +4,16 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <csignal>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 
 #include "platoon/core/error.hpp"
+#include "platoon/core/names.hpp"
+#include "platoon/core/parameters.hpp"
 #include "platoon/core/trigger_policy.hpp"
 #include "platoon/io/output.hpp"
 #include "platoon/io/plot.hpp"
@@ -190,6 +195,43 @@ int cmd_scenarios() {
         core::to_string(s.topology.kind), s.trigger.policy);
   }
   std::cout << "cacc-string-N  cacc-string with N vehicles, N in [2, 1000]\n";
+  return 0;
+}
+
+namespace {
+std::string range_text(const core::Parameter& p) {
+  const std::string r = fmt::format("{}{}, {}{}", p.lo_open ? "(" : "[", core::number_text(p.lo),
+                                    core::number_text(p.hi), p.hi_open ? ")" : "]");
+  if (p.kind == core::ParameterKind::pair) return r + " each";
+  if (p.kind == core::ParameterKind::integer) return r + ", whole";
+  return r;
+}
+std::string default_text(const core::Parameter& p) {
+  if (p.kind == core::ParameterKind::pair)
+    return fmt::format("[{}, {}]", core::number_text(p.default_value[0]),
+                       core::number_text(p.default_value[1]));
+  return core::number_text(p.default_value[0]);
+}
+}  // namespace
+
+int cmd_parameters(bool markdown) {
+  const auto& all = core::declared_parameters();
+  if (markdown) {
+    std::cout << "| field | unit | range | default | meaning | declared by |\n"
+                 "|---|---|---|---|---|---|\n";
+    for (const core::DeclaredParameter& d : all) {
+      const core::Parameter& p = *d.parameter;
+      std::cout << fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", d.path,
+                               p.unit.empty() ? "–" : p.unit, range_text(p), default_text(p),
+                               p.meaning, d.owners);
+    }
+    return 0;
+  }
+  for (const core::DeclaredParameter& d : all) {
+    const core::Parameter& p = *d.parameter;
+    std::cout << fmt::format("{:<26} {:>10}  {} {}  ({}): {}\n", d.path, default_text(p),
+                             range_text(p), p.unit, d.owners, p.meaning);
+  }
   return 0;
 }
 

@@ -50,6 +50,9 @@ int cmd_run(const RunOptions& o);
 int cmd_sweep(const SweepOptions& o);
 int cmd_show_config(const ShowOptions& o);
 int cmd_scenarios();
+// Every parameter the registered families and plants declare (core/parameters.hpp); markdown:
+// the table docs/scenario-format.md carries.
+int cmd_parameters(bool markdown);
 int cmd_plot(const std::string& dir);
 int cmd_verify(const VerifyOptions& o);
 

@@ -104,6 +104,12 @@ int main(int argc, char** argv) {
 
   auto* list_cmd = app.add_subcommand("scenarios", "List the built-in scenarios");
 
+  bool parameters_markdown = false;
+  auto* parameters_cmd = app.add_subcommand(
+      "parameters", "List the parameters the controller families and plants declare");
+  parameters_cmd->add_flag("--markdown", parameters_markdown,
+                           "As the table of docs/scenario-format.md");
+
   std::string plot_dir;
   auto* plot_cmd = app.add_subcommand("plot", "Draw Figures 2 and 3 from a run's output directory");
   plot_cmd->add_option("dir", plot_dir, "Output directory of `platoon run`")->required();
@@ -183,6 +189,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return platoon::cli::cmd_run(run);
     if (*show_cmd) return platoon::cli::cmd_show_config(show);
     if (*list_cmd) return platoon::cli::cmd_scenarios();
+    if (*parameters_cmd) return platoon::cli::cmd_parameters(parameters_markdown);
     if (*plot_cmd) return platoon::cli::cmd_plot(plot_dir);
     if (*verify_cmd) return platoon::cli::cmd_verify(verify);
     if (*sweep_cmd) return platoon::cli::cmd_sweep(sweep);

@@ -1,5 +1,5 @@
 platoon_add_library(core
-  SOURCES src/names.cpp src/reference.cpp src/simd.cpp src/isa.cpp src/time_terms.cpp src/trigger.cpp src/trigger_registry.cpp
+  SOURCES src/names.cpp src/reference.cpp src/simd.cpp src/isa.cpp src/parameters.cpp src/time_terms.cpp src/trigger.cpp src/trigger_registry.cpp
           src/trigger_policies/self.cpp src/trigger_policies/periodic.cpp src/trigger_policies/event.cpp
           src/trigger_policies/self_guard.cpp src/topology.cpp src/scenario.cpp src/platoon.cpp
           src/plant_registry.cpp src/plants/point_mass.cpp src/plants/linear_lag.cpp

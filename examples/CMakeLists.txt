@@ -1,6 +1,9 @@
-# The worked example of docs/extending.md: a trigger policy outside the built-in set, linked
-# into a `platoon` binary of its own and tested in tests/examples/.
-platoon_add_cli(platoon_examples policies/relative_threshold.cpp)
+# The worked examples of docs/extending.md: a trigger policy, a controller family with constants
+# and a plant with a parameter, outside the built-in set, linked into a `platoon` binary of their
+# own and tested in tests/examples/.
+set(PLATOON_EXAMPLE_SOURCES policies/relative_threshold.cpp controllers/pd_consensus.cpp
+                            plants/linear_drag.cpp)
+platoon_add_cli(platoon_examples ${PLATOON_EXAMPLE_SOURCES})
 # The same policy in a Python package of its own (docs/python.md "Your own code"), tested in
 # tests/CMakeLists.txt (python_example_own_policy).
 if(COMMAND platoon_add_python_module)

@@ -57,6 +57,7 @@ target_compile_definitions(test_fuzz_replay PRIVATE PLATOON_SOURCE_DIR="${PROJEC
 add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work "-DSANITIZE=${PLATOON_SANITIZE}"
+          -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
           "-DPYTHON=$<$<TARGET_EXISTS:platoon_python>:${Python3_EXECUTABLE}>"
           "-DPYTHON_SITE=$<$<TARGET_EXISTS:platoon_python>:${PLATOON_PYTHON_INSTALL_DIR}>"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
@@ -64,7 +65,11 @@ set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 300)
 
 # The worked example policy of docs/extending.md, linked in as a user would link theirs.
 platoon_add_test(test_examples
-  SOURCES examples/test_relative_threshold.cpp ${PROJECT_SOURCE_DIR}/examples/policies/relative_threshold.cpp
+  SOURCES examples/test_relative_threshold.cpp examples/test_extension_examples.cpp
+          rt_executor/test_conformance.cpp
+          ${PROJECT_SOURCE_DIR}/examples/policies/relative_threshold.cpp
+          ${PROJECT_SOURCE_DIR}/examples/controllers/pd_consensus.cpp
+          ${PROJECT_SOURCE_DIR}/examples/plants/linear_drag.cpp
   LIBS platoon::proofs_numeric platoon::io LABELS examples)
 target_compile_definitions(test_examples PRIVATE PLATOON_BINARY="$<TARGET_FILE:platoon>"
                            PLATOON_EXAMPLES_BINARY="$<TARGET_FILE:platoon_examples>")

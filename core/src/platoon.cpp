@@ -30,7 +30,6 @@ PlatoonModel build_platoon(const Scenario& s) {
     m.id = i;
     m.plant.mass = vs.mass;
     m.plant.mass_actuator = vs.mass_actuator;
-    m.plant.tau = s.plant.tau;
     m.plant.c_r = vs.c_r;
     m.plant.cda = vs.cda;
     m.plant.g = s.plant.g;
@@ -55,6 +54,7 @@ PlatoonModel build_platoon(const Scenario& s) {
     pm.out[i - 1] = topo.out_neighbours(i);
     m.controller = pm.family;
     m.plant_model = pm.plant;
+    pm.plant->configure(s, m.plant);
     pm.family->configure(s, m);
     m.stride = pm.family->axis_stride(m);
     if (m.stride < pm.plant->size() || m.stride > kMaxAxisStride)

@@ -76,7 +76,7 @@ Scenario cacc_string_scenario(int n) {
   s.name = n == 8 ? "cacc-string" : "cacc-string-" + std::to_string(n);
   s.duration = 100.0;
   s.plant.kind = "linear-lag";
-  s.plant.tau = 0.1;
+  s.parameters.set("plant.tau", 0.1);
   s.plant.disturbance = {0, 0.4, 0, 2.1, 0, 0.3, 0};
   s.controller.family = "cacc";
   s.channel.delay = 0.02;  // θ
@@ -85,7 +85,7 @@ Scenario cacc_string_scenario(int n) {
   s.measurement.zeta_bar = 0.0;
   s.metrics.t_settle = 40.0;
   s.metrics.min_distance = 5.0;
-  const double v0 = 20.0, gap = 10.0 + s.controller.cacc.h * v0;
+  const double v0 = 20.0, gap = 10.0 + s.parameters.number("controller.cacc.h") * v0;
   s.reference_x = {0.0,
                    v0,
                    {{SpeedSegment::Kind::hold, 5.0, 0.0, 0.0, 0.0},
@@ -279,7 +279,6 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   const PlantModel* plant = plant_models().find(s.plant.kind);
   if (!plant)
     c.errors.push_back("plant.kind: " + one_of_message(s.plant.kind, plant_models().names()));
-  c.range("plant.tau", s.plant.tau, 1e-4, B::closed, 10, B::closed, "s");
   const ControllerFamily* family = controller_families().find(s.controller.family);
   if (!family)
     c.errors.push_back("controller.family: " +
@@ -302,29 +301,12 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.positive("plant.du_max[0]", s.plant.du_max[0], 1e6, "m/s^3");
   c.positive("plant.du_max[1]", s.plant.du_max[1], 1e6, "m/s^3");
 
-  c.positive("observer.L1", s.observer.L1, 1e6, "1/s");
-  c.positive("observer.L2", s.observer.L2, 1e8, "1/s^2");
-
-  const ControllerSpec& k = s.controller;
-  c.positive("controller.K1[0]", k.K1[0], 1e4);
-  c.positive("controller.K1[1]", k.K1[1], 1e4);
-  c.positive("controller.K2[0]", k.K2[0], 1e4);
-  c.positive("controller.K2[1]", k.K2[1], 1e4);
-  c.positive("controller.C1", k.C1, 1e5, "1/s");
-  c.positive("controller.C2", k.C2, 1e5, "1/s");
-  c.nonneg("controller.Gamma", k.Gamma, 1e5);
-  c.nonneg("controller.sigma_W", k.sigma_W, 1e5);
-  c.nonneg("controller.gamma_Theta", k.gamma_Theta, 1e5);
-  c.nonneg("controller.sigma_Theta", k.sigma_Theta, 1e5);
-  c.positive("controller.epsilon", k.epsilon, 1e3, "m/s");
-  c.range("controller.udot_step", k.udot_step, 0, B::open, T, B::closed, "s (at most T)");
-  c.range("controller.rbf.count", k.rbf.count, 1, B::closed, kMaxBasis, B::closed);
-  c.finite("controller.rbf.lo", k.rbf.lo, 1e4, "m/s");
-  c.finite("controller.rbf.hi", k.rbf.hi, 1e4, "m/s");
-  if (std::isfinite(k.rbf.lo) && std::isfinite(k.rbf.hi) && !(k.rbf.lo < k.rbf.hi))
-    c.errors.push_back("controller.rbf.hi: must be greater than controller.rbf.lo (" +
-                       num(k.rbf.lo) + "), got " + num(k.rbf.hi));
-  c.positive("controller.rbf.width", k.rbf.width, 1e4, "m/s");
+  // Every declared parameter of every registered family and plant, in use or not (a NaN in
+  // an unused block is as wrong as in a used one); the relations between them are the
+  // family's (validation_errors below).
+  check_declared_parameters(s.parameters, c.errors);
+  c.range("controller.udot_step", s.controller.udot_step, 0, B::open, T, B::closed,
+          "s (at most T)");
 
   const TriggerParams& t = s.trigger;
   if (!trigger_policies().find(t.policy))

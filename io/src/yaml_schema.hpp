@@ -3,9 +3,52 @@
 // the Reader (yaml_reader.hpp); each offers field(key, ref), group(key, fn), list(key, vector,
 // fn) and optional(key, ref, default), so reading, writing, unknown-key suggestions and `--set`
 // paths cannot drift apart. docs/scenario-format.md documents every field.
+#include <string_view>
+
+#include "platoon/core/parameters.hpp"
 #include "platoon/core/scenario.hpp"
 
 namespace platoon::io {
+
+// The parameters the registered plug-ins declare in one section of the file
+// (core/parameters.hpp): the keys directly in the section, then each group of keys, in
+// registry order. Every declared key is optional; an absent one reads as its default.
+template <class V>
+void visit_parameters(V& v, core::ParameterValues& values, std::string_view section) {
+  const auto& all = core::declared_parameters();
+  const auto one = [&](const core::DeclaredParameter& d) {
+    std::array<double, 2>& slot = values.slot(d);
+    const core::Parameter& p = *d.parameter;
+    const std::string name(p.key);
+    const char* key = name.c_str();
+    switch (p.kind) {
+      case core::ParameterKind::pair:
+        v.optional(key, slot, p.default_value);
+        break;
+      case core::ParameterKind::integer: {
+        int n = static_cast<int>(slot[0]);
+        v.optional(key, n, static_cast<int>(p.default_value[0]));
+        slot[0] = n;
+        break;
+      }
+      case core::ParameterKind::number:
+        v.optional(key, slot[0], p.default_value[0]);
+        break;
+    }
+  };
+  for (const core::DeclaredParameter& d : all)
+    if (d.block->section == section && d.block->group.empty()) one(d);
+  const core::ParameterBlock* last = nullptr;
+  for (const core::DeclaredParameter& d : all) {
+    if (d.block->section != section || d.block->group.empty() || d.block == last) continue;
+    last = d.block;
+    const std::string group(d.block->group);
+    v.optional_group(group.c_str(), [&] {
+      for (const core::DeclaredParameter& e : all)
+        if (e.block == last) one(e);
+    });
+  }
+}
 
 template <class V>
 void visit_reference(V& v, core::ReferenceAxisSpec& r) {
@@ -57,7 +100,7 @@ void visit_scenario(V& v, core::Scenario& s) {
   });
   v.group("plant", [&] {
     v.optional("kind", s.plant.kind, std::string("point-mass"));
-    v.optional("tau", s.plant.tau, 0.1);
+    visit_parameters(v, s.parameters, "plant");
     v.field("g", s.plant.g);
     v.field("rho", s.plant.rho);
     v.field("k_y", s.plant.k_y);
@@ -81,36 +124,14 @@ void visit_scenario(V& v, core::Scenario& s) {
     v.field("zeta_bar", s.measurement.zeta_bar);
   });
   v.group("observer", [&] {
-    v.field("L1", s.observer.L1);
-    v.field("L2", s.observer.L2);
+    visit_parameters(v, s.parameters, "observer");
     v.optional("innovation", s.observer.innovation, core::Innovation::own);
   });
   v.group("controller", [&] {
     auto& c = s.controller;
     v.optional("family", c.family, std::string("paper"));
-    v.optional_group("cacc", [&] {
-      v.optional("k_p", c.cacc.k_p, 0.2);
-      v.optional("k_d", c.cacc.k_d, 0.7);
-      v.optional("h", c.cacc.h, 0.5);
-      v.optional("lane_kp", c.cacc.lane_kp, 1.0);
-      v.optional("lane_kd", c.cacc.lane_kd, 2.0);
-    });
-    v.field("K1", c.K1);
-    v.field("K2", c.K2);
-    v.field("C1", c.C1);
-    v.field("C2", c.C2);
-    v.field("Gamma", c.Gamma);
-    v.field("sigma_W", c.sigma_W);
-    v.field("gamma_Theta", c.gamma_Theta);
-    v.field("sigma_Theta", c.sigma_Theta);
-    v.field("epsilon", c.epsilon);
     v.field("udot_step", c.udot_step);
-    v.group("rbf", [&] {
-      v.field("count", c.rbf.count);
-      v.field("lo", c.rbf.lo);
-      v.field("hi", c.rbf.hi);
-      v.field("width", c.rbf.width);
-    });
+    visit_parameters(v, s.parameters, "controller");
   });
   v.group("trigger", [&] {
     auto& t = s.trigger;

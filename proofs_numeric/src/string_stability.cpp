@@ -14,10 +14,10 @@ std::optional<CaccLoop> cacc_loop(const core::Scenario& s) {
   const std::string& f = s.controller.family;
   if (f != "cacc" && f != "acc") return std::nullopt;
   CaccLoop l;
-  l.k_p = s.controller.cacc.k_p;
-  l.k_d = s.controller.cacc.k_d;
-  l.h = s.controller.cacc.h;
-  l.tau = s.plant.tau;
+  l.k_p = s.parameters.number("controller.cacc.k_p");
+  l.k_d = s.parameters.number("controller.cacc.k_d");
+  l.h = s.parameters.number("controller.cacc.h");
+  l.tau = s.parameters.number("plant.tau");
   l.theta = s.channel.delay;
   l.T_sensor = s.measurement.T;
   l.T_hold = s.trigger.policy == "periodic" ? s.trigger.T_p : 0.0;

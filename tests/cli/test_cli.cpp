@@ -213,3 +213,27 @@ TEST(Cli, ScenariosListsBuiltins) {
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("linear-queue"), std::string::npos);
 }
+
+// docs/scenario-format.md's table of declared parameters is what the declarations print: a
+// parameter added, removed or changed in a plug-in and not in the docs (or the other way
+// round) fails here.
+TEST(Cli, ParameterTableInTheDocsIsTheDeclared) {
+  const Result r = run("parameters --markdown");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string docs = slurp(fs::path(PLATOON_SOURCE_DIR) / "docs" / "scenario-format.md");
+  const std::string begin = "<!-- platoon parameters --markdown: begin -->\n",
+                    end = "<!-- platoon parameters --markdown: end -->";
+  const auto b = docs.find(begin), e = docs.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(docs.substr(b + begin.size(), e - b - begin.size()), r.out);
+  // Each declared path is one row, and the plain listing names the same paths.
+  const Result plain = run("parameters");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  for (const char* path :
+       {"controller.K1", "controller.rbf.count", "observer.L2", "controller.cacc.h", "plant.tau"}) {
+    EXPECT_NE(r.out.find(std::string("| `") + path + "` |"), std::string::npos) << path;
+    EXPECT_EQ(plain.out.find(path) == std::string::npos, false) << path;
+  }
+}
+

@@ -1,4 +1,7 @@
-# A downstream project: find the installed platoon package and link platoon::core.
+# A downstream project: find the installed platoon package, link platoon::core, and build the
+# user's own `platoon` command with its own controller family with constants, plant with a
+# parameter and claim linked in (platoon_add_cli, docs/extending.md). The family and the plant
+# are the worked examples' files (PLATOON_EXAMPLES_DIR), compiled here as any user's would be.
 cmake_minimum_required(VERSION 3.25)
 project(platoon_consumer CXX)
 find_package(platoon REQUIRED)
@@ -11,3 +14,6 @@ set_target_properties(consumer PROPERTIES NO_SYSTEM_FROM_IMPORTED ON)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)
 endif()
+
+platoon_add_cli(my_platoon ${PLATOON_EXAMPLES_DIR}/controllers/pd_consensus.cpp
+                           ${PLATOON_EXAMPLES_DIR}/plants/linear_drag.cpp speed_limit_claim.cpp)

@@ -11,11 +11,11 @@ if(SANITIZE)
             "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=${SANITIZE}")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
-                        ${flags} RESULT_VARIABLE r)
+                        -DPLATOON_EXAMPLES_DIR=${EXAMPLES_DIR} ${flags} RESULT_VARIABLE r)
 if(r)
   message(FATAL_ERROR "consumer configure failed: ${r}")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build RESULT_VARIABLE r)
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build --parallel 2 RESULT_VARIABLE r)
 if(r)
   message(FATAL_ERROR "consumer build failed: ${r}")
 endif()
@@ -23,6 +23,30 @@ execute_process(COMMAND ${WORK_DIR}/build/consumer RESULT_VARIABLE r)
 if(r)
   message(FATAL_ERROR "consumer run failed: ${r}")
 endif()
+# The user's own command (built out of tree with platoon_add_cli): each of its plug-ins is
+# listed, configurable by --set, validated by name (exit 2) and used.
+set(mine ${WORK_DIR}/build/my_platoon)
+function(expect_run code pattern)
+  execute_process(COMMAND ${mine} ${ARGN} RESULT_VARIABLE r OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code STREQUAL "any" AND NOT r EQUAL code)
+    message(FATAL_ERROR "my_platoon ${ARGN}: exit ${r}, expected ${code}\n${out}\n${err}")
+  endif()
+  if(NOT "${out}${err}" MATCHES "${pattern}")
+    message(FATAL_ERROR "my_platoon ${ARGN}: output lacks '${pattern}'\n${out}\n${err}")
+  endif()
+endfunction()
+expect_run(0 "pd-consensus.*linear-drag.*speed-limit" --help)
+expect_run(0 "controller.pd.k_p.*plant.drag.b" parameters)
+expect_run(2 "controller.pd.k_p: must be in \\(0, 100\\]" show-config linear
+           --set controller.family=pd-consensus --set controller.pd.k_p=-1)
+expect_run(2 "plant.drag.b: must be in \\[0, 100000\\]" show-config linear --set plant.drag.b=-5)
+# (Exit 0 or 3: the built-in claims judge the example family too; the user's claim passes.)
+expect_run(any "speed-limit +AV1 +max [^\n]* pass" verify linear --set controller.family=pd-consensus
+           --set plant.kind=linear-drag --set plant.drag.b=80 --set controller.pd.k_d=3
+           --set duration=3 --set metrics.t_settle=1 --json ${WORK_DIR}/verify.json)
+expect_run(3 "speed-limit +AV1 +max [^\n]* FAIL" verify linear --set controller.family=pd-consensus
+           --set reference.x.v0=45 --set duration=2 --set metrics.t_settle=1
+           --json ${WORK_DIR}/verify-fail.json)
 # The installed Python package imports and runs from the prefix's site-packages (docs/python.md).
 if(PYTHON AND PYTHON_SITE)
   execute_process(

@@ -111,13 +111,24 @@ void draw_packets(Draw& g, const core::PlatoonModel& pm, const core::VehicleMode
 // The paper's vehicle m of scenario s as the reference takes it: the constants from the
 // scenario (not from the optimised code's model), the geometry from the model.
 ref::PaperVehicle paper_reference(const core::Scenario& s, const core::VehicleModel& m) {
-  const core::ControllerSpec& c = s.controller;
+  const core::ParameterValues& v = s.parameters;
+  const auto K1 = v.pair("controller.K1"), K2 = v.pair("controller.K2");
   ref::PaperVehicle veh;
   veh.plant = point_mass(m.plant);
-  veh.gains = {{c.K1[0], c.K1[1]}, {c.K2[0], c.K2[1]}, c.C1,     c.C2,
-               s.observer.L1,      s.observer.L2,      c.Gamma,  c.sigma_W,
-               c.gamma_Theta,      c.sigma_Theta,      c.epsilon};
-  veh.rbf = ref::evenly_spaced_rbf(c.rbf.count, c.rbf.lo, c.rbf.hi, c.rbf.width);
+  veh.gains = {{K1[0], K1[1]},
+               {K2[0], K2[1]},
+               v.number("controller.C1"),
+               v.number("controller.C2"),
+               v.number("observer.L1"),
+               v.number("observer.L2"),
+               v.number("controller.Gamma"),
+               v.number("controller.sigma_W"),
+               v.number("controller.gamma_Theta"),
+               v.number("controller.sigma_Theta"),
+               v.number("controller.epsilon")};
+  veh.rbf = ref::evenly_spaced_rbf(static_cast<int>(v.number("controller.rbf.count")),
+                                   v.number("controller.rbf.lo"), v.number("controller.rbf.hi"),
+                                   v.number("controller.rbf.width"));
   veh.delta[0] = m.delta[0];
   veh.delta[1] = m.delta[1];
   veh.b = m.b;
@@ -264,7 +275,7 @@ TEST(ReferenceRhs, CaccAndAccAgreeWithThePlainEquations) {
     for (double h : {0.5, 0.0}) {
       core::Scenario s = core::cacc_string_scenario(6);
       s.controller.family = name;
-      s.controller.cacc.h = h;
+      s.parameters.set("controller.cacc.h", h);
       s.plant.disturbance.ax1 = 120.0;
       s.plant.disturbance.ay = 40.0;
       const core::PlatoonModel pm = core::build_platoon(s);
@@ -292,13 +303,21 @@ TEST(ReferenceRhs, CaccAndAccAgreeWithThePlainEquations) {
           held.gap_rate = g.u(-2.0, 2.0);
           draw_packets(g, pm, m, t, held);
 
-          const core::CaccSpec& c = s.controller.cacc;
+          const auto c = [&](const char* key) {
+            return s.parameters.number(std::string("controller.cacc.") + key);
+          };
           ref::CaccVehicle veh;
           veh.id = m.id;
-          veh.plant = {m.plant.mass, m.plant.tau};
+          veh.plant = {m.plant.mass, s.parameters.number("plant.tau")};
           const double d_r =
               m.id > 1 ? s.vehicles[static_cast<std::size_t>(m.id - 2)].delta[0] - m.delta[0] : 0.0;
-          veh.gains = {c.k_p, c.k_d, c.h, c.lane_kp, c.lane_kd, d_r, std::string(name) == "cacc"};
+          veh.gains = {c("k_p"),
+                       c("k_d"),
+                       c("h"),
+                       c("lane_kp"),
+                       c("lane_kd"),
+                       d_r,
+                       std::string(name) == "cacc"};
           veh.delta[0] = m.delta[0];
           veh.delta[1] = m.delta[1];
           const ref::Packet* pred = nullptr;
@@ -336,8 +355,10 @@ TEST(ReferenceRhs, CaccAndAccAgreeWithThePlainEquations) {
 
 // The registered plants against theirs, entry by entry, at random speeds, inputs and forces.
 TEST(ReferenceRhs, PlantsAgreeWithThePlainEquations) {
+  core::Scenario s;
+  s.parameters.set("plant.tau", 0.37);
   core::PlantParams p;
-  p.tau = 0.37;
+  core::plant_model("linear-lag").configure(s, p);
   Draw g{std::mt19937_64(3)};
   Agreement agree;
   for (int trial = 0; trial < 5000; ++trial) {
@@ -351,7 +372,7 @@ TEST(ReferenceRhs, PlantsAgreeWithThePlainEquations) {
     want[1] = ref::point_mass_acceleration(point_mass(p), axis, xa[1], u, d);
     for (int j = 0; j < 2; ++j) agree.compare("point-mass", j, got[j], want[j]);
     core::plant_model("linear-lag").rhs(p, axis, xa, u, d, got);
-    ref::linear_lag_rhs({p.mass, p.tau}, xa, u, d, want);
+    ref::linear_lag_rhs({p.mass, 0.37}, xa, u, d, want);
     for (int j = 0; j < 3; ++j) agree.compare("linear-lag", j, got[j], want[j]);
   }
   std::printf("plants: worst %.3g of the bound (%s)\n", agree.worst, agree.where.c_str());

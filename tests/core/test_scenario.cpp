@@ -1,8 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <set>
+#include <stdexcept>
+#include <string>
 
 #include "platoon/core/error.hpp"
+#include "platoon/core/parameters.hpp"
 #include "platoon/core/scenario.hpp"
 
 using namespace platoon::core;
@@ -58,7 +63,7 @@ TEST(Scenario, NonFiniteNumbersRefused) {
   std::string e = only_error(s);
   EXPECT_TRUE(has(e, "vehicles[1].p0[0]") && has(e, "finite")) << e;
   s = linear_scenario();
-  s.observer.L1 = INFINITY;
+  s.parameters.set("observer.L1", INFINITY);
   e = only_error(s);
   EXPECT_TRUE(has(e, "observer.L1")) << e;
 }
@@ -74,7 +79,7 @@ TEST(Scenario, EveryProblemListed) {
   Scenario s = linear_scenario();
   s.trigger.s_D = 0;
   s.measurement.zeta_bar = -1;
-  s.controller.rbf.count = 99;
+  s.parameters.set("controller.rbf.count", 99);
   EXPECT_EQ(validation_errors(s).size(), 3u);
   EXPECT_THROW(validate(s), InputError);
 }
@@ -131,4 +136,29 @@ TEST(Scenario, VEndOnlyOnQuinticSegments) {
   s.reference_x.segments[0].v_end = 15.0;
   EXPECT_NE(only_error(s).find("reference.x.segments[0].v_end: a hold segment does not ramp"),
             std::string::npos);
+}
+
+// Declared parameters (core/parameters.hpp) read as their defaults until set; two sets of values
+// are equal when every declared parameter reads the same, however they were stored; an
+// undeclared path is a programming error.
+TEST(Parameters, ValuesReadTheirDefaultsAndCompareByValue) {
+  ParameterValues a, b;
+  EXPECT_EQ(a.number("controller.cacc.h"), 0.5);
+  EXPECT_EQ(a.pair("controller.K2"), (std::array<double, 2>{35.0, 5.0}));
+  b.set("controller.cacc.h", 0.5);  // stored, but the default: still equal
+  EXPECT_EQ(a, b);
+  b.set("controller.cacc.h", 0.25);
+  EXPECT_FALSE(a == b);
+  EXPECT_EQ(b.number("controller.cacc.h"), 0.25);
+  EXPECT_THROW(a.number("controller.cacc.hh"), std::logic_error);
+  EXPECT_THROW(b.set("plant.no_such", 1.0), std::logic_error);
+  // Every declared path is found, once, with its owners.
+  std::set<std::string> paths;
+  for (const DeclaredParameter& d : declared_parameters()) {
+    EXPECT_TRUE(paths.insert(d.path).second) << d.path;
+    EXPECT_EQ(find_parameter(d.path), &d);
+    EXPECT_FALSE(d.owners.empty());
+  }
+  EXPECT_EQ(find_parameter("controller.cacc.k_p")->owners, "controller.family cacc, acc");
+  EXPECT_EQ(find_parameter("nothing"), nullptr);
 }

@@ -12,6 +12,7 @@
 #include "platoon/io/scenario_io.hpp"
 #include "platoon/proofs_numeric/verification.hpp"
 #include "platoon/rt_executor/recorder.hpp"
+#include "run_binary.hpp"
 
 using namespace platoon;
 namespace fs = std::filesystem;
@@ -19,11 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 int run(const std::string& binary, const std::string& args, std::string& out) {
-  FILE* p = popen((binary + " " + args + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return platoon_test::run_binary(binary, args, out);
 }
 
 core::Scenario short_run() {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -8,6 +9,7 @@
 
 #include "platoon/core/error.hpp"
 #include "platoon/core/names.hpp"
+#include "platoon/core/parameters.hpp"
 #include "platoon/io/scenario_io.hpp"
 
 using namespace platoon;
@@ -215,4 +217,44 @@ TEST(ScenarioIo, StructSetterEqualsTheTreeRouteOnEveryLeaf) {
   // The comparison is not vacuous: many assignments changed the scenario.
   EXPECT_GT(compared, 1000u);
   EXPECT_GT(differ_from_base, 200u);
+}
+
+// Every parameter a registered plug-in declares (core/parameters.hpp) is read, written, set by
+// `--set` (on the tree and the sweep's struct route alike) and range-checked by name, with no
+// entry here: a plug-in registered later is tested by being registered.
+TEST(ScenarioIo, EveryDeclaredParameterIsReadWrittenSetAndRangeChecked) {
+  for (const core::DeclaredParameter& d : core::declared_parameters()) {
+    const core::Parameter& p = *d.parameter;
+    // The family or plant that declares it, so the scenario uses it (cacc, linear-lag).
+    const bool cacc = d.owners.find("cacc") != std::string::npos ||
+                      d.owners.find("linear-lag") != std::string::npos;
+    const core::Scenario base = cacc ? core::cacc_string_scenario(4) : core::linear_scenario();
+    const auto text = [&](double v) {
+      std::ostringstream o;
+      o.precision(17);
+      o << v;
+      return p.kind == core::ParameterKind::pair ? "[" + o.str() + ", " + o.str() + "]" : o.str();
+    };
+    // Inside the range and not the default (which the built-in already has): one ulp (one,
+    // for an integer) from the default towards the range's other end, so that the family's
+    // relations between its values (k_d > tau k_p) still hold.
+    const double towards = p.default_value[0] < p.hi ? p.hi : p.lo;
+    const double inside = p.kind == core::ParameterKind::integer
+                              ? p.default_value[0] + (towards > p.default_value[0] ? 1 : -1)
+                              : std::nextafter(p.default_value[0], towards);
+    const std::string set = d.path + "=" + text(inside);
+    const core::Scenario s = io::with_overrides(base, {set});
+    EXPECT_EQ(s.parameters.pair(d.path)[0], inside) << set;
+    EXPECT_EQ(io::parse_scenario(io::to_yaml_string(s), "round trip"), s) << set;
+    EXPECT_EQ(s, io::parse_scenario(io::to_yaml_string(base), "t", {set})) << set;
+    // Beyond the range: refused, the message naming the path and the range.
+    const std::string bad = d.path + "=" + text(p.hi + 1.0 + std::fabs(p.hi));
+    try {
+      (void)io::with_overrides(base, {bad});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(d.path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("must be in"), std::string::npos) << e.what();
+    }
+  }
 }

@@ -21,7 +21,7 @@ core::Scenario cacc(double h, const char* family = "cacc", double settle = 40.0)
   s.metrics.t_settle = settle;
   s.duration = settle + 60.0;
   s.controller.family = family;
-  s.controller.cacc.h = h;
+  s.parameters.set("controller.cacc.h", h);
   // The chain starts on its spacing policy d_r + h v0.
   for (std::size_t i = 0; i < s.vehicles.size(); ++i)
     s.vehicles[i].p0[0] = s.vehicles[i].p_hat0[0] = -(10.0 + h * 20.0) * static_cast<double>(i);

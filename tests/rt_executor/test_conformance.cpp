@@ -125,8 +125,10 @@ TEST(Conformance, EveryFamilysPairedRhsGivesEachVehiclesBits) {
 TEST(Conformance, EveryPlantKeepsPositionAndVelocityFirst) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-10.0, 10.0);
-  core::PlantParams p;
+  const core::Scenario s;  // the declared defaults
   for (const core::PlantModel* plant : core::plant_models().all()) {
+    core::PlantParams p;
+    plant->configure(s, p);
     const int n = plant->size();
     ASSERT_GE(n, 2) << plant->name();
     ASSERT_LE(n, core::kMaxAxisStride) << plant->name();

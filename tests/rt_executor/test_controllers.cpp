@@ -143,10 +143,13 @@ TEST(Controllers, MismatchedPlantOrTopologyIsRefusedByName) {
   EXPECT_EQ(error_of(c), "");
   for (const auto& [field, set] :
        std::initializer_list<std::pair<const char*, void (*)(core::Scenario&)>>{
-           {"plant.tau", [](core::Scenario& s) { s.plant.tau = 0.0; }},
-           {"controller.cacc.h", [](core::Scenario& s) { s.controller.cacc.h = -1.0; }},
-           {"controller.cacc.k_p", [](core::Scenario& s) { s.controller.cacc.k_p = 0.0; }},
-           {"controller.cacc.lane_kd", [](core::Scenario& s) { s.controller.cacc.lane_kd = 0.05; }},
+           {"plant.tau", [](core::Scenario& s) { s.parameters.set("plant.tau", 0.0); }},
+           {"controller.cacc.h",
+            [](core::Scenario& s) { s.parameters.set("controller.cacc.h", -1.0); }},
+           {"controller.cacc.k_p",
+            [](core::Scenario& s) { s.parameters.set("controller.cacc.k_p", 0.0); }},
+           {"controller.cacc.lane_kd",
+            [](core::Scenario& s) { s.parameters.set("controller.cacc.lane_kd", 0.05); }},
        }) {
     core::Scenario bad = core::cacc_string_scenario(4);
     set(bad);
@@ -164,7 +167,7 @@ TEST(Controllers, DivergenceNamesTheFamilysOwnState) {
   core::Scenario s = base_for(core::controller_family("cacc"));
   s.duration = 1.0;
   s.metrics.t_settle = 0.5;
-  s.controller.cacc.h = 1e-5;
+  s.parameters.set("controller.cacc.h", 1e-5);
   s.trigger.T_p = 1.0;
   rt::Executor ex(s);
   rt::Sink none;

@@ -35,6 +35,44 @@ const CaccGains& gains_of(const VehicleModel& m) noexcept {
   return m.constants.get<CaccGains>();
 }
 
+using K = ParameterKind;
+// docs/model.md §13; `cacc` and `acc` share the block.
+constexpr Parameter kGains[] = {
+    {"k_p", K::number, {0.2}, 0, 1e3, true, false, "1/s^2", "spacing-error gain k_p"},
+    {"k_d",
+     K::number,
+     {0.7},
+     0,
+     1e3,
+     false,
+     false,
+     "1/s",
+     "spacing-error-rate gain k_d (> plant.tau k_p)"},
+    {"h", K::number, {0.5}, 0, 100, false, false, "s", "time headway h (0: constant spacing)"},
+    {"lane_kp", K::number, {1.0}, 0, 1e3, true, false, "1/s^2", "lateral lane-keeping P gain"},
+    {"lane_kd",
+     K::number,
+     {2.0},
+     0,
+     1e3,
+     true,
+     false,
+     "1/s",
+     "lateral lane-keeping D gain (> plant.tau lane_kp)"},
+};
+constexpr ParameterBlock kBlocks[] = {{"controller", "cacc", kGains}};
+
+// The block's values in a scenario.
+struct Gains {
+  double k_p, k_d, h, lane_kp, lane_kd;
+};
+Gains gains_in(const Scenario& s) {
+  const ParameterValues& v = s.parameters;
+  return {v.number("controller.cacc.k_p"), v.number("controller.cacc.k_d"),
+          v.number("controller.cacc.h"), v.number("controller.cacc.lane_kp"),
+          v.number("controller.cacc.lane_kd")};
+}
+
 class Cacc final : public ControllerFamily {
  public:
   explicit Cacc(bool feedforward) : feedforward_(feedforward) {}
@@ -45,6 +83,7 @@ class Cacc final : public ControllerFamily {
                         : "linear ACC: the CACC law without the predecessor's input";
   }
   std::string_view example_scenario() const noexcept override { return "cacc-string"; }
+  std::span<const ParameterBlock> parameter_blocks() const noexcept override { return kBlocks; }
   std::string plant_mismatch(const PlantModel& plant) const override {
     if (plant.acceleration_slot() >= 0) return "";
     return "plant.kind: controller.family " + std::string(name()) +
@@ -55,20 +94,13 @@ class Cacc final : public ControllerFamily {
   std::vector<std::string> validation_errors(const Scenario& s,
                                              const Topology* topology) const override {
     std::vector<std::string> errors;
-    const CaccSpec& c = s.controller.cacc;
-    auto range = [&](const char* f, double v, double lo, bool open, double hi) {
-      if (std::isfinite(v) && (open ? v > lo : v >= lo) && v <= hi) return;
-      errors.push_back(std::string("controller.cacc.") + f + ": must be in " + (open ? "(" : "[") +
-                       number_text(lo) + ", " + number_text(hi) + "], got " + number_text(v));
-    };
-    range("k_p", c.k_p, 0, true, 1e3);
-    range("k_d", c.k_d, 0, false, 1e3);
-    range("h", c.h, 0, false, 100);
-    range("lane_kp", c.lane_kp, 0, true, 1e3);
-    range("lane_kd", c.lane_kd, 0, true, 1e3);
-    // τs³ + s² + k_d s + k_p (AV1's loop, and the lane keeping's) is Hurwitz iff k_d > τ k_p.
-    const double tau = s.plant.tau;
-    if (errors.empty() && std::isfinite(tau) && tau > 0) {
+    const Gains c = gains_in(s);
+    // τs³ + s² + k_d s + k_p (AV1's loop, and the lane keeping's) is Hurwitz iff k_d > τ k_p
+    // (checked where the declared ranges hold: validation reports those).
+    const double tau = s.parameters.number("plant.tau");
+    const auto in_range = [](double v, double hi) { return std::isfinite(v) && v > 0 && v <= hi; };
+    if (in_range(c.k_p, 1e3) && in_range(c.lane_kp, 1e3) && std::isfinite(c.k_d) &&
+        std::isfinite(c.lane_kd) && in_range(tau, 10)) {
       if (!(c.k_d > tau * c.k_p))
         errors.push_back(
             "controller.cacc.k_d: must exceed plant.tau * k_p = " + number_text(tau * c.k_p) +
@@ -95,7 +127,7 @@ class Cacc final : public ControllerFamily {
     return errors;
   }
   void configure(const Scenario& s, VehicleModel& m) const override {
-    const CaccSpec& c = s.controller.cacc;
+    const Gains c = gains_in(s);
     const double d_r =
         m.id > 1 ? s.vehicles[static_cast<std::size_t>(m.id - 2)].delta[0] - m.delta[0] : 0.0;
     CaccGains g{c.k_p, c.k_d, c.h, c.lane_kp, c.lane_kd, feedforward_, d_r, -1};

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "platoon/core/names.hpp"
 #include "platoon/core/paper_controller.hpp"
 #include "platoon/core/platoon.hpp"
 
@@ -37,6 +38,48 @@ double theta_magnitude(const VehicleModel& m, const double* x) noexcept {
   const int st = m.axis_stride();
   return std::max(std::fabs(x[ps::theta]), std::fabs(x[st + ps::theta]));
 }
+using K = ParameterKind;
+// docs/model.md §6–§8; the keys every scenario file has used (controller.K1, observer.L1, ...).
+constexpr Parameter kGains[] = {
+    {"K1", K::pair, {1.5, 1.0}, 0, 1e4, true, false, "", "backstepping gain K1 [x, y]"},
+    {"K2", K::pair, {35.0, 5.0}, 0, 1e4, true, false, "", "backstepping gain K2 [x, y]"},
+    {"C1", K::number, {8.0}, 0, 1e5, true, false, "1/s", "command-filter bandwidth of phi"},
+    {"C2", K::number, {8.0}, 0, 1e5, true, false, "1/s", "command-filter bandwidth of varphi"},
+    {"Gamma", K::number, {5.0}, 0, 1e5, false, false, "", "W^' = Gamma (Psi z2 - sigma_W W^)"},
+    {"sigma_W", K::number, {0.05}, 0, 1e5, false, false, "", "the weights' leakage sigma_W"},
+    {"gamma_Theta",
+     K::number,
+     {1.0},
+     0,
+     1e5,
+     false,
+     false,
+     "",
+     "Theta^' = gamma_Theta (z2 tanh(z2/epsilon) - sigma_Theta Theta^)"},
+    {"sigma_Theta", K::number, {0.1}, 0, 1e5, false, false, "", "Theta^'s leakage sigma_Theta"},
+    {"epsilon", K::number, {0.1}, 0, 1e3, true, false, "m/s", "epsilon of tanh(z2/epsilon)"},
+};
+constexpr Parameter kNetwork[] = {
+    {"count", K::integer, {5.0}, 1, kMaxBasis, false, false, "", "l Gaussians per axis"},
+    {"lo",
+     K::number,
+     {-12.0},
+     -1e4,
+     1e4,
+     false,
+     false,
+     "m/s",
+     "centres evenly spaced on [lo, hi] (lo < hi)"},
+    {"hi", K::number, {12.0}, -1e4, 1e4, false, false, "m/s", "the last centre"},
+    {"width", K::number, {2.5}, 0, 1e4, true, false, "m/s", "eta, the Gaussians' width"},
+};
+constexpr Parameter kObserver[] = {
+    {"L1", K::number, {20.0}, 0, 1e6, true, false, "1/s", "observer gain L1"},
+    {"L2", K::number, {100.0}, 0, 1e8, true, false, "1/s^2", "observer gain L2"},
+};
+constexpr ParameterBlock kBlocks[] = {
+    {"controller", "", kGains}, {"controller", "rbf", kNetwork}, {"observer", "", kObserver}};
+
 constexpr ReportedSignal kReported[] = {{"|p-p^|", observer_position_error},
                                         {"|v-v^|", observer_velocity_error},
                                         {"|W^|", weight_norm},
@@ -49,6 +92,15 @@ class Paper final : public ControllerFamily {
     return "the paper's observer-based adaptive backstepping controller with an RBF network";
   }
   std::string_view example_scenario() const noexcept override { return "linear"; }
+  std::span<const ParameterBlock> parameter_blocks() const noexcept override { return kBlocks; }
+  std::vector<std::string> validation_errors(const Scenario& s, const Topology*) const override {
+    const double lo = s.parameters.number("controller.rbf.lo"),
+                 hi = s.parameters.number("controller.rbf.hi");
+    if (std::isfinite(lo) && std::isfinite(hi) && !(lo < hi))
+      return {"controller.rbf.hi: must be greater than controller.rbf.lo (" + number_text(lo) +
+              "), got " + number_text(hi)};
+    return {};
+  }
   std::string plant_mismatch(const PlantModel& plant) const override {
     if (plant.size() == 2) return "";
     return "plant.kind: controller.family paper models v' = u + Delta (docs/model.md section 5) "
@@ -57,12 +109,23 @@ class Paper final : public ControllerFamily {
   }
   // The gains of controller and observer, and the network, the same for every vehicle.
   void configure(const Scenario& s, VehicleModel& m) const override {
-    const ControllerSpec& c = s.controller;
+    const ParameterValues& v = s.parameters;
+    const auto K1 = v.pair("controller.K1"), K2 = v.pair("controller.K2");
     PaperConstants pc;
-    pc.gains = ControllerGains{{c.K1[0], c.K1[1]}, {c.K2[0], c.K2[1]}, c.C1,     c.C2,
-                               s.observer.L1,      s.observer.L2,      c.Gamma,  c.sigma_W,
-                               c.gamma_Theta,      c.sigma_Theta,      c.epsilon};
-    pc.rbf = RbfNetwork::evenly_spaced(c.rbf.count, c.rbf.lo, c.rbf.hi, c.rbf.width);
+    pc.gains = ControllerGains{{K1[0], K1[1]},
+                               {K2[0], K2[1]},
+                               v.number("controller.C1"),
+                               v.number("controller.C2"),
+                               v.number("observer.L1"),
+                               v.number("observer.L2"),
+                               v.number("controller.Gamma"),
+                               v.number("controller.sigma_W"),
+                               v.number("controller.gamma_Theta"),
+                               v.number("controller.sigma_Theta"),
+                               v.number("controller.epsilon")};
+    pc.rbf = RbfNetwork::evenly_spaced(static_cast<int>(v.number("controller.rbf.count")),
+                                       v.number("controller.rbf.lo"), v.number("controller.rbf.hi"),
+                                       v.number("controller.rbf.width"));
     pc.inline_point_mass = &plant_of(m) == &point_mass_plant();
     m.constants.emplace(pc);
   }

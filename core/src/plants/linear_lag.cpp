@@ -3,10 +3,22 @@
 // which the drive line follows with time constant τ. d is the external force of the fault
 // model (force pulses; the sinusoidal disturbance when its amplitudes are not zero).
 #include "builtin.hpp"
+#include "platoon/core/scenario.hpp"
 
 namespace platoon::core {
 
 namespace {
+
+constexpr Parameter kTau[] = {{"tau",
+                               ParameterKind::number,
+                               {0.1},
+                               1e-4,
+                               10,
+                               false,
+                               false,
+                               "s",
+                               "linear-lag's drive-line time constant tau"}};
+constexpr ParameterBlock kBlocks[] = {{"plant", "", kTau}};
 
 class LinearLag final : public PlantModel {
  public:
@@ -15,6 +27,10 @@ class LinearLag final : public PlantModel {
     return "p' = v, v' = a + d/m, tau a' = -a + u (the CACC literature's drive-line lag)";
   }
   int size() const noexcept override { return 3; }
+  std::span<const ParameterBlock> parameter_blocks() const noexcept override { return kBlocks; }
+  void configure(const Scenario& s, PlantParams& p) const override {
+    p.constants[0] = s.parameters.number("plant.tau");
+  }
   int acceleration_slot() const noexcept override { return 2; }
   std::string_view entry_name(int k) const noexcept override {
     return k == 2 ? "a" : PlantModel::entry_name(k);
@@ -23,7 +39,7 @@ class LinearLag final : public PlantModel {
            double* dxa) const noexcept override {
     dxa[0] = xa[1];
     dxa[1] = xa[2] + d / p.mass;
-    dxa[2] = (u - xa[2]) / p.tau;
+    dxa[2] = (u - xa[2]) / p.constants[0];  // τ
   }
   void initial_state(double p0, double v0, double* xa) const noexcept override {
     xa[0] = p0;

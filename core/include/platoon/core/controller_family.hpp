@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "platoon/core/parameters.hpp"
 #include "platoon/core/plant_model.hpp"
 #include "platoon/core/reference.hpp"
 #include "platoon/core/registry.hpp"
@@ -58,10 +59,16 @@ class ControllerFamily {
   // benchmarks that iterate the registry start from it.
   virtual std::string_view example_scenario() const noexcept = 0;
 
+  // The constants the family reads from a scenario, declared once (core/parameters.hpp): the
+  // schema, `--set`, validation's range checks and the docs' tables come from them. configure()
+  // reads their values with s.parameters.number(path) / pair(path).
+  virtual std::span<const ParameterBlock> parameter_blocks() const noexcept { return {}; }
+
   // Why this family cannot drive `plant` (a message naming plant.kind), or "" when it can.
   virtual std::string plant_mismatch(const PlantModel& plant) const = 0;
-  // Problems with the scenario that only this family has (its constants, the topology it
-  // needs), each "field: must be ..., got ..."; build_platoon refuses a scenario with any.
+  // Problems with the scenario that only this family has (relations between its constants, the
+  // topology it needs; the declared ranges are checked for every family), each "field: must
+  // be ..., got ..."; build_platoon refuses a scenario with any.
   // `topology` is the scenario's, or nullptr when it is not admissible.
   virtual std::vector<std::string> validation_errors(const Scenario&, const Topology*) const {
     return {};

@@ -1,6 +1,7 @@
 #pragma once
 // Vehicle plant, the truth the controller never reads (docs/model.md §3):
 //   ṗ_a = v_a,  v̇_a = (m̂ u_a + f_a(v_a) + d_a(t)) / m.
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -23,7 +24,6 @@ struct ForceWindow {
 
 struct PlantParams {
   double mass = 1800.0;           // m_i [kg]
-  double tau = 0.1;               // linear-lag: actuator time constant τ [s] (docs/model.md §13)
   double mass_actuator = 1800.0;  // m̂_i [kg]: F = m̂ u
   double c_r = 0.01;              // rolling resistance coefficient
   double cda = 0.68;              // drag area [m²]
@@ -36,6 +36,8 @@ struct PlantParams {
   bool rate_limit = false;
   double du_max[2] = {1e9, 1e9};  // |u_k − u_{k−1}| ≤ du_max,a (t_k − t_{k−1}) [m/s³]
   std::vector<ForceWindow> pulses;
+  // The plant model's own constants (PlantModel::configure; linear-lag's τ in [0]).
+  std::array<double, 4> constants{};
 };
 
 // The sum of the force pulses open at t on one axis (0 when there are none).

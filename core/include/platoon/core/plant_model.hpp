@@ -8,12 +8,16 @@
 // vector, position then velocity first (sinks, metrics and claims read slot::p and slot::v of
 // every plant); the controller family's entries follow.
 #include <memory>
+#include <span>
 #include <string_view>
 
+#include "platoon/core/parameters.hpp"
 #include "platoon/core/plant.hpp"
 #include "platoon/core/registry.hpp"
 
 namespace platoon::core {
+
+struct Scenario;
 
 class PlantModel {
  public:
@@ -22,6 +26,11 @@ class PlantModel {
   virtual std::string_view summary() const noexcept = 0;
   // Entries per axis (≥ 2: p, v, then the plant's own).
   virtual int size() const noexcept = 0;
+  // The plant's own constants, declared once (core/parameters.hpp; linear-lag's τ), and where
+  // a vehicle's copy of them goes: configure() writes PlantParams::constants from the
+  // scenario, rhs() reads them there.
+  virtual std::span<const ParameterBlock> parameter_blocks() const noexcept { return {}; }
+  virtual void configure(const Scenario&, PlantParams&) const {}
   // The name of entry k of an axis block (k < size()), for diagnostics: "p" and "v", then the
   // plant's own.
   virtual std::string_view entry_name(int k) const noexcept {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "platoon/core/parameters.hpp"
 #include "platoon/core/plant.hpp"
 #include "platoon/core/reference.hpp"
 #include "platoon/core/topology.hpp"
@@ -31,9 +32,9 @@ struct VehicleSpec {
 
 struct PlantSpec {
   // A name in the plant registry (plant_model.hpp): `point-mass` (the paper's, docs/model.md §3)
-  // or `linear-lag` (ṗ = v, v̇ = a, τȧ = −a + u: docs/model.md §13).
+  // or `linear-lag` (ṗ = v, v̇ = a, τȧ = −a + u: docs/model.md §13; its τ is a parameter it
+  // declares, `plant.tau`, in Scenario::parameters).
   std::string kind = "point-mass";
-  double tau = 0.1;  // linear-lag: the actuator's time constant τ [s]
   double g = 9.81, rho = 1.225, k_y = 900.0;
   DisturbanceSpec disturbance;
   bool saturate = false;
@@ -60,36 +61,19 @@ struct EnumNames<Innovation> {
   static constexpr std::pair<Innovation, std::string_view> values[] = {
       {Innovation::own, "own"}, {Innovation::predecessor, "predecessor"}};
 };
+// (The observer's gains L1, L2 are the paper family's parameters: Scenario::parameters.)
 struct ObserverSpec {
-  double L1 = 20.0, L2 = 100.0;
   Innovation innovation = Innovation::own;
   bool operator==(const ObserverSpec&) const = default;
 };
 
-struct RbfSpec {
-  int count = 5;
-  double lo = -12.0, hi = 12.0, width = 2.5;
-  bool operator==(const RbfSpec&) const = default;
-};
-
-// The linear CACC family's constants (docs/model.md §13; Ploeg et al., IEEE T-ITS 2014).
-struct CaccSpec {
-  double k_p = 0.2, k_d = 0.7;          // spacing-error PD gains [1/s², 1/s]
-  double h = 0.5;                       // time headway [s]; 0: constant spacing
-  double lane_kp = 1.0, lane_kd = 2.0;  // lateral lane-keeping PD [1/s², 1/s]
-  bool operator==(const CaccSpec&) const = default;
-};
-
+// A family's own constants (the paper's gains and network, the CACC's gains) are parameters it
+// declares (ControllerFamily::parameter_blocks), kept in Scenario::parameters.
 struct ControllerSpec {
   // A name in the controller registry (controller_family.hpp): `paper` (docs/model.md §6–§8),
   // `cacc` or `acc` (docs/model.md §13).
   std::string family = "paper";
-  CaccSpec cacc;
-  Vec2 K1{1.5, 1.0}, K2{35.0, 5.0};
-  double C1 = 8.0, C2 = 8.0;
-  double Gamma = 5.0, sigma_W = 0.05, gamma_Theta = 1.0, sigma_Theta = 0.1, epsilon = 0.1;
-  double udot_step = 1e-4;  // h of the Euler copy for u̇̂ [s]
-  RbfSpec rbf;
+  double udot_step = 1e-4;  // h of the Euler copy for u̇̂ [s], for families that difference
   bool operator==(const ControllerSpec&) const = default;
 };
 
@@ -205,6 +189,9 @@ struct Scenario {
   IntegratorSpec integrator;
   MetricsSpec metrics;
   FaultSpec faults;
+  // The values of the parameters the registered families and plants declare, by path
+  // (`controller.K1`, `controller.cacc.h`, `plant.tau`; core/parameters.hpp).
+  ParameterValues parameters;
   bool operator==(const Scenario&) const = default;
 };
 

@@ -1,0 +1,127 @@
+#include "platoon/core/parameters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "platoon/core/controller_family.hpp"
+#include "platoon/core/names.hpp"
+#include "platoon/core/plant_model.hpp"
+
+namespace platoon::core {
+
+std::string ParameterBlock::path(const Parameter& p) const {
+  std::string s(section);
+  s += '.';
+  if (!group.empty()) {
+    s += group;
+    s += '.';
+  }
+  s += p.key;
+  return s;
+}
+
+namespace {
+
+std::vector<DeclaredParameter> collect() {
+  std::vector<DeclaredParameter> out;
+  std::vector<const ParameterBlock*> seen;
+  const auto add = [&](std::string owner, std::span<const ParameterBlock> blocks) {
+    for (const ParameterBlock& b : blocks) {
+      const auto same =
+          std::find_if(seen.begin(), seen.end(), [&](const ParameterBlock* s) { return *s == b; });
+      if (same != seen.end()) {  // a shared block (cacc and acc): its owners, once
+        for (DeclaredParameter& d : out)
+          if (d.block == *same) d.owners += ", " + owner.substr(owner.rfind(' ') + 1);
+        continue;
+      }
+      seen.push_back(&b);
+      for (const Parameter& p : b.parameters) {
+        DeclaredParameter d{&b, &p, b.path(p), owner};
+        for (const DeclaredParameter& e : out)
+          if (e.path == d.path)
+            throw std::logic_error("parameter " + d.path + " is declared by " + e.owners +
+                                   " and by " + owner);
+        out.push_back(std::move(d));
+      }
+    }
+  };
+  for (const ControllerFamily* f : controller_families().all())
+    add("controller.family " + std::string(f->name()), f->parameter_blocks());
+  for (const PlantModel* p : plant_models().all())
+    add("plant.kind " + std::string(p->name()), p->parameter_blocks());
+  return out;
+}
+
+[[noreturn]] void undeclared(std::string_view path) {
+  throw std::logic_error("no plug-in declares the parameter " + std::string(path));
+}
+
+}  // namespace
+
+const std::vector<DeclaredParameter>& declared_parameters() {
+  static const std::vector<DeclaredParameter> all = collect();
+  return all;
+}
+
+const DeclaredParameter* find_parameter(std::string_view path) noexcept {
+  for (const DeclaredParameter& d : declared_parameters())
+    if (d.path == path) return &d;
+  return nullptr;
+}
+
+double ParameterValues::number(std::string_view path) const {
+  return pair(path)[0];
+}
+
+std::array<double, 2> ParameterValues::pair(std::string_view path) const {
+  if (const auto it = values_.find(path); it != values_.end()) return it->second;
+  const DeclaredParameter* d = find_parameter(path);
+  if (!d) undeclared(path);
+  return d->parameter->default_value;
+}
+
+void ParameterValues::set(std::string_view path, std::array<double, 2> value) {
+  if (!find_parameter(path)) undeclared(path);
+  values_.insert_or_assign(std::string(path), value);
+}
+
+std::array<double, 2>& ParameterValues::slot(const DeclaredParameter& d) {
+  return values_.try_emplace(d.path, d.parameter->default_value).first->second;
+}
+
+bool ParameterValues::operator==(const ParameterValues& o) const {
+  for (const DeclaredParameter& d : declared_parameters()) {
+    const std::array<double, 2> a = pair(d.path), b = o.pair(d.path);
+    // Bit for bit where NaN is involved too: a scenario with a NaN gain equals itself.
+    if (std::memcmp(a.data(), b.data(), sizeof a) != 0 && a != b) return false;
+  }
+  return true;
+}
+
+void check_declared_parameters(const ParameterValues& values, std::vector<std::string>& errors) {
+  for (const DeclaredParameter& d : declared_parameters()) {
+    const Parameter& p = *d.parameter;
+    const std::array<double, 2> v = values.pair(d.path);
+    const int n = p.kind == ParameterKind::pair ? 2 : 1;
+    const std::string unit = p.unit.empty() ? "" : " " + std::string(p.unit);
+    for (int k = 0; k < n; ++k) {
+      const std::string f = n == 2 ? d.path + "[" + std::to_string(k) + "]" : d.path;
+      if (!std::isfinite(v[k])) {
+        errors.push_back(f + ": must be a finite number" + unit + ", got " + number_text(v[k]));
+        continue;
+      }
+      const bool ok =
+          (p.lo_open ? v[k] > p.lo : v[k] >= p.lo) && (p.hi_open ? v[k] < p.hi : v[k] <= p.hi);
+      if (!ok)
+        errors.push_back(f + ": must be in " + (p.lo_open ? "(" : "[") + number_text(p.lo) + ", " +
+                         number_text(p.hi) + (p.hi_open ? ")" : "]") + unit + ", got " +
+                         number_text(v[k]));
+      else if (p.kind == ParameterKind::integer && v[k] != std::floor(v[k]))
+        errors.push_back(f + ": must be a whole number, got " + number_text(v[k]));
+    }
+  }
+}
+
+}  // namespace platoon::core
