@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "platoon/core/paper_controller.hpp"
 
@@ -160,7 +161,17 @@ Upsilon estimate_upsilon(const std::vector<rt::SampleRow>& samples,
 
 double min_real_eigenvalue(const Eigen::MatrixXd& H) {
   if (H.size() == 0) return 0.0;
-  return H.eigenvalues().real().minCoeff();
+  // Eigen's real Schur iteration does not converge on some admissible H (a 5-vehicle tree with
+  // eigenvalues {1, 1, 1, 2, 2}: tests/proofs_numeric/test_numerics.cpp) and then returns
+  // zeros, which made C5 report a disagreement that was not there. Its result is used only
+  // when it converged; otherwise the complex Schur form's, and never a number from neither.
+  const Eigen::EigenSolver<Eigen::MatrixXd> real(H, false);
+  if (real.info() == Eigen::Success) return real.eigenvalues().real().minCoeff();
+  const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> complex(H.cast<std::complex<double>>(), false);
+  if (complex.info() == Eigen::Success) return complex.eigenvalues().real().minCoeff();
+  throw std::runtime_error(
+      "the eigenvalues of H did not converge (Eigen's real and complex "
+      "Schur iterations both failed)");
 }
 
 }  // namespace platoon::proofs

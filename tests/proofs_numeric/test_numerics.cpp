@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "platoon/core/topology.hpp"
+#include "platoon/proofs_numeric/claim.hpp"
 #include "platoon/proofs_numeric/numerics.hpp"
 
 using namespace platoon;
@@ -99,6 +100,27 @@ TEST(TopologyCondition, EigenvaluesMatchSpanningTree) {
   const core::Topology bad(4, {{0, 1}, {1, 2}, {2, 4}});
   EXPECT_FALSE(bad.admissible());
   EXPECT_NEAR(proofs::min_real_eigenvalue(bad.H()), 0.0, 1e-12);
+}
+
+// An admissible tree whose H (eigenvalues 1, 1, 1, 2, 2: a lower triangle in the order
+// 1, 2, 4, 5, 3) defeats Eigen's real Schur iteration, which then reports no convergence and
+// all-zero eigenvalues: C5 said "the two tests disagree" (found by RandomTopology.
+// ClaimsHoldUnderSelf, seed 2527280073220566302). The claim's eigenvalues must be 1, and C5
+// must pass it.
+TEST(TopologyCondition, EigenvaluesOfATreeTheRealSchurIterationMisses) {
+  const core::Topology t(5, {{0, 4}, {0, 2}, {4, 5}, {0, 1}, {5, 3}, {2, 4}, {2, 3}});
+  ASSERT_TRUE(t.admissible());
+  EXPECT_NE(Eigen::EigenSolver<Eigen::MatrixXd>(t.H(), false).info(), Eigen::Success)
+      << "Eigen now converges here: the test no longer exercises the fallback";
+  EXPECT_NEAR(proofs::min_real_eigenvalue(t.H()), 1.0, 1e-6);
+  const core::Scenario s = core::linear_scenario();
+  const core::PlatoonModel pm = core::build_platoon(s);
+  const rt::Recording rec;
+  const rt::PlatoonMetrics metrics;
+  const auto v = proofs::claim("C5").check({s, pm, t, rec, metrics}).verdicts;
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_TRUE(v[0].pass) << v[0].detail;
+  EXPECT_EQ(v[0].detail.find("BUG"), std::string::npos) << v[0].detail;
 }
 
 // V of a recording: with one vehicle at a hand-made state the series is that vehicle's V_i at
