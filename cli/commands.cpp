@@ -122,8 +122,13 @@ int cmd_run(const RunOptions& o) {
   rt::Executor ex(s, opts);
   const rt::RunResult r = ex.run(sinks);
   for (std::ofstream* f : {&traj, &events, &formation}) {
+    errno = 0;
     f->close();
-    if (!*f) throw std::runtime_error("cannot write the CSV outputs in " + out.dir().string());
+    // A stream keeps no error code; errno still holds the last write's (EFBIG under ulimit -f,
+    // ENOSPC on a full disk) when the C library left it.
+    if (!*f)
+      throw std::runtime_error("cannot write the CSV outputs in " + out.dir().string() +
+                               (errno != 0 ? std::string(": ") + std::strerror(errno) : ""));
   }
   out.write_file("summary.json", io::summary_json(s, yaml, r, metrics.metrics()).dump(2) + "\n");
   out.write_file("scenario.yaml", yaml);
@@ -196,6 +201,11 @@ int cmd_scenarios() {
   }
   std::cout << "cacc-string-N  cacc-string with N vehicles, N in [2, 1000]\n";
   return 0;
+}
+
+int interrupted_exit_code() noexcept {
+  const int signal = rt::interrupt_request().load(std::memory_order_relaxed);
+  return 128 + (signal > 0 ? signal : SIGINT);
 }
 
 namespace {

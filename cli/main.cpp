@@ -32,6 +32,9 @@ void install_stop_handlers() {
   sa.sa_flags = SA_RESETHAND;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG instead of ending the process:
+  // the error is reported like a full disk, and the temporary outputs are removed.
+  signal(SIGXFSZ, SIG_IGN);
 }
 }  // namespace
 

@@ -24,6 +24,10 @@ class ProgressLine {
   int last_decile_ = -1;
 };
 
+// The exit code of a run stopped by the interrupt flag (rt::interrupt_request): 128 + the
+// signal that set it (130 for SIGINT, 143 for SIGTERM), as for a process the signal ended.
+int interrupted_exit_code() noexcept;
+
 // A registered trigger policy's name; an unknown one throws InputError naming `option`
 // (--policy, --compare), the known names and the closest one.
 std::string parse_policy(const std::string& name, const std::string& option = "--policy");

@@ -55,7 +55,7 @@ int cmd_sweep(const SweepOptions& o) {
         "platoon: sweep interrupted; the cases with a line in {}/results.jsonl are kept, the "
         "others are redone by:\n  platoon sweep {} --out {} --resume\n",
         ro.out.string(), o.spec, ro.out.string());
-    return 130;
+    return interrupted_exit_code();
   }
   std::cout << r.summary_text << sweep_written(ro.out.string(), r.failed);
   return r.failed ? 3 : 0;

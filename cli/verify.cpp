@@ -169,7 +169,7 @@ int verify_random(const VerifyOptions& o) {
         "platoon: interrupted; continue with the same command and --resume, "
         "or `platoon sweep {0}/sweep.yaml --out {0} --resume`\n",
         ro.out.string());
-    return 130;
+    return interrupted_exit_code();
   }
   std::cout << fmt::format("Random admissible topologies: {} cases, {}..{} vehicles, {} s each\n",
                            o.random, lo, hi, o.duration)
@@ -207,10 +207,10 @@ int cmd_verify(const VerifyOptions& o) {
         "--json", "cannot create '" + json_path.parent_path().string() + "': " + ec.message());
   if (!io::is_plain_file_name(json_path.filename().string()))
     throw core::InputError("--json", "'" + json_path.string() + "' does not name a file");
-  io::write_file_atomic(json_path, report_json(s, rep).dump(2) + "\n");
+  io::write_file_atomic(json_path, report_json(s, rep).dump(2) + "\n", "--json");
   for (const auto& c : rep.claims)
     for (const auto& [name, text] : c.result.files)
-      io::write_file_atomic(json_path.parent_path() / name, text);
+      io::write_file_atomic(json_path.parent_path() / name, text, "--json");
   const bool ok = rep.all_asserted_pass();
   std::cout << fmt::format("{}: wrote {}\n",
                            ok ? "all asserted claims hold" : "SOME ASSERTED CLAIMS FAIL",

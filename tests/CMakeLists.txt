@@ -14,7 +14,7 @@ platoon_add_test(test_rt_executor
   ENV "RC_PARAMS=max_success=100")
 
 platoon_add_test(test_io
-  SOURCES io/test_scenario_io.cpp io/test_fingerprints.cpp io/test_noise_free.cpp
+  SOURCES io/test_scenario_io.cpp io/test_fingerprints.cpp io/test_noise_free.cpp io/test_output.cpp
   LIBS platoon::io LABELS io)
 target_compile_definitions(test_io PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                            PLATOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")

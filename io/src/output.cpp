@@ -3,6 +3,8 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -122,19 +124,39 @@ std::string read_file(const fs::path& file) {
   return ss.str();
 }
 
-void write_file_atomic(const fs::path& file, const std::string& content) {
-  const fs::path tmp = fs::path(file.string() + ".tmp-" + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + file.string());
-    }
+void write_file_atomic(const fs::path& file, const std::string& content,
+                       const std::string& option) {
+  std::error_code ec;
+  if (fs::is_directory(fs::symlink_status(file, ec)))
+    throw core::InputError(option.empty() ? file.string() : option,
+                           "'" + file.string() + "' is a directory: name a file");
+  std::string name = file.string() + ".tmp-XXXXXX";
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0)
+    throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
+  const auto fail = [&](const char* what) {
+    const int e = errno;
+    ::close(fd);
+    ::unlink(name.c_str());
+    throw std::runtime_error(std::string(what) + " " + file.string() + ": " + std::strerror(e));
+  };
+  if (::fchmod(fd, 0644) != 0) fail("cannot write");
+  for (std::size_t done = 0; done < content.size();) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail("cannot write");
+    done += static_cast<std::size_t>(n);
   }
-  fs::rename(tmp, file);
+  if (::close(fd) != 0) {
+    const int e = errno;
+    ::unlink(name.c_str());
+    throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(e));
+  }
+  if (::rename(name.c_str(), file.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(name.c_str());
+    throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(e));
+  }
 }
 
 }  // namespace platoon::io

@@ -97,11 +97,16 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
   SweepSpec s;
   s.text = text;
   if (doc["name"]) s.name = scalar<std::string>(doc["name"], "name", "a name");
-  if (s.name.empty() || s.name.size() > 80 ||
+  // `.` and `..` would name the current folder or its parent: the default out/<name> would put
+  // the sweep's files there.
+  if (s.name.empty() || s.name.size() > 80 || s.name == "." || s.name == ".." ||
       s.name.find_first_not_of(
           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._+-") !=
           std::string::npos)
-    throw InputError("name", "must be 1 to 80 of A-Z a-z 0-9 . _ + - (it names the cases' files)");
+    throw InputError("name",
+                     "must be 1 to 80 of A-Z a-z 0-9 . _ + -, not '.' or '..' (it names the "
+                     "cases' files and the default output folder), got '" +
+                         s.name + "'");
   if (doc["base"]) s.base = scalar<std::string>(doc["base"], "base", "a scenario name or file");
   {
     std::string base = s.base;

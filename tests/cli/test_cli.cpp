@@ -237,3 +237,37 @@ TEST(Cli, ParameterTableInTheDocsIsTheDeclared) {
   }
 }
 
+// `verify --json DIR` gave exit 1 ("cannot rename: Is a directory") and left v.json.tmp-<pid>:
+// it is bad input, exit 2 naming --json, and nothing is left beside it.
+TEST(Cli, VerifyJsonIntoADirectoryIsBadInput) {
+  const fs::path dir = scratch("verify_json_dir");
+  fs::create_directories(dir / "v.json");
+  const Result r = run("verify linear --set duration=1 --set metrics.t_settle=0.5 --json " +
+                       (dir / "v.json").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--json"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) entries += e.path().filename() != "v.json";
+  EXPECT_EQ(entries, 0u);
+  EXPECT_TRUE(fs::is_empty(dir / "v.json"));
+}
+
+// Under a file-size limit (ulimit -f) the process died of SIGXFSZ (exit 153, no message) and
+// left DIR.partial-<pid>: the signal is ignored, the write's EFBIG is reported (exit 1, a
+// message), and nothing is left.
+TEST(Cli, FileSizeLimitIsAnErrorAndLeavesNothing) {
+  const fs::path dir = scratch("fsize");
+  fs::create_directories(dir);
+  const std::string cmd = "ulimit -f 16; " + std::string(PLATOON_BINARY) +
+                          " run linear --set duration=2 --set metrics.t_settle=1 -q --out " +
+                          (dir / "limited").string() + " > /dev/null 2> " +
+                          (dir / "err.txt").string();
+  const int st = std::system(("sh -c '" + cmd + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 1);
+  EXPECT_NE(slurp(dir / "err.txt").find("cannot write"), std::string::npos)
+      << slurp(dir / "err.txt");
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find("limited"), std::string::npos) << e.path();
+}

@@ -1,5 +1,6 @@
 // `platoon sweep` end to end (docs/sweeps.md): a sweep killed with SIGKILL part-way and resumed
 // gives exactly the lines of an uninterrupted one; bad specs exit 2 naming the field.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -11,7 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -28,6 +31,22 @@ int run(const std::string& args) {
   const int st =
       std::system((std::string(PLATOON_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+struct Result {
+  int code;
+  std::string err;
+};
+// `platoon ARGS` run from `cwd`, with its stderr.
+Result run_in(const fs::path& cwd, const std::string& args) {
+  const fs::path err =
+      fs::path(testing::TempDir()) / ("sweep_cli_err_" + std::to_string(::getpid()));
+  const int st = std::system(("cd '" + cwd.string() + "' && " + std::string(PLATOON_BINARY) + " " +
+                              args + " >/dev/null 2>'" + err.string() + "'")
+                                 .c_str());
+  Result r{WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(err)};
+  fs::remove(err);
+  return r;
 }
 
 std::size_t lines_in(const fs::path& p) {
@@ -70,6 +89,44 @@ TEST(SweepCli, KilledAndResumedEqualsUninterrupted) {
   EXPECT_EQ(slurp(dir / "cut" / "summary.json"), slurp(dir / "whole" / "summary.json"));
 }
 
+// SIGTERM to `sweep` or to `verify --random` exited 130, SIGINT's code: it is 143, as for every
+// other command (docs: exit codes), and the interruption is said.
+TEST(SweepCli, SigtermExits143) {
+  const fs::path dir = fs::path(testing::TempDir()) / "sweep_cli_term";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path spec = dir / "spec.yaml";
+  std::ofstream(spec) << "name: t\ncases: 400\nseed: 3\nvehicles: {count: [2, 4]}\n"
+                         "vary:\n  duration: {values: [2]}\n  metrics.t_settle: {values: [1]}\n";
+  const std::vector<std::vector<std::string>> commands = {
+      {"sweep", spec.string(), "-q", "-j", "1", "--out", (dir / "s").string()},
+      {"verify", "--random", "400", "--duration", "2", "-j", "1", "--out", (dir / "v").string()}};
+  for (const auto& args : commands) {
+    const fs::path results = fs::path(args.back()) / "results.jsonl";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      std::vector<char*> argv = {const_cast<char*>(PLATOON_BINARY)};
+      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 1);
+      ::dup2(null, 2);
+      execv(PLATOON_BINARY, argv.data());
+      _exit(127);
+    }
+    // Once it is running cases (a generous wait; no timing is asserted).
+    for (int i = 0; i < 600 && lines_in(results) < 2; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    kill(pid, SIGTERM);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    ASSERT_TRUE(WIFEXITED(st)) << args[0];
+    EXPECT_EQ(WEXITSTATUS(st), 143) << args[0];
+    EXPECT_LT(lines_in(results), 400u) << args[0] << " finished before the signal";
+  }
+}
+
 TEST(SweepCli, BadSpecExitsTwo) {
   const fs::path dir = fs::path(testing::TempDir()) / "sweep_cli_bad";
   fs::remove_all(dir);
@@ -78,6 +135,22 @@ TEST(SweepCli, BadSpecExitsTwo) {
   EXPECT_EQ(run("sweep " + (dir / "bad.yaml").string()), 2);
   EXPECT_EQ(run("sweep " + (dir / "missing.yaml").string()), 2);
   EXPECT_EQ(run("sweep " + (dir / "bad.yaml").string() + " --case 9"), 2);
+}
+
+// A spec named `..` or `.` wrote the sweep into the current folder (out/.. is .): refused, as
+// for scenario names, naming the field, and nothing is written.
+TEST(SweepCli, ASpecNamedDotDotIsRefused) {
+  const fs::path dir = fs::path(testing::TempDir()) / "sweep_cli_dotdot";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "work");
+  for (const char* name : {"..", "."}) {
+    std::ofstream(dir / "spec.yaml")
+        << "name: '" << name << "'\ncases: 2\nvary: {trigger.s_D: [0.03, 0.1]}\n";
+    const Result r = run_in(dir / "work", "sweep " + (dir / "spec.yaml").string() + " -q");
+    EXPECT_EQ(r.code, 2) << name << ": " << r.err;
+    EXPECT_NE(r.err.find("name: must be"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_empty(dir / "work")) << name;
+  }
 }
 
 // `--report DIR`: the figures and a self-contained report.html, rendered by headless Chromium to

@@ -45,8 +45,16 @@ bool is_plain_file_name(const std::string& name) noexcept;
 // `p` without a trailing separator and with "." and ".." folded (`out/x/` → `out/x`).
 std::filesystem::path normalised_out(const std::filesystem::path& p);
 
-// Writes `content` to `file` through `file.tmp-<pid>` and a rename.
-void write_file_atomic(const std::filesystem::path& file, const std::string& content);
+// Writes `content` to `file` through a temporary file beside it and a rename, so `file` is
+// either the old or the whole new content. The temporary is created exclusively under a name
+// nobody can predict (mkstemp: O_CREAT|O_EXCL, which follows no link), so a link planted
+// beside the output is never written through; a link at `file` itself is replaced, not
+// followed. @throws core::InputError(option, ...) when `file` is a directory (option: the
+// command-line option or field that named it; the path when empty), leaving nothing behind;
+// std::runtime_error when the disk refuses (full, file size limit), after removing the
+// temporary.
+void write_file_atomic(const std::filesystem::path& file, const std::string& content,
+                       const std::string& option = "");
 // The whole file as bytes ("" when it cannot be read).
 std::string read_file(const std::filesystem::path& file);
 
