@@ -86,6 +86,11 @@ Scenario cacc_string_scenario(int n) {
   s.metrics.t_settle = 40.0;
   s.metrics.min_distance = 5.0;
   const double v0 = 20.0, gap = 10.0 + s.parameters.number("controller.cacc.h") * v0;
+  // The spacing policy puts AVi h v0 (i − 1) behind its formation point r + δ_i, which the
+  // divergence screen measures from: beyond N ≈ 100 that exceeded the default 1000 m at t = 0.
+  // Twice the largest initial offset, and never below the default.
+  s.metrics.divergence_bound =
+      std::max(s.metrics.divergence_bound, 2.0 * (gap - 10.0) * static_cast<double>(n - 1));
   s.reference_x = {0.0,
                    v0,
                    {{SpeedSegment::Kind::hold, 5.0, 0.0, 0.0, 0.0},
@@ -176,8 +181,13 @@ struct Checker {
     finite(f + "[0]", v[0], bound, unit);
     finite(f + "[1]", v[1], bound, unit);
   }
+  // A whole number of nanoseconds: the double nearest to one (262.833 is 262833000000 ns
+  // within half an ulp). v·1e9 alone carries a rounding error of ~1e-16 v·1e9 (3e-5 ns at
+  // 262 s), which a fixed tolerance on it refused.
   void whole_ns(const std::string& f, double v) {
-    if (std::isfinite(v) && std::fabs(v * 1e9 - std::round(v * 1e9)) > 1e-6)
+    if (!std::isfinite(v)) return;
+    const double ns = std::round(v * 1e9);
+    if (ns / 1e9 != v && std::fabs(v * 1e9 - ns) > 1e-6)
       errors.push_back(f + ": must be a whole number of nanoseconds, got " + num(v) + " s");
   }
 };

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "platoon/core/error.hpp"
+#include "platoon/io/yaml_document.hpp"
 #include "platoon/rt_executor/integrator.hpp"
 #include "scenario_merge.hpp"
 #include "yaml_reader.hpp"
@@ -36,36 +37,6 @@ core::Scenario from_node(const YAML::Node& n) {
   visit_scenario(r, s);
   r.finish_frame();
   return s;
-}
-
-// yaml-cpp reads a stray ',' outside a flow collection as an endless series of
-// empty documents without consuming it: YAML::LoadAll never returns (it filled 2 GB within a
-// minute on a 75-byte file the fuzzer found, fuzz/regressions/scenario/stray-comma.yaml), and
-// YAML::Load silently drops everything after it. So a bounded parse asks whether a second
-// document starts, before the one document is loaded.
-struct DocumentStarts final : YAML::EventHandler {
-  YAML::Mark last;
-  void OnDocumentStart(const YAML::Mark& m) override { last = m; }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
-bool has_second_document(const std::string& text, YAML::Mark& second) {
-  std::istringstream in(text);
-  YAML::Parser parser(in);
-  DocumentStarts starts;
-  if (!parser.HandleNextDocument(starts)) return false;
-  if (!parser.HandleNextDocument(starts)) return false;
-  second = starts.last;
-  return true;
 }
 
 // A built-in scenario as a YAML tree (a copy: merging must not touch the cached one). Writing
@@ -124,14 +95,7 @@ core::Scenario parse_scenario(const std::string& text, const std::string& origin
                               const std::vector<std::string>& overrides) {
   YAML::Node doc;
   try {
-    YAML::Mark second;
-    if (has_second_document(text, second))
-      throw InputError(
-          origin + ":" + std::to_string(second.line + 1) + ":" + std::to_string(second.column + 1),
-          "a second YAML document starts here (documents are separated by ---, and "
-          "a stray ',' outside [...] or {...} starts one too); a "
-          "scenario file holds one");
-    doc = YAML::Load(text);
+    doc = load_one_document(text, origin, "a scenario file");
   } catch (const YAML::ParserException& e) {
     throw InputError(
         origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),

@@ -12,6 +12,7 @@
 #include "platoon/core/names.hpp"
 #include "platoon/io/output.hpp"
 #include "platoon/io/scenario_io.hpp"
+#include "platoon/io/yaml_document.hpp"
 #include "platoon/proofs_numeric/claim.hpp"
 #include "platoon/sweep/case.hpp"
 
@@ -85,7 +86,7 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
                      const std::string& folder) {
   YAML::Node doc;
   try {
-    doc = YAML::Load(text);
+    doc = io::load_one_document(text, origin, "a sweep spec");
   } catch (const YAML::ParserException& e) {
     throw InputError(
         origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),

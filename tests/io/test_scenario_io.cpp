@@ -258,3 +258,24 @@ TEST(ScenarioIo, EveryDeclaredParameterIsReadWrittenSetAndRangeChecked) {
     }
   }
 }
+
+// A key given twice in one mapping was taken silently (the first value, in a flow and a block
+// mapping alike): refused, naming the key's path and where the second one is.
+TEST(ScenarioIo, ADuplicateKeyIsRefusedByName) {
+  for (const char* text : {"vehicles:\n  - {mass: 1800, mass: -1, c_r: 0.01, cda: 0.68, p0: [0, "
+                           "0], v0: [0, 0], p_hat0: [0, 0], v_hat0: [0, 0], delta: [0, 0]}\n",
+                           "trigger:\n  s_D: 0.1\n  s_D: 0.2\n"}) {
+    try {
+      (void)io::parse_scenario(text, "dup.yaml");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const core::InputError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind("dup.yaml:", 0), 0u) << m;
+      EXPECT_NE(m.find("appears twice"), std::string::npos) << m;
+      EXPECT_TRUE(m.find("vehicles[0].mass") != std::string::npos ||
+                  m.find("trigger.s_D") != std::string::npos)
+          << m;
+    }
+  }
+  EXPECT_NO_THROW((void)io::parse_scenario("trigger:\n  s_D: 0.1\n", "one.yaml"));
+}

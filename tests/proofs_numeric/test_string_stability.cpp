@@ -151,3 +151,25 @@ TEST(StringStability, AgreementFailsWhereTheClosedFormDoesNotModelTheLoop) {
     }
   EXPECT_EQ(checked, 1);
 }
+
+// The frequency sweep derives its run's duration (t_settle + whole periods, up to the next
+// millisecond): `verify cacc-string --set duration=400 --set metrics.t_settle=200 --omegas 0.2`
+// was refused, "duration: must be a whole number of nanoseconds, got 262.833 s", because the
+// check took 262.833·1e9's rounding error for a fraction of a nanosecond. Several (t_settle, ω)
+// pairs run, and a duration that is not whole nanoseconds is still refused.
+TEST(StringStability, DerivedDurationsAreWholeNanoseconds) {
+  for (const auto& [t_settle, omega] : {std::pair{200.0, 0.2}, std::pair{137.0, 0.37},
+                                        std::pair{40.0, 1.3}, std::pair{333.3, 0.05}}) {
+    core::Scenario s = core::cacc_string_scenario(3);
+    s.metrics.t_settle = t_settle;
+    const proofs::MeasuredGain g = proofs::measure_gain(s, omega);
+    EXPECT_TRUE(g.finite) << t_settle << " " << omega;
+  }
+  core::Scenario s = core::cacc_string_scenario(3);
+  s.duration = 262.833;
+  EXPECT_TRUE(core::validation_errors(s).empty());
+  s.duration = 262.8330000001;  // 0.1 ns past
+  const auto e = core::validation_errors(s);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].find("duration: must be a whole number of nanoseconds"), std::string::npos);
+}

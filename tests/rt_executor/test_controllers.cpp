@@ -184,3 +184,19 @@ TEST(Controllers, DivergenceNamesTheFamilysOwnState) {
   EXPECT_EQ(names,
             (std::vector<std::string>{"p_x", "v_x", "a_x", "xi_x", "p_y", "v_y", "a_y", "xi_y"}));
 }
+
+// Every documented size of cacc-string-N runs (N in [2, 1000]): from N = 101 on, the spacing
+// policy's initial offsets (h v0 per vehicle from the formation point) exceeded the default
+// divergence bound of 1000 m and the chain was "diverged" at t ≈ 0.
+TEST(Controllers, CaccStringRunsAtEveryDocumentedSize) {
+  for (int n : {2, 100, 101, 1000}) {
+    core::Scenario s = core::cacc_string_scenario(n);
+    s.duration = n == 1000 ? 0.2 : 2.0;
+    s.metrics.t_settle = s.duration / 2;
+    rt::Executor ex(s);
+    rt::Sink none;
+    const rt::RunResult r = ex.run(none);
+    EXPECT_FALSE(r.divergence.has_value()) << "N = " << n << ": " << r.divergence->message();
+    EXPECT_DOUBLE_EQ(r.end_time, s.duration) << "N = " << n;
+  }
+}

@@ -85,6 +85,11 @@ TEST(Sweep, BadSpecsNameTheField) {
       {"cases: 2\nclaims: [C9]\n", "claims[0]"},
       {"grid: true\nvary: {trigger.s_sigma: [0.1, 0.2]}\n", "a grid steps through value sets"},
       {"cases: 2\nbase: nowhere.yaml\n", "base:"},
+      // A key twice, and a second document, were accepted silently (issue 28 item 13).
+      {"cases: 2\ncases: 5\n", "the key 'cases' appears twice"},
+      {"cases: 2\nvary: {trigger.s_D: [0.1, 0.2], trigger.s_D: [0.3, 0.4]}\n",
+       "the key 'vary.trigger.s_D' appears twice"},
+      {"cases: 2\n---\ncases: 3\n", "a second YAML document starts here"},
   };
   for (const auto& c : cases) {
     const std::string e = error_of(c.text);
