@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "platoon/core/controller_family.hpp"
@@ -29,9 +31,11 @@ std::vector<DeclaredParameter> collect() {
   std::vector<const ParameterBlock*> seen;
   const auto add = [&](std::string owner, std::span<const ParameterBlock> blocks) {
     for (const ParameterBlock& b : blocks) {
-      const auto same =
-          std::find_if(seen.begin(), seen.end(), [&](const ParameterBlock* s) { return *s == b; });
-      if (same != seen.end()) {  // a shared block (cacc and acc): its owners, once
+      // One block is one object: a shared one (cacc's and acc's kBlocks) is listed once with
+      // its owners; two blocks with the same section and group are two blocks, whose paths
+      // must differ.
+      const auto same = std::find(seen.begin(), seen.end(), &b);
+      if (same != seen.end()) {
         for (DeclaredParameter& d : out)
           if (d.block == *same) d.owners += ", " + owner.substr(owner.rfind(' ') + 1);
         continue;
@@ -60,12 +64,23 @@ std::vector<DeclaredParameter> collect() {
 
 }  // namespace
 
+// Rebuilt whenever a registry has grown since (a plug-in registered after a first use at static
+// initialisation is not lost); every list built stays alive, so a reference handed out stays
+// valid. After main the registries no longer change and this is one lock and a comparison.
 const std::vector<DeclaredParameter>& declared_parameters() {
-  static const std::vector<DeclaredParameter> all = collect();
-  return all;
+  static std::mutex mutex;
+  static std::vector<std::unique_ptr<const std::vector<DeclaredParameter>>> lists;
+  static std::size_t built_for = 0;
+  const std::size_t plugins = controller_families().all().size() + plant_models().all().size();
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (lists.empty() || built_for != plugins) {
+    lists.push_back(std::make_unique<const std::vector<DeclaredParameter>>(collect()));
+    built_for = plugins;
+  }
+  return *lists.back();
 }
 
-const DeclaredParameter* find_parameter(std::string_view path) noexcept {
+const DeclaredParameter* find_parameter(std::string_view path) {
   for (const DeclaredParameter& d : declared_parameters())
     if (d.path == path) return &d;
   return nullptr;
@@ -105,9 +120,15 @@ void check_declared_parameters(const ParameterValues& values, std::vector<std::s
     const Parameter& p = *d.parameter;
     const std::array<double, 2> v = values.pair(d.path);
     const int n = p.kind == ParameterKind::pair ? 2 : 1;
-    const std::string unit = p.unit.empty() ? "" : " " + std::string(p.unit);
+    std::string unit;
+    if (!p.unit.empty()) (unit = " ") += p.unit;
     for (int k = 0; k < n; ++k) {
-      const std::string f = n == 2 ? d.path + "[" + std::to_string(k) + "]" : d.path;
+      std::string f = d.path;
+      if (n == 2) {  // appended piecewise: GCC 12's -Wrestrict misfires on "[" + std::string
+        f += '[';
+        f += std::to_string(k);
+        f += ']';
+      }
       if (!std::isfinite(v[k])) {
         errors.push_back(f + ": must be a finite number" + unit + ", got " + number_text(v[k]));
         continue;

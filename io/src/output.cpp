@@ -130,8 +130,9 @@ void write_file_atomic(const fs::path& file, const std::string& content,
   if (fs::is_directory(fs::symlink_status(file, ec)))
     throw core::InputError(option.empty() ? file.string() : option,
                            "'" + file.string() + "' is a directory: name a file");
-  std::string name = file.string() + ".tmp-XXXXXX";
-  const int fd = ::mkstemp(name.data());
+  // FILE.tmp-<pid>-<random>: exclusive and unpredictable, and still telling whose it was.
+  std::string name = file.string() + ".tmp-" + std::to_string(::getpid()) + "-XXXXXX";
+  const int fd = ::mkostemp(name.data(), O_CLOEXEC);
   if (fd < 0)
     throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
   const auto fail = [&](const char* what) {
@@ -140,13 +141,25 @@ void write_file_atomic(const fs::path& file, const std::string& content,
     ::unlink(name.c_str());
     throw std::runtime_error(std::string(what) + " " + file.string() + ": " + std::strerror(e));
   };
-  if (::fchmod(fd, 0644) != 0) fail("cannot write");
+  // mkostemp creates 0600; a file created by open would have 0666 less the umask. Read from
+  // /proc (setting and restoring it would change it for the other threads meanwhile).
+  static const mode_t mask = [] {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+      if (line.rfind("Umask:", 0) == 0)
+        return static_cast<mode_t>(std::stoul(line.substr(6), nullptr, 8));
+    return static_cast<mode_t>(022);
+  }();
+  if (::fchmod(fd, 0666 & ~mask) != 0) fail("cannot write");
   for (std::size_t done = 0; done < content.size();) {
     const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) fail("cannot write");
     done += static_cast<std::size_t>(n);
   }
+  // On disk before the rename makes it visible: after a crash the file is the old or the new,
+  // not a new name with missing content (a resume trusts what it finds).
+  if (::fsync(fd) != 0) fail("cannot write");
   if (::close(fd) != 0) {
     const int e = errno;
     ::unlink(name.c_str());

@@ -8,7 +8,9 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "platoon/core/error.hpp"
 #include "platoon/io/yaml_document.hpp"
@@ -25,13 +27,82 @@ using core::InputError;
 
 namespace {
 
+// Every path of the schema's own fields and groups (visit_parameters skips itself for it).
+struct PathCollector {
+  static constexpr bool writing = false;
+  static constexpr bool collects_generic_paths = true;
+  std::vector<std::string> prefix;
+  std::set<std::string> paths;
+  std::string here(const char* key) const {
+    std::string p;
+    for (const auto& k : prefix) (p += k) += '.';
+    return p + key;
+  }
+  template <class T>
+  void field(const char* key, T&) {
+    paths.insert(here(key));
+  }
+  template <class T>
+  void optional(const char* key, T&, const T&) {
+    paths.insert(here(key));
+  }
+  template <class F>
+  void group(const char* key, F&& fn) {
+    paths.insert(here(key));
+    prefix.emplace_back(key);
+    fn();
+    prefix.pop_back();
+  }
+  template <class F>
+  void optional_group(const char* key, F&& fn) {
+    group(key, std::forward<F>(fn));
+  }
+  template <class T, class F>
+  void list(const char* key, std::vector<T>&, F&&) {
+    paths.insert(here(key));
+  }
+  template <class T, class F>
+  void optional_list(const char* key, std::vector<T>& items, F&& fn) {
+    list(key, items, std::forward<F>(fn));
+  }
+};
+
+// A declared parameter may not take a key or group the schema has (plant.g, a group
+// `disturbance`), nor sit in a section the schema does not visit: either would be read or
+// written as something else. Checked once per set of registered plug-ins.
+void check_parameter_declarations() {
+  static std::mutex mutex;
+  static const std::vector<core::DeclaredParameter>* checked = nullptr;
+  const auto& all = core::declared_parameters();
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (checked == &all) return;
+  PathCollector c;
+  core::Scenario s;
+  visit_scenario(c, s);
+  for (const core::DeclaredParameter& d : all) {
+    const std::string section(d.block->section);
+    if (section != "controller" && section != "plant" && section != "observer")
+      throw std::logic_error(d.owners + " declares " + d.path + " in section '" + section +
+                             "', which the scenario schema does not read (controller, plant, "
+                             "observer)");
+    const std::string group =
+        d.block->group.empty() ? std::string() : section + "." + std::string(d.block->group);
+    if (c.paths.count(d.path) || (!group.empty() && c.paths.count(group)))
+      throw std::logic_error(d.owners + " declares " + d.path +
+                             ", a field or group the scenario already has");
+  }
+  checked = &all;
+}
+
 YAML::Node to_node(core::Scenario s) {
+  check_parameter_declarations();
   Writer w;
   visit_scenario(w, s);
   return w.stack.front();
 }
 
 core::Scenario from_node(const YAML::Node& n) {
+  check_parameter_declarations();
   core::Scenario s;
   Reader r(n);
   visit_scenario(r, s);

@@ -48,10 +48,18 @@ std::string at(const std::string& origin, const YAML::Mark& m) {
 }
 
 // Every mapping below `n`, each key once (iteratively: a deeply nested file must not exhaust
-// the stack).
+// the stack). An alias is walked each time it is used, so a few lines of nested aliases would
+// take exponential time: past 10^6 nodes visited the file is refused (a 1 MiB scenario file
+// holds far fewer).
 void refuse_duplicate_keys(const YAML::Node& root, const std::string& origin) {
+  constexpr std::size_t kMaxNodes = 1000000;
+  std::size_t visited = 0;
   std::vector<std::pair<YAML::Node, std::string>> todo = {{root, ""}};
   while (!todo.empty()) {
+    if (++visited > kMaxNodes)
+      throw InputError(origin,
+                       "more than 10^6 YAML nodes once its aliases are expanded; a "
+                       "scenario or spec is far smaller");
     const auto [n, path] = todo.back();
     todo.pop_back();
     if (n.IsSequence()) {

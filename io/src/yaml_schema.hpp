@@ -3,50 +3,75 @@
 // the Reader (yaml_reader.hpp); each offers field(key, ref), group(key, fn), list(key, vector,
 // fn) and optional(key, ref, default), so reading, writing, unknown-key suggestions and `--set`
 // paths cannot drift apart. docs/scenario-format.md documents every field.
+#include <algorithm>
+#include <cmath>
 #include <string_view>
 
+#include "platoon/core/controller_family.hpp"
 #include "platoon/core/parameters.hpp"
+#include "platoon/core/plant_model.hpp"
 #include "platoon/core/scenario.hpp"
 
 namespace platoon::io {
 
+// Whether a scenario uses a block: a block of its controller family or of its plant.
+inline bool block_in_use(const core::Scenario& s, const core::ParameterBlock* b) {
+  const auto has = [&](const auto* plugin) {
+    if (plugin == nullptr) return false;
+    const auto blocks = plugin->parameter_blocks();
+    return std::any_of(blocks.begin(), blocks.end(), [&](const auto& x) { return &x == b; });
+  };
+  return has(core::controller_families().find(s.controller.family)) ||
+         has(core::plant_models().find(s.plant.kind));
+}
+
 // The parameters the registered plug-ins declare in one section of the file
 // (core/parameters.hpp): the keys directly in the section, then each group of keys, in
-// registry order. Every declared key is optional; an absent one reads as its default.
+// registry order. Every declared key is optional; an absent one reads as its default. Written
+// are the blocks the scenario uses and those it changed: a file written by a command with more
+// plug-ins linked in still reads where they are not (unless it sets their values).
 template <class V>
-void visit_parameters(V& v, core::ParameterValues& values, std::string_view section) {
-  const auto& all = core::declared_parameters();
-  const auto one = [&](const core::DeclaredParameter& d) {
-    std::array<double, 2>& slot = values.slot(d);
-    const core::Parameter& p = *d.parameter;
-    const std::string name(p.key);
-    const char* key = name.c_str();
-    switch (p.kind) {
-      case core::ParameterKind::pair:
+void visit_parameters(V& v, core::Scenario& s, std::string_view section) {
+  if constexpr (requires { V::collects_generic_paths; }) {
+    return;  // the schema's own fields only (check_parameter_declarations)
+  } else {
+    const auto& all = core::declared_parameters();
+    const auto one = [&](const core::DeclaredParameter& d) {
+      std::array<double, 2>& slot = s.parameters.slot(d);
+      const core::Parameter& p = *d.parameter;
+      const std::string name(p.key);
+      const char* key = name.c_str();
+      const bool whole =
+          std::isfinite(slot[0]) && std::fabs(slot[0]) < 1e9 && slot[0] == std::floor(slot[0]);
+      if (p.kind == core::ParameterKind::pair) {
         v.optional(key, slot, p.default_value);
-        break;
-      case core::ParameterKind::integer: {
-        int n = static_cast<int>(slot[0]);
+      } else if (p.kind == core::ParameterKind::integer && (whole || !V::writing)) {
+        int n = whole ? static_cast<int>(slot[0]) : 0;
         v.optional(key, n, static_cast<int>(p.default_value[0]));
         slot[0] = n;
-        break;
-      }
-      case core::ParameterKind::number:
+      } else {  // a number (or an integer parameter set to a fraction in code: written as is)
         v.optional(key, slot[0], p.default_value[0]);
-        break;
+      }
+    };
+    const auto written = [&](const core::ParameterBlock* b) {
+      if (!V::writing || block_in_use(s, b)) return true;
+      for (const core::DeclaredParameter& d : all)
+        if (d.block == b && !(s.parameters.pair(d.path) == d.parameter->default_value)) return true;
+      return false;
+    };
+    for (const core::DeclaredParameter& d : all)
+      if (d.block->section == section && d.block->group.empty() && written(d.block)) one(d);
+    const core::ParameterBlock* last = nullptr;
+    for (const core::DeclaredParameter& d : all) {
+      if (d.block->section != section || d.block->group.empty() || d.block == last) continue;
+      last = d.block;
+      if (!written(last)) continue;
+      const std::string group(d.block->group);
+      v.optional_group(group.c_str(), [&] {
+        for (const core::DeclaredParameter& e : all)
+          if (e.block == last) one(e);
+      });
     }
-  };
-  for (const core::DeclaredParameter& d : all)
-    if (d.block->section == section && d.block->group.empty()) one(d);
-  const core::ParameterBlock* last = nullptr;
-  for (const core::DeclaredParameter& d : all) {
-    if (d.block->section != section || d.block->group.empty() || d.block == last) continue;
-    last = d.block;
-    const std::string group(d.block->group);
-    v.optional_group(group.c_str(), [&] {
-      for (const core::DeclaredParameter& e : all)
-        if (e.block == last) one(e);
-    });
   }
 }
 
@@ -100,7 +125,7 @@ void visit_scenario(V& v, core::Scenario& s) {
   });
   v.group("plant", [&] {
     v.optional("kind", s.plant.kind, std::string("point-mass"));
-    visit_parameters(v, s.parameters, "plant");
+    visit_parameters(v, s, "plant");
     v.field("g", s.plant.g);
     v.field("rho", s.plant.rho);
     v.field("k_y", s.plant.k_y);
@@ -124,14 +149,14 @@ void visit_scenario(V& v, core::Scenario& s) {
     v.field("zeta_bar", s.measurement.zeta_bar);
   });
   v.group("observer", [&] {
-    visit_parameters(v, s.parameters, "observer");
+    visit_parameters(v, s, "observer");
     v.optional("innovation", s.observer.innovation, core::Innovation::own);
   });
   v.group("controller", [&] {
     auto& c = s.controller;
     v.optional("family", c.family, std::string("paper"));
     v.field("udot_step", c.udot_step);
-    visit_parameters(v, s.parameters, "controller");
+    visit_parameters(v, s, "controller");
   });
   v.group("trigger", [&] {
     auto& t = s.trigger;

@@ -190,8 +190,8 @@ void paper_scales(const ref::PaperVehicle& veh, const std::vector<ref::Neighbour
   }
 }
 
-// The paper's family (docs/model.md §3, §6–§8) on `linear` and on a random topology, with
-// disturbances, a force pulse and every vehicle's own links.
+// The paper's family (docs/model.md §3, §6–§8) on `linear`, with disturbances, a force pulse
+// and every vehicle's own links.
 TEST(ReferenceRhs, PaperFamilyAgreesWithThePlainEquations) {
   core::Scenario s = core::linear_scenario();
   s.faults.force_pulses.push_back({2, {-3000.0, 500.0}, 0.0, 100.0});
@@ -248,7 +248,8 @@ TEST(ReferenceRhs, PaperFamilyAgreesWithThePlainEquations) {
       for (int a = 0; a < 2; ++a)
         control.compare(what + " u_bar", a, terms[a].u_bar, want_u[a], u_scale[a]);
 
-      // The fused pair (rhs_two) with the same vehicle twice at two instants: each its own.
+      // The fused pair (rhs_two) with the same vehicle twice at two instants: each lane its own
+      // (lane 1 against the reference at the later instant).
       core::StateVector got2{}, other{};
       core::TimeTermsCache t0, t1;
       const core::VehicleModel* const mm[2] = {&m, &m};
@@ -258,8 +259,16 @@ TEST(ReferenceRhs, PaperFamilyAgreesWithThePlainEquations) {
       const double* const xs[2] = {x.data(), x.data()};
       double* const dxs[2] = {got2.data(), other.data()};
       family.rhs_two(mm, pm.reference, hh, cc, ts, xs, dxs);
-      for (int j = 0; j < m.state_size(); ++j)
-        rhs.compare(what + " (pair)", j, got2[j], want[j], scale[j]);
+      const double t2 = ts[1];
+      const ref::RefSample r2[2] = {sample(pm.reference, t2, 0), sample(pm.reference, t2, 1)};
+      const double d2[2] = {external_force(m, 0, t2), external_force(m, 1, t2)};
+      double want2[core::kMaxStateSize] = {}, scale2[core::kMaxStateSize] = {}, u_scale2[2];
+      ref::paper_rhs(veh, nb, r2, h, d2, t2, x.data(), want2);
+      paper_scales(veh, nb, r2, h, d2, t2, x.data(), scale2, u_scale2);
+      for (int j = 0; j < m.state_size(); ++j) {
+        rhs.compare(what + " (pair, lane 0)", j, got2[j], want[j], scale[j]);
+        rhs.compare(what + " (pair, lane 1)", j, other[j], want2[j], scale2[j]);
+      }
     }
   });
   std::printf("paper rhs: worst %.3g of the bound (%s); u_bar: worst %.3g (%s)\n", rhs.worst,

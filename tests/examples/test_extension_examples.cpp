@@ -114,3 +114,26 @@ TEST(ExtensionExamples, TheCommandBuiltWithThemKnowsThem) {
   EXPECT_EQ(run(PLATOON_BINARY, "show-config linear --set controller.pd.k_p=1", out), 2);
   EXPECT_NE(out.find("controller.pd"), std::string::npos) << out;
 }
+
+// A scenario written by the command with the examples linked in names their blocks only where
+// it uses them (or changed them), so the stock `platoon` reads what it wrote for the paper.
+TEST(ExtensionExamples, AScenarioTheyDoNotUseReadsWithoutThem) {
+  const fs::path dir = fs::path(testing::TempDir()) / "platoon_examples_written";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string paper, pd;
+  ASSERT_EQ(
+      run(PLATOON_EXAMPLES_BINARY, "show-config linear > " + (dir / "paper.yaml").string(), paper),
+      0);
+  ASSERT_EQ(
+      run(PLATOON_EXAMPLES_BINARY,
+          "show-config linear --set controller.family=pd-consensus > " + (dir / "pd.yaml").string(),
+          pd),
+      0);
+  std::string out;
+  EXPECT_EQ(run(PLATOON_BINARY, "show-config " + (dir / "paper.yaml").string(), out), 0) << out;
+  out.clear();
+  EXPECT_EQ(run(PLATOON_EXAMPLES_BINARY, "show-config " + (dir / "pd.yaml").string(), out), 0);
+  EXPECT_NE(out.find("pd:"), std::string::npos) << out;  // written where it is used
+  EXPECT_EQ(out.find("drag:"), std::string::npos) << out;
+}

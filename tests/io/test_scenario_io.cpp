@@ -188,7 +188,12 @@ std::string outcome(const std::function<core::Scenario()>& f) {
 // the same scenario or the same message. Lists, unknown keys and groups go the tree route.
 TEST(ScenarioIo, StructSetterEqualsTheTreeRouteOnEveryLeaf) {
   std::size_t compared = 0, differ_from_base = 0;
-  for (const core::Scenario& base : {core::linear_scenario(), core::cacc_string_scenario(3)}) {
+  // (cacc-string's file no longer lists the paper's parameters, which it does not use: the
+  // paper family on the CACC's plant adds them back as leaves.)
+  core::Scenario paper_on_lag = core::cacc_string_scenario(3);
+  paper_on_lag.parameters.set("controller.K2", {30.0, 4.0});
+  for (const core::Scenario& base :
+       {core::linear_scenario(), core::cacc_string_scenario(3), paper_on_lag}) {
     const std::string yaml = io::to_yaml_string(base);
     std::vector<std::pair<std::string, std::string>> leaves;
     leaf_paths(YAML::Load(yaml), "", leaves);
@@ -247,14 +252,29 @@ TEST(ScenarioIo, EveryDeclaredParameterIsReadWrittenSetAndRangeChecked) {
     EXPECT_EQ(s.parameters.pair(d.path)[0], inside) << set;
     EXPECT_EQ(io::parse_scenario(io::to_yaml_string(s), "round trip"), s) << set;
     EXPECT_EQ(s, io::parse_scenario(io::to_yaml_string(base), "t", {set})) << set;
-    // Beyond the range: refused, the message naming the path and the range.
-    const std::string bad = d.path + "=" + text(p.hi + 1.0 + std::fabs(p.hi));
-    try {
-      (void)io::with_overrides(base, {bad});
-      ADD_FAILURE() << bad << " was accepted";
-    } catch (const core::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(d.path), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("must be in"), std::string::npos) << e.what();
+    // Beyond either end, and at an open end: refused, the message naming the path and range.
+    std::vector<double> outside = {p.hi + 1.0 + std::fabs(p.hi), p.lo - 1.0 - std::fabs(p.lo)};
+    if (p.lo_open) outside.push_back(p.lo);
+    if (p.hi_open) outside.push_back(p.hi);
+    for (const double value : outside) {
+      const std::string bad = d.path + "=" + text(value);
+      try {
+        (void)io::with_overrides(base, {bad});
+        ADD_FAILURE() << bad << " was accepted";
+      } catch (const core::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(d.path), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("must be in"), std::string::npos) << e.what();
+      }
+    }
+    // At a closed end: not refused by the range (a family's relation between its values may
+    // still refuse it, as rbf.hi = -10^4 < rbf.lo does).
+    if (!p.lo_open) {
+      try {
+        (void)io::with_overrides(base, {d.path + "=" + text(p.lo)});
+      } catch (const core::InputError& e) {
+        EXPECT_EQ(std::string(e.what()).find(d.path + ": must be in"), std::string::npos)
+            << e.what();
+      }
     }
   }
 }
@@ -278,4 +298,20 @@ TEST(ScenarioIo, ADuplicateKeyIsRefusedByName) {
     }
   }
   EXPECT_NO_THROW((void)io::parse_scenario("trigger:\n  s_D: 0.1\n", "one.yaml"));
+}
+
+// Nested aliases expand exponentially: the duplicate-key walk stops past 10^6 nodes with an
+// InputError instead of running for minutes (each level doubles: 2^30 nodes below).
+TEST(ScenarioIo, AnAliasBombIsRefusedQuickly) {
+  std::string text = "a0: &a0 [1, 1]\n";
+  for (int k = 1; k <= 30; ++k) {
+    const std::string a = std::to_string(k), b = std::to_string(k - 1);
+    ((((((((text += "a") += a) += ": &a") += a) += " [*a") += b) += ", *a") += b) += "]\n";
+  }
+  try {
+    (void)io::parse_scenario(text, "bomb.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("10^6 YAML nodes"), std::string::npos) << e.what();
+  }
 }

@@ -9,8 +9,9 @@
 // A block's keys sit in a section of the scenario file (`controller`, `plant`, `observer`, ...)
 // and in a group of their own (`controller.cacc.k_p`) or directly in the section
 // (`controller.K1`, `plant.tau`: the keys scenario files have always used). Two plug-ins may
-// share a block (`cacc` and `acc` declare the same one); two different blocks may not declare
-// one key (declared_parameters() refuses it).
+// share a block (`cacc` and `acc` return the same array); two blocks may not declare one path
+// (declared_parameters() refuses it), nor a key or group the section already has
+// (io's schema refuses that when it first reads or writes a scenario).
 #include <array>
 #include <cstdint>
 #include <map>
@@ -34,14 +35,11 @@ struct Parameter {
 };
 
 struct ParameterBlock {
-  std::string_view section;  // "controller", "plant", "observer", "trigger"
+  std::string_view section;  // "controller", "plant" or "observer" (io's schema visits these)
   std::string_view group;    // "cacc" (controller.cacc.k_p), or "" (controller.K1)
   std::span<const Parameter> parameters;
   // The YAML path of one of its parameters: "controller.cacc.k_p".
   std::string path(const Parameter& p) const;
-  bool operator==(const ParameterBlock& o) const noexcept {
-    return section == o.section && group == o.group;
-  }
 };
 
 // A declared parameter found by its path, with the block it belongs to.
@@ -53,11 +51,11 @@ struct DeclaredParameter {
 };
 
 // Every block of every registered family and plant, in registry order (families, then plants),
-// a block shared by several plug-ins once. Computed once: registries are filled before main.
-// @throws std::logic_error when two different blocks declare one path.
+// a block shared by several plug-ins (one object) once.
+// @throws std::logic_error when two blocks declare one path.
 const std::vector<DeclaredParameter>& declared_parameters();
-// nullptr when no plug-in declares `path`.
-const DeclaredParameter* find_parameter(std::string_view path) noexcept;
+// nullptr when no plug-in declares `path`. @throws as declared_parameters().
+const DeclaredParameter* find_parameter(std::string_view path);
 
 // The values a scenario gives the declared parameters, by path. A path never set reads as its
 // declared default, and two sets of values are equal when every declared parameter reads the
