@@ -53,6 +53,9 @@ int cmd_scenarios();
 // Every parameter the registered families and plants declare (core/parameters.hpp); markdown:
 // the table docs/scenario-format.md carries.
 int cmd_parameters(bool markdown);
+// Every registered fault model with its fields (cli/faults.cpp).
+enum class FaultsFormat { text, markdown, json };
+int cmd_faults(FaultsFormat format);
 int cmd_plot(const std::string& dir);
 int cmd_verify(const VerifyOptions& o);
 

@@ -113,6 +113,14 @@ int main(int argc, char** argv) {
   parameters_cmd->add_flag("--markdown", parameters_markdown,
                            "As the table of docs/scenario-format.md");
 
+  bool faults_markdown = false, faults_json = false;
+  auto* faults_cmd = app.add_subcommand(
+      "faults", "List the fault models (the lists under `faults:`) and their fields");
+  auto* faults_md_flag = faults_cmd->add_flag("--markdown", faults_markdown,
+                                              "As the table of docs/scenario-format.md");
+  faults_cmd->add_flag("--json", faults_json, "As JSON (scripts/robustness.py reads it)")
+      ->excludes(faults_md_flag);
+
   std::string plot_dir;
   auto* plot_cmd = app.add_subcommand("plot", "Draw Figures 2 and 3 from a run's output directory");
   plot_cmd->add_option("dir", plot_dir, "Output directory of `platoon run`")->required();
@@ -193,6 +201,10 @@ int main(int argc, char** argv) {
     if (*show_cmd) return platoon::cli::cmd_show_config(show);
     if (*list_cmd) return platoon::cli::cmd_scenarios();
     if (*parameters_cmd) return platoon::cli::cmd_parameters(parameters_markdown);
+    if (*faults_cmd)
+      return platoon::cli::cmd_faults(faults_json       ? platoon::cli::FaultsFormat::json
+                                      : faults_markdown ? platoon::cli::FaultsFormat::markdown
+                                                        : platoon::cli::FaultsFormat::text);
     if (*plot_cmd) return platoon::cli::cmd_plot(plot_dir);
     if (*verify_cmd) return platoon::cli::cmd_verify(verify);
     if (*sweep_cmd) return platoon::cli::cmd_sweep(sweep);

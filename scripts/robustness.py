@@ -35,35 +35,34 @@ def mass_mismatch(ratio):
 
 
 # (group, label, --set assignments). Faults start at 20 s, after the launch transient
-# (t_settle = 15 s), so C3's ultimate bound sees them.
-FAULTS = [("none", "no fault", [])]
-FAULTS += [("Bernoulli loss", f"{p}% of packets lost",
-            ["channel.loss=bernoulli", f"channel.loss_probability={p / 100:g}"])
-           for p in (10, 20, 30, 40, 50)]
-FAULTS += [("burst loss", f"Gilbert-Elliott p_gb={gb}, p_bg={bg} (~{round(100 * gb / (gb + bg))}% lost, bursts of ~{1 / bg:.0f})",
-            ["channel.loss=gilbert-elliott", f"channel.p_good_to_bad={gb}",
-             f"channel.p_bad_to_good={bg}"])
-           for gb, bg in ((0.01, 0.3), (0.05, 0.1))]
-FAULTS += [("delay", f"{d} ms constant delay", [f"channel.delay={d / 1000:g}"])
-           for d in (10, 25, 50, 100)]
-FAULTS += [("radio", f"AV2's radio out for {s} s (from 20 s)",
-            [f"faults.radio_outages=[{{vehicle: 2, start: 20, end: {20 + s}}}]"])
-           for s in (1, 2, 5, 10)]
-FAULTS += [("radio", "AV2's radio dies at 20 s", ["faults.radio_outages=[{vehicle: 2, start: 20, end: .inf}]"])]
-FAULTS += [("dropout", f"AV2's sensor out for {ms} ms (from 20 s)",
-            [f"faults.sensor_dropouts=[{{vehicle: 2, start: 20, end: {20 + ms / 1000:g}}}]"])
-           for ms in (50, 100, 200, 500)]
-FAULTS += [("mass", f"m̂ = {r:g} m (every vehicle)", mass_mismatch(r)) for r in (0.8, 0.9, 1.1, 1.2)]
-FAULTS += [("sensor", "AV2's sensor biased 0.5 m in x (from 20 s)",
-            ["faults.sensor_biases=[{vehicle: 2, bias: [0.5, 0], start: 20, end: .inf}]"]),
-           ("sensor", "AV2's sensor spikes ±1 m, 1% of samples",
-            ["faults.sensor_spikes=[{vehicle: 2, probability: 0.01, magnitude: 1, start: 0, end: .inf}]"])]
-FAULTS += [("actuator", f"rate limit {r} m/s³", ["plant.rate_limit=true", f"plant.du_max=[{r}, {r}]"])
-           for r in (50, 200, 1000)]
-FAULTS += [("actuator", f"saturation |u| ≤ {u} m/s²", ["plant.saturate=true", f"plant.u_max=[{u}, {u}]"])
-           for u in (5, 3)]
-FAULTS += [("braking", "AV1 brakes: -9000 N for 2 s at 25 s (-5 m/s²)",
-            ["faults.force_pulses=[{vehicle: 1, force: [-9000, 0], start: 25, end: 27}]"])]
+# (t_settle = 15 s), so C3's ultimate bound sees them. First the settings that model a fault
+# (the channel's loss and delay, mass mismatch, the actuator's limits), then every registered
+# fault model's own rows (`platoon faults --json`: a model of yours is in the matrix by being
+# linked into the binary).
+SETTINGS = [("none", "no fault", [])]
+SETTINGS += [("Bernoulli loss", f"{p}% of packets lost",
+              ["channel.loss=bernoulli", f"channel.loss_probability={p / 100:g}"])
+             for p in (10, 20, 30, 40, 50)]
+SETTINGS += [("burst loss", f"Gilbert-Elliott p_gb={gb}, p_bg={bg} (~{round(100 * gb / (gb + bg))}% lost, bursts of ~{1 / bg:.0f})",
+              ["channel.loss=gilbert-elliott", f"channel.p_good_to_bad={gb}",
+               f"channel.p_bad_to_good={bg}"])
+             for gb, bg in ((0.01, 0.3), (0.05, 0.1))]
+SETTINGS += [("delay", f"{d} ms constant delay", [f"channel.delay={d / 1000:g}"])
+             for d in (10, 25, 50, 100)]
+SETTINGS += [("mass", f"m̂ = {r:g} m (every vehicle)", mass_mismatch(r)) for r in (0.8, 0.9, 1.1, 1.2)]
+SETTINGS += [("actuator", f"rate limit {r} m/s³", ["plant.rate_limit=true", f"plant.du_max=[{r}, {r}]"])
+             for r in (50, 200, 1000)]
+SETTINGS += [("actuator", f"saturation |u| ≤ {u} m/s²", ["plant.saturate=true", f"plant.u_max=[{u}, {u}]"])
+             for u in (5, 3)]
+
+
+def registered_faults(binary):
+    """Each registered fault model's rows of the matrix, in registry order."""
+    p = subprocess.run([binary, "faults", "--json"], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"{binary} faults --json exited {p.returncode}:\n{p.stderr}")
+    return [(c["group"], c["label"], [c["set"]])
+            for model in json.loads(p.stdout) for c in model["robustness_cells"]]
 
 
 def run_cell(binary, policy, fault, work, extra, index):
@@ -156,9 +155,9 @@ def main():
     if a.jobs < 1:
         print(f"robustness.py: --jobs must be at least 1, got {a.jobs}", file=sys.stderr)
         return 2
-    faults, policies, extra = FAULTS, POLICIES, []
+    faults, policies, extra = SETTINGS + registered_faults(a.binary), POLICIES, []
     if a.smoke:
-        faults = [FAULTS[0], next(f for f in FAULTS if f[0] == "radio")]
+        faults = [faults[0], next(f for f in faults if f[0] == "radio")]
         policies = ["self"]
         extra = ["--set", "duration=5", "--set", "metrics.t_settle=1"]
         faults = [(g, l, [s.replace("start: 20", "start: 2").replace("end: 21", "end: 3") for s in sets])

@@ -15,6 +15,7 @@ platoon_add_test(test_rt_executor
 
 platoon_add_test(test_io
   SOURCES io/test_scenario_io.cpp io/test_fingerprints.cpp io/test_noise_free.cpp io/test_output.cpp
+          io/test_fault_conformance.cpp
   LIBS platoon::io LABELS io)
 target_compile_definitions(test_io PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                            PLATOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
@@ -66,10 +67,11 @@ set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 300)
 # The worked example policy of docs/extending.md, linked in as a user would link theirs.
 platoon_add_test(test_examples
   SOURCES examples/test_relative_threshold.cpp examples/test_extension_examples.cpp
-          rt_executor/test_conformance.cpp
+          rt_executor/test_conformance.cpp io/test_fault_conformance.cpp
           ${PROJECT_SOURCE_DIR}/examples/policies/relative_threshold.cpp
           ${PROJECT_SOURCE_DIR}/examples/controllers/pd_consensus.cpp
           ${PROJECT_SOURCE_DIR}/examples/plants/linear_drag.cpp
+          ${PROJECT_SOURCE_DIR}/examples/faults/actuator_losses.cpp
   LIBS platoon::proofs_numeric platoon::io LABELS examples)
 target_compile_definitions(test_examples PRIVATE PLATOON_BINARY="$<TARGET_FILE:platoon>"
                            PLATOON_EXAMPLES_BINARY="$<TARGET_FILE:platoon_examples>")

@@ -115,34 +115,36 @@ bool ParameterValues::operator==(const ParameterValues& o) const {
   return true;
 }
 
-void check_declared_parameters(const ParameterValues& values, std::vector<std::string>& errors) {
-  for (const DeclaredParameter& d : declared_parameters()) {
-    const Parameter& p = *d.parameter;
-    const std::array<double, 2> v = values.pair(d.path);
-    const int n = p.kind == ParameterKind::pair ? 2 : 1;
-    std::string unit;
-    if (!p.unit.empty()) (unit = " ") += p.unit;
-    for (int k = 0; k < n; ++k) {
-      std::string f = d.path;
-      if (n == 2) {  // appended piecewise: GCC 12's -Wrestrict misfires on "[" + std::string
-        f += '[';
-        f += std::to_string(k);
-        f += ']';
-      }
-      if (!std::isfinite(v[k])) {
-        errors.push_back(f + ": must be a finite number" + unit + ", got " + number_text(v[k]));
-        continue;
-      }
-      const bool ok =
-          (p.lo_open ? v[k] > p.lo : v[k] >= p.lo) && (p.hi_open ? v[k] < p.hi : v[k] <= p.hi);
-      if (!ok)
-        errors.push_back(f + ": must be in " + (p.lo_open ? "(" : "[") + number_text(p.lo) + ", " +
-                         number_text(p.hi) + (p.hi_open ? ")" : "]") + unit + ", got " +
-                         number_text(v[k]));
-      else if (p.kind == ParameterKind::integer && v[k] != std::floor(v[k]))
-        errors.push_back(f + ": must be a whole number, got " + number_text(v[k]));
+void check_parameter_value(const std::string& path, const Parameter& p, std::array<double, 2> v,
+                           std::vector<std::string>& errors) {
+  const int n = p.kind == ParameterKind::pair ? 2 : 1;
+  std::string unit;
+  if (!p.unit.empty()) (unit = " ") += p.unit;
+  for (int k = 0; k < n; ++k) {
+    std::string f = path;
+    if (n == 2) {  // appended piecewise: GCC 12's -Wrestrict misfires on "[" + std::string
+      f += '[';
+      f += std::to_string(k);
+      f += ']';
     }
+    if (!std::isfinite(v[k])) {
+      errors.push_back(f + ": must be a finite number" + unit + ", got " + number_text(v[k]));
+      continue;
+    }
+    const bool ok =
+        (p.lo_open ? v[k] > p.lo : v[k] >= p.lo) && (p.hi_open ? v[k] < p.hi : v[k] <= p.hi);
+    if (!ok)
+      errors.push_back(f + ": must be in " + (p.lo_open ? "(" : "[") + number_text(p.lo) + ", " +
+                       number_text(p.hi) + (p.hi_open ? ")" : "]") + unit + ", got " +
+                       number_text(v[k]));
+    else if (p.kind == ParameterKind::integer && v[k] != std::floor(v[k]))
+      errors.push_back(f + ": must be a whole number, got " + number_text(v[k]));
   }
+}
+
+void check_declared_parameters(const ParameterValues& values, std::vector<std::string>& errors) {
+  for (const DeclaredParameter& d : declared_parameters())
+    check_parameter_value(d.path, *d.parameter, values.pair(d.path), errors);
 }
 
 }  // namespace platoon::core

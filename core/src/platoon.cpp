@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "platoon/core/fault_model.hpp"
 #include "platoon/core/noise.hpp"
 
 namespace platoon::core {
@@ -24,6 +25,9 @@ PlatoonModel build_platoon(const Scenario& s) {
   const int n = static_cast<int>(s.vehicles.size());
   pm.vehicles.resize(n);
   pm.out.resize(n);
+  std::vector<std::pair<const FaultModel*, const std::vector<FaultEntry>*>> faults;
+  for (const FaultModel* f : fault_models().all())
+    if (!s.faults.list(f->name()).empty()) faults.emplace_back(f, &s.faults.list(f->name()));
   for (int i = 1; i <= n; ++i) {
     const VehicleSpec& vs = s.vehicles[i - 1];
     VehicleModel& m = pm.vehicles[i - 1];
@@ -43,8 +47,8 @@ PlatoonModel build_platoon(const Scenario& s) {
     m.plant.rate_limit = s.plant.rate_limit;
     m.plant.du_max[0] = s.plant.du_max[0];
     m.plant.du_max[1] = s.plant.du_max[1];
-    for (const ForcePulse& f : s.faults.force_pulses)
-      if (f.vehicle == i) m.plant.pulses.push_back({f.start, f.end, {f.force[0], f.force[1]}});
+    for (const auto& [fault, entries] : faults)  // the plant hook (core/fault_model.hpp)
+      for (const FaultEntry& e : *entries) fault->configure_plant(e, i, m.plant);
     m.delta[0] = vs.delta[0];
     m.delta[1] = vs.delta[1];
     m.b = topo.pinned(i) ? 1.0 : 0.0;

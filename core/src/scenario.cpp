@@ -1,5 +1,6 @@
 #include "platoon/core/scenario.hpp"
 #include "platoon/core/controller_family.hpp"
+#include "platoon/core/fault_model.hpp"
 #include "platoon/core/plant_model.hpp"
 #include "platoon/core/trigger_policy.hpp"
 
@@ -364,66 +365,64 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
       c.errors.push_back(f + ".end: must be greater than start (" + num(start) +
                          " s; .inf for ever), got " + num(end));
   };
-  auto vehicle = [&](const std::string& f, int id) {
-    if (id < 1 || id > N)
+  auto vehicle = [&](const std::string& f, double id) {
+    if (!(id >= 1 && id <= N && id == std::floor(id)))
       c.errors.push_back(f + ": must be a vehicle id in [1, " + std::to_string(N) + "], got " +
-                         std::to_string(id));
+                         num(id));
   };
-  // Every fault entry: what is its own, then its window.
-  auto faults = [&](const char* list, const auto& entries, auto&& own) {
-    for (std::size_t k = 0; k < entries.size(); ++k) {
-      const std::string f = std::string("faults.") + list + "[" + std::to_string(k) + "]";
-      own(f, entries[k]);
-      window(f, entries[k].start, entries[k].end);
+  // Every fault entry: its declared fields, then its window (core/fault_model.hpp); what only
+  // its model sees comes with the topology, below.
+  const std::vector<const FaultModel*> fault_list = fault_models().all();
+  const auto each_fault = [&](auto&& fn) {
+    for (const FaultModel* fm : fault_list) {
+      const std::vector<FaultEntry>& entries = s.faults.list(fm->name());
+      for (std::size_t k = 0; k < entries.size(); ++k) {
+        std::string f = "faults.";
+        f += fm->name();
+        f += '[';
+        f += std::to_string(k);
+        f += ']';
+        fn(*fm, f, entries[k]);
+      }
     }
   };
-  auto on_vehicle = [&](const std::string& f, const auto& o) {
-    vehicle(f + ".vehicle", o.vehicle);
+  each_fault([&](const FaultModel& fm, const std::string& f, const FaultEntry& e) {
+    const std::span<const FaultField> fields = fm.fields();
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      const std::string path = f + "." + std::string(fields[k].parameter.key);
+      if (fields[k].vehicle)
+        vehicle(path, e.values[k][0]);
+      else
+        check_parameter_value(path, fields[k].parameter, e.values[k], c.errors);
+    }
+    window(f, e.start, e.end);
+  });
+  const auto fault_model_errors = [&](const Topology* t) {
+    each_fault([&](const FaultModel& fm, const std::string& f, const FaultEntry& e) {
+      for (std::string& m : fm.validation_errors(e, f, s, t)) c.errors.push_back(std::move(m));
+    });
   };
-  faults("link_outages", s.faults.link_outages, [&](const std::string& f, const LinkOutage& o) {
-    vehicle(f + ".from", o.from);
-    vehicle(f + ".to", o.to);
-  });
-  faults("radio_outages", s.faults.radio_outages, on_vehicle);
-  faults("sensor_dropouts", s.faults.sensor_dropouts, on_vehicle);
-  faults("sensor_biases", s.faults.sensor_biases, [&](const std::string& f, const SensorBias& o) {
-    on_vehicle(f, o);
-    c.finite2(f + ".bias", o.bias, 1e4, "m");
-  });
-  faults("sensor_spikes", s.faults.sensor_spikes, [&](const std::string& f, const SensorSpikes& o) {
-    on_vehicle(f, o);
-    c.nonneg(f + ".probability", o.probability, 1.0);
-    c.nonneg(f + ".magnitude", o.magnitude, 1e4, "m");
-  });
-  faults("force_pulses", s.faults.force_pulses, [&](const std::string& f, const ForcePulse& o) {
-    on_vehicle(f, o);
-    c.finite2(f + ".force", o.force, 1e7, "N");
-  });
 
   // Topology last: its constructor checks edge ranges, then admissibility (docs/model.md §1).
   if (!s.vehicles.empty() && s.vehicles.size() <= kMaxVehicles) {
     try {
       Topology t = Topology::build(s.topology, static_cast<int>(s.vehicles.size()));
       t.require_admissible();
-      for (std::size_t k = 0; k < s.faults.link_outages.size(); ++k) {
-        const auto& o = s.faults.link_outages[k];
-        const auto& edges = t.edges();
-        if (std::find(edges.begin(), edges.end(), Edge{o.from, o.to}) == edges.end())
-          c.errors.push_back("faults.link_outages[" + std::to_string(k) + "]: AV" +
-                             std::to_string(o.from) + " -> AV" + std::to_string(o.to) +
-                             " is not a link of the topology");
-      }
+      fault_model_errors(&t);
       if (family)
         for (std::string& e : family->validation_errors(s, &t)) c.errors.push_back(std::move(e));
       if (topology) topology->emplace(std::move(t));
     } catch (const InputError& e) {
       c.errors.push_back(e.what());
+      fault_model_errors(nullptr);
       if (family)
         for (std::string& e2 : family->validation_errors(s, nullptr))
           c.errors.push_back(std::move(e2));
     }
-  } else if (family) {
-    for (std::string& e : family->validation_errors(s, nullptr)) c.errors.push_back(std::move(e));
+  } else {
+    fault_model_errors(nullptr);
+    if (family)
+      for (std::string& e : family->validation_errors(s, nullptr)) c.errors.push_back(std::move(e));
   }
   return c.errors;
 }

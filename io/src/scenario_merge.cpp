@@ -101,7 +101,15 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
           node[key] = value_node;  // unknown keys are caught by the strict reader, with suggestions
           return;
         }
-        if (!node[key]) node[key] = YAML::Node(YAML::NodeType::Map);
+        if (!node[key]) {
+          // An index into a list the scenario does not have (a written scenario leaves out the
+          // fault lists without entries): the list is empty, not a group to create.
+          const std::string& next = parts[k + 1];
+          if (!next.empty() && next.size() <= 9 &&
+              next.find_first_not_of("0123456789") == std::string::npos)
+            throw InputError(here, "index " + next + " out of range (the list has 0 entries)");
+          node[key] = YAML::Node(YAML::NodeType::Map);
+        }
         set(node[key], k + 1, here);
       };
   set(root, 0, "");

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "platoon/core/controller_family.hpp"
+#include "platoon/core/fault_model.hpp"
 #include "platoon/core/parameters.hpp"
 #include "platoon/core/plant_model.hpp"
 #include "platoon/core/scenario.hpp"
@@ -196,36 +197,35 @@ void visit_scenario(V& v, core::Scenario& s) {
     v.field("min_distance", m.min_distance);
     v.optional("divergence_bound", m.divergence_bound, 1000.0);
   });
+  // Each registered fault model's list (core/fault_model.hpp): entries of its declared fields,
+  // then the window [start, end). Written are the lists with entries: a file written by a
+  // command with more fault models linked in still reads where they are not.
   v.optional_group("faults", [&] {
-    auto& f = s.faults;
-    // Every fault: a list of entries, each ending with its window [start, end).
-    const auto faults = [&](const char* key, auto& entries, auto&& own) {
-      v.optional_list(key, entries, [&](auto& o) {
-        own(o);
-        v.field("start", o.start);
-        v.field("end", o.end);
+    for (const core::FaultModel* m : core::fault_models().all()) {
+      if (V::writing && s.faults.list(m->name()).empty()) continue;
+      const std::string key(m->name());
+      const std::span<const core::FaultField> fields = m->fields();
+      v.optional_list(key.c_str(), s.faults.list(m->name()), [&](core::FaultEntry& e) {
+        for (std::size_t k = 0; k < fields.size(); ++k) {
+          const core::Parameter& p = fields[k].parameter;
+          const std::string name(p.key);
+          std::array<double, 2>& value = e.values[k];
+          const bool whole = std::isfinite(value[0]) && std::fabs(value[0]) < 1e9 &&
+                             value[0] == std::floor(value[0]);
+          if (p.kind == core::ParameterKind::pair) {
+            v.field(name.c_str(), value);
+          } else if (p.kind == core::ParameterKind::integer && (whole || !V::writing)) {
+            int n = whole ? static_cast<int>(value[0]) : 0;
+            v.field(name.c_str(), n);
+            value[0] = n;
+          } else {  // a number (or an integer field set to a fraction in code: written as is)
+            v.field(name.c_str(), value[0]);
+          }
+        }
+        v.field("start", e.start);
+        v.field("end", e.end);
       });
-    };
-    const auto vehicle = [&](auto& o) { v.field("vehicle", o.vehicle); };
-    faults("link_outages", f.link_outages, [&](core::LinkOutage& o) {
-      v.field("from", o.from);
-      v.field("to", o.to);
-    });
-    faults("radio_outages", f.radio_outages, vehicle);
-    faults("sensor_dropouts", f.sensor_dropouts, vehicle);
-    faults("sensor_biases", f.sensor_biases, [&](core::SensorBias& o) {
-      vehicle(o);
-      v.field("bias", o.bias);
-    });
-    faults("sensor_spikes", f.sensor_spikes, [&](core::SensorSpikes& o) {
-      vehicle(o);
-      v.field("probability", o.probability);
-      v.field("magnitude", o.magnitude);
-    });
-    faults("force_pulses", f.force_pulses, [&](core::ForcePulse& o) {
-      vehicle(o);
-      v.field("force", o.force);
-    });
+    }
   });
 }
 

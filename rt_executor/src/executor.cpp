@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "fault_table.hpp"
 #include "platoon/core/error.hpp"
 #include "platoon/core/noise.hpp"
 #include "platoon/core/prefetch.hpp"
@@ -78,34 +79,10 @@ Executor::Executor(const core::Scenario& s, ExecutorOptions o)
     }
   }
   link_offset_[n] = static_cast<std::uint32_t>(links_.size());
-  // Fault windows in ticks; an end at or past the duration (or .inf) never closes.
-  auto window = [&](double start, double end) {
-    return Window{to_ticks(start), end >= s.duration ? INT64_MAX : to_ticks(end)};
-  };
-  link_down_.resize(links_.size());
-  radio_down_.resize(n);
-  sensor_down_.resize(n);
-  for (const auto& o : s.faults.link_outages)
-    for (std::uint32_t l = link_offset_[static_cast<std::size_t>(o.from - 1)];
-         l < link_offset_[static_cast<std::size_t>(o.from)]; ++l)
-      if (links_[l].receiver + 1 == static_cast<std::uint32_t>(o.to))
-        link_down_[l].push_back(window(o.start, o.end));
-  for (const auto& o : s.faults.radio_outages)
-    radio_down_[static_cast<std::size_t>(o.vehicle - 1)].push_back(window(o.start, o.end));
-  for (const auto& o : s.faults.sensor_dropouts)
-    sensor_down_[static_cast<std::size_t>(o.vehicle - 1)].push_back(window(o.start, o.end));
-  sensor_offsets_.resize(n);
-  for (const auto& o : s.faults.sensor_biases)
-    sensor_offsets_[static_cast<std::size_t>(o.vehicle - 1)].push_back(
-        {window(o.start, o.end), {o.bias[0], o.bias[1]}, 0.0, 0.0, 0});
-  for (std::size_t f = 0; f < s.faults.sensor_spikes.size(); ++f) {
-    const auto& o = s.faults.sensor_spikes[f];
-    sensor_offsets_[static_cast<std::size_t>(o.vehicle - 1)].push_back(
-        {window(o.start, o.end), {0.0, 0.0}, o.probability, o.magnitude, f});
-  }
-  link_faults_ = !s.faults.link_outages.empty() || !s.faults.radio_outages.empty();
-  sensor_faults_ = !s.faults.sensor_dropouts.empty() || !s.faults.sensor_biases.empty() ||
-                   !s.faults.sensor_spikes.empty();
+  faults_ = std::make_unique<FaultTable>(s, &to_ticks);
+  link_faults_ = faults_->channel_faults();
+  sensor_faults_ = faults_->sensor_faults();
+  actuator_faults_ = faults_->actuator_faults();
   integrator_ = make_integrator(model_, vehicles_, s.integrator);
   queue_->reserve(4 * n + 4 * links_.size() + 16);
   packets_.reserve(links_.size() + 16);
@@ -241,19 +218,18 @@ void Executor::handle_sample(const Event& e, Sink&) {
     }
     if (!within_bounds(i, tick, distance ? r : nullptr)) return;  // the loop stops the run here
     VehicleRuntime& v = vehicles_[i];
-    if (sensor_faults_ && active(sensor_down_[i], tick)) {  // dropout: the ZOH keeps p̃
+    double noise[2], offset[2] = {0.0, 0.0};
+    const bool faulted = sensor_faults_ && faults_->has_sensor(i);
+    if (faulted && !faults_->sample(i, tick, k, offset)) {  // withheld: the ZOH keeps p̃
       if (checks)
         queue_->insert(tick, Phase::trigger, static_cast<std::uint32_t>(i + 1), kCheck, 0);
       continue;
     }
-    double noise[2], offset[2] = {0.0, 0.0};
     for (int a = 0; a < core::kAxes; ++a)
       noise[a] = core::measurement_noise(noise_prefix_[i][a], k, model_.zeta_bar);
     for (int a = 0; a < core::kAxes; ++a) v.held.p_meas[a] = sensed_position(i, a, t) + noise[a];
-    if (sensor_faults_ && !sensor_offsets_[i].empty()) {  // bias and spikes
-      sensor_offset(i, k, tick, offset);
+    if (faulted)
       for (int a = 0; a < core::kAxes; ++a) v.held.p_meas[a] += offset[a];
-    }
     if (senses_gap_ && i > 0) {  // the range sensor, with the x measurement's errors (§13)
       const core::StateVector &x = v.x, &prev = vehicles_[i - 1].x;
       v.held.gap = prev[core::slot::p] - x[core::slot::p] + noise[0] + offset[0];
@@ -336,17 +312,17 @@ double Executor::sensed_position(std::size_t i, int axis, double t) const noexce
   return vehicles_[source].x[static_cast<std::size_t>(axis * stride + core::slot::p)];
 }
 
-void Executor::sensor_offset(std::size_t i, std::int64_t k, std::int64_t tick,
-                             double offset[2]) const noexcept {
-  offset[0] = offset[1] = 0.0;
-  const int id = model_.vehicles[i].id;
-  for (const SensorOffset& o : sensor_offsets_[i]) {
-    if (tick < o.window.start || tick >= o.window.end) continue;
-    for (int a = 0; a < core::kAxes; ++a)
-      offset[a] += o.probability > 0.0 ? core::sensor_spike(scenario_.seed, id, a, k, o.fault,
-                                                            o.probability, o.magnitude)
-                                       : o.bias[a];
-  }
+bool Executor::link_faulted(std::uint32_t l, std::size_t sender, std::int64_t tick) const noexcept {
+  return faults_->blocks_send(static_cast<int>(sender + 1),
+                              static_cast<int>(links_[l].receiver + 1), tick);
+}
+
+bool Executor::arrival_faulted(std::uint32_t l, std::int64_t tick) const noexcept {
+  // The sender: the one whose block of links holds l (links are in sender order).
+  const auto sender =
+      std::upper_bound(link_offset_.begin(), link_offset_.end(), l) - link_offset_.begin();
+  return faults_->blocks_arrival(static_cast<int>(sender), static_cast<int>(links_[l].receiver + 1),
+                                 tick);
 }
 
 void Executor::handle_trigger(const Event& e, Sink& sink) {
@@ -376,6 +352,9 @@ void Executor::trigger(std::size_t i, std::int64_t tick, core::TriggerTerm ended
   for (int a = 0; a < core::kAxes; ++a)
     v.held.u[a] = rec.u[a] = core::rate_limit_input(
         m.plant, a, core::saturate_input(m.plant, a, terms[a].u_bar), v.held.u[a], since);
+  if (actuator_faults_ && faults_->has_actuator(i))  // then what the actuator's faults change
+    for (int a = 0; a < core::kAxes; ++a)
+      v.held.u[a] = rec.u[a] = faults_->actuate(i, tick, a, v.held.u[a]);
   integrator_->held_changed(i);
 
   if (policy_needs_udot_)
@@ -470,8 +449,8 @@ void Executor::handle_check(const Event& e, Sink& sink) {
 void Executor::handle_packet(const Event& e, Sink& sink) {
   const PendingPacket pp = packets_[e.payload];
   free_packets_.push_back(e.payload);
-  if (link_faults_ && active(radio_down_[links_[pp.link].receiver], e.key.tick)) {
-    channel_.count_faulted();  // a delayed packet reaches a receiver whose radio is out
+  if (link_faults_ && arrival_faulted(pp.link, e.key.tick)) {
+    channel_.count_faulted();  // lost on arrival (a receiver whose radio is out)
     return;
   }
   deliver(pp.link, pp.packet, e.key.tick, sink);

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include "cli_support.hpp"
+#include "platoon/core/fault_model.hpp"
 #include "platoon/io/plot.hpp"
 
 #include <cmath>
@@ -217,16 +218,20 @@ TEST(Cli, ScenariosListsBuiltins) {
 // docs/scenario-format.md's table of declared parameters is what the declarations print: a
 // parameter added, removed or changed in a plug-in and not in the docs (or the other way
 // round) fails here.
+// The block of docs/scenario-format.md between `<!-- platoon COMMAND: begin -->` and its end.
+std::string generated_block(const std::string& command) {
+  const std::string docs = slurp(fs::path(PLATOON_SOURCE_DIR) / "docs" / "scenario-format.md");
+  const std::string begin = "<!-- platoon " + command + ": begin -->\n",
+                    end = "<!-- platoon " + command + ": end -->";
+  const auto b = docs.find(begin), e = docs.find(end);
+  if (b == std::string::npos || e == std::string::npos) return "(no block for " + command + ")";
+  return docs.substr(b + begin.size(), e - b - begin.size());
+}
+
 TEST(Cli, ParameterTableInTheDocsIsTheDeclared) {
   const Result r = run("parameters --markdown");
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string docs = slurp(fs::path(PLATOON_SOURCE_DIR) / "docs" / "scenario-format.md");
-  const std::string begin = "<!-- platoon parameters --markdown: begin -->\n",
-                    end = "<!-- platoon parameters --markdown: end -->";
-  const auto b = docs.find(begin), e = docs.find(end);
-  ASSERT_NE(b, std::string::npos);
-  ASSERT_NE(e, std::string::npos);
-  EXPECT_EQ(docs.substr(b + begin.size(), e - b - begin.size()), r.out);
+  EXPECT_EQ(generated_block("parameters --markdown"), r.out);
   // Each declared path is one row, and the plain listing names the same paths.
   const Result plain = run("parameters");
   ASSERT_EQ(plain.code, 0) << plain.err;
@@ -234,6 +239,23 @@ TEST(Cli, ParameterTableInTheDocsIsTheDeclared) {
        {"controller.K1", "controller.rbf.count", "observer.L2", "controller.cacc.h", "plant.tau"}) {
     EXPECT_NE(r.out.find(std::string("| `") + path + "` |"), std::string::npos) << path;
     EXPECT_EQ(plain.out.find(path) == std::string::npos, false) << path;
+  }
+}
+
+// The fault table of docs/scenario-format.md is `platoon faults --markdown`: one row per
+// registered model, and --json (what scripts/robustness.py reads) lists the same models, each
+// with at least one row of the fault matrix.
+TEST(Cli, FaultTableInTheDocsIsTheRegistered) {
+  const Result r = run("faults --markdown");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(generated_block("faults --markdown"), r.out);
+  const Result j = run("faults --json");
+  ASSERT_EQ(j.code, 0) << j.err;
+  const auto models = nlohmann::json::parse(j.out);
+  ASSERT_EQ(models.size(), platoon::core::fault_models().all().size());
+  for (const auto& m : models) {
+    EXPECT_NE(r.out.find("| `" + m["name"].get<std::string>() + "` |"), std::string::npos);
+    EXPECT_FALSE(m["robustness_cells"].empty()) << m["name"];
   }
 }
 

@@ -1,7 +1,8 @@
 # A downstream project: find the installed platoon package, link platoon::core, and build the
 # user's own `platoon` command with its own controller family with constants, plant with a
-# parameter and claim linked in (platoon_add_cli, docs/extending.md). The family and the plant
-# are the worked examples' files (PLATOON_EXAMPLES_DIR), compiled here as any user's would be.
+# parameter, fault model and claim linked in (platoon_add_cli, docs/extending.md). The family,
+# the plant and the fault model are the worked examples' files (PLATOON_EXAMPLES_DIR), compiled
+# here as any user's would be.
 cmake_minimum_required(VERSION 3.25)
 project(platoon_consumer CXX)
 find_package(platoon REQUIRED)
@@ -16,4 +17,5 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 platoon_add_cli(my_platoon ${PLATOON_EXAMPLES_DIR}/controllers/pd_consensus.cpp
-                           ${PLATOON_EXAMPLES_DIR}/plants/linear_drag.cpp speed_limit_claim.cpp)
+                           ${PLATOON_EXAMPLES_DIR}/plants/linear_drag.cpp
+                           ${PLATOON_EXAMPLES_DIR}/faults/actuator_losses.cpp speed_limit_claim.cpp)

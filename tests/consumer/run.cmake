@@ -40,9 +40,15 @@ expect_run(0 "controller.pd.k_p.*plant.drag.b" parameters)
 expect_run(2 "controller.pd.k_p: must be in \\(0, 100\\]" show-config linear
            --set controller.family=pd-consensus --set controller.pd.k_p=-1)
 expect_run(2 "plant.drag.b: must be in \\[0, 100000\\]" show-config linear --set plant.drag.b=-5)
+expect_run(0 "faults.actuator_losses" faults)
+expect_run(2 "faults.actuator_losses\\[0\\].efficiency: must be in \\[0, 1\\], got 2" show-config linear
+           "--set=faults.actuator_losses=[{vehicle: 2, efficiency: 2, start: 1, end: 2}]")
+expect_run(0 "actuator_losses:\n +- {vehicle: 2, efficiency: 0.25, start: 1, end: 2}" show-config
+           linear "--set=faults.actuator_losses=[{vehicle: 2, efficiency: 0.25, start: 1, end: 2}]")
 # (Exit 0 or 3: the built-in claims judge the example family too; the user's claim passes.)
 expect_run(any "speed-limit +AV1 +max [^\n]* pass" verify linear --set controller.family=pd-consensus
            --set plant.kind=linear-drag --set plant.drag.b=80 --set controller.pd.k_d=3
+           "--set=faults.actuator_losses=[{vehicle: 2, efficiency: 0.5, start: 1, end: 2}]"
            --set duration=3 --set metrics.t_settle=1 --json ${WORK_DIR}/verify.json)
 expect_run(3 "speed-limit +AV1 +max [^\n]* FAIL" verify linear --set controller.family=pd-consensus
            --set reference.x.v0=45 --set duration=2 --set metrics.t_settle=1

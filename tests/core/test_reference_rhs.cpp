@@ -24,6 +24,7 @@
 
 #include "../reference/reference_rhs.hpp"
 #include "platoon/core/controller_family.hpp"
+#include "platoon/core/fault_model.hpp"
 #include "platoon/core/isa.hpp"
 #include "platoon/core/paper_controller.hpp"
 #include "platoon/core/platoon.hpp"
@@ -194,7 +195,7 @@ void paper_scales(const ref::PaperVehicle& veh, const std::vector<ref::Neighbour
 // and every vehicle's own links.
 TEST(ReferenceRhs, PaperFamilyAgreesWithThePlainEquations) {
   core::Scenario s = core::linear_scenario();
-  s.faults.force_pulses.push_back({2, {-3000.0, 500.0}, 0.0, 100.0});
+  core::add_fault(s, "force_pulses", {{"vehicle", 2}, {"force", {-3000.0, 500.0}}}, 0.0, 100.0);
   const core::PlatoonModel pm = core::build_platoon(s);
   const core::ControllerFamily& family = core::controller_family("paper");
   Agreement rhs, control;

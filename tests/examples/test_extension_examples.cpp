@@ -1,9 +1,10 @@
 // The worked examples of a controller family with constants (examples/controllers/
-// pd_consensus.cpp) and a plant with a parameter (examples/plants/linear_drag.cpp), linked into
-// this test as a user would link them: one file and one registration line each. Everything
+// pd_consensus.cpp), a plant with a parameter (examples/plants/linear_drag.cpp) and a fault
+// model (examples/faults/actuator_losses.cpp), linked into this test as a user would link them:
+// one file and one registration line each. Everything
 // below reaches them through the registries, the declared parameters and the CLI built with
-// them (`platoon_examples`); test_conformance.cpp, linked in too, runs the interface contracts
-// over them.
+// them (`platoon_examples`); test_conformance.cpp and test_fault_conformance.cpp, linked in too,
+// run the interface contracts over them.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -14,6 +15,7 @@
 
 #include "platoon/core/controller_family.hpp"
 #include "platoon/core/error.hpp"
+#include "platoon/core/fault_model.hpp"
 #include "platoon/core/parameters.hpp"
 #include "platoon/core/plant_model.hpp"
 #include "platoon/io/scenario_io.hpp"
@@ -76,6 +78,36 @@ TEST(ExtensionExamples, TheirParametersChangeTheRun) {
   EXPECT_DOUBLE_EQ(dx[1], 0.5 - 90.0 / 1800.0 * 12.0 + 360.0 / 1800.0);
 }
 
+// The fault model acts at the actuator: at efficiency 0 every input AV2 applies in [1, 2) s is
+// 0 and none outside is; at efficiency 1 the run is the unfaulted one, bit for bit.
+TEST(ExtensionExamples, TheFaultModelActsAtTheActuator) {
+  EXPECT_EQ(core::fault_models().names().back(), "actuator_losses");
+  struct Inputs final : rt::Sink {
+    std::vector<std::pair<double, double>> u2;  // (t, u_x) at AV2's triggers
+    void on_trigger(const rt::TriggerRecord& r, const rt::RunView&) override {
+      if (r.vehicle == 2) u2.emplace_back(r.t, r.u[0]);
+    }
+  };
+  core::Scenario s = io::load_scenario("linear", {"duration=3", "metrics.t_settle=1"});
+  core::add_fault(s, "actuator_losses", {{"vehicle", 2}, {"efficiency", 0.0}}, 1.0, 2.0);
+  Inputs inputs;
+  rt::Executor(s).run(inputs);
+  std::size_t inside = 0;
+  for (const auto& [t, u] : inputs.u2) {
+    if (t >= 1.0 && t < 2.0) {
+      EXPECT_EQ(u, 0.0) << t;
+      ++inside;
+    } else {
+      EXPECT_NE(u, 0.0) << t;
+    }
+  }
+  EXPECT_GT(inside, 100u);
+  EXPECT_EQ(
+      fingerprint_of({"duration=3", "metrics.t_settle=1",
+                      "faults.actuator_losses=[{vehicle: 2, efficiency: 1, start: 1, end: 2}]"}),
+      fingerprint_of({"duration=3", "metrics.t_settle=1"}));
+}
+
 // Through the CLI built with them: listed, configurable by --set, validated by name (exit 2),
 // run; the stock `platoon`, which does not link them, refuses their names.
 TEST(ExtensionExamples, TheCommandBuiltWithThemKnowsThem) {
@@ -113,6 +145,20 @@ TEST(ExtensionExamples, TheCommandBuiltWithThemKnowsThem) {
   out.clear();
   EXPECT_EQ(run(PLATOON_BINARY, "show-config linear --set controller.pd.k_p=1", out), 2);
   EXPECT_NE(out.find("controller.pd"), std::string::npos) << out;
+  // The fault model: listed, validated by name, unknown to the stock command.
+  out.clear();
+  ASSERT_EQ(run(PLATOON_EXAMPLES_BINARY, "faults", out), 0) << out;
+  EXPECT_NE(out.find("faults.actuator_losses"), std::string::npos) << out;
+  const std::string bad =
+      " --set 'faults.actuator_losses=[{vehicle: 2, efficiency: 2, start: 1, end: 2}]'";
+  out.clear();
+  EXPECT_EQ(run(PLATOON_EXAMPLES_BINARY, "show-config linear" + bad, out), 2);
+  EXPECT_NE(out.find("faults.actuator_losses[0].efficiency: must be in [0, 1], got 2"),
+            std::string::npos)
+      << out;
+  out.clear();
+  EXPECT_EQ(run(PLATOON_BINARY, "show-config linear" + bad, out), 2);
+  EXPECT_NE(out.find("actuator_losses"), std::string::npos) << out;
 }
 
 // A scenario written by the command with the examples linked in names their blocks only where

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "platoon/core/error.hpp"
+#include "platoon/core/fault_model.hpp"
 #include "platoon/core/names.hpp"
 #include "platoon/core/parameters.hpp"
 #include "platoon/io/scenario_io.hpp"
@@ -125,12 +126,13 @@ TEST(ScenarioIo, UnknownIntegratorSuggestsClosest) {
 // existed) reads with none.
 TEST(ScenarioIo, FaultsRoundTripAndAreOptional) {
   core::Scenario s = core::linear_scenario();
-  s.faults.link_outages.push_back({1, 2, 1.5, 2.5});
-  s.faults.radio_outages.push_back({3, 10.0, INFINITY});
-  s.faults.sensor_dropouts.push_back({2, 4.0, 4.25});
-  s.faults.sensor_biases.push_back({2, {0.25, -0.5}, 1.0, 3.0});
-  s.faults.sensor_spikes.push_back({4, 0.05, 2.0, 0.0, INFINITY});
-  s.faults.force_pulses.push_back({1, {-9000.0, 0.0}, 20.0, 21.5});
+  core::add_fault(s, "link_outages", {{"from", 1}, {"to", 2}}, 1.5, 2.5);
+  core::add_fault(s, "radio_outages", {{"vehicle", 3}}, 10.0, INFINITY);
+  core::add_fault(s, "sensor_dropouts", {{"vehicle", 2}}, 4.0, 4.25);
+  core::add_fault(s, "sensor_biases", {{"vehicle", 2}, {"bias", {0.25, -0.5}}}, 1.0, 3.0);
+  core::add_fault(s, "sensor_spikes", {{"vehicle", 4}, {"probability", 0.05}, {"magnitude", 2.0}},
+                  0.0, INFINITY);
+  core::add_fault(s, "force_pulses", {{"vehicle", 1}, {"force", {-9000.0, 0.0}}}, 20.0, 21.5);
   s.plant.rate_limit = true;
   s.plant.du_max = {3.0, 1.5};
   s.observer.innovation = core::Innovation::predecessor;
@@ -140,11 +142,26 @@ TEST(ScenarioIo, FaultsRoundTripAndAreOptional) {
   EXPECT_FALSE(old.plant.rate_limit);
   EXPECT_EQ(old.observer.innovation, core::Innovation::own);
   EXPECT_EQ(old.plant.du_max, (core::Vec2{50.0, 50.0}));
-  EXPECT_TRUE(io::parse_scenario("name: nofaults\n", "old").faults.link_outages.empty());
+  EXPECT_TRUE(io::parse_scenario("name: nofaults\n", "old").faults.list("link_outages").empty());
   const core::Scenario o =
       io::parse_scenario("faults: {sensor_dropouts: [{vehicle: 2, start: 1, end: 2}]}\n", "some");
-  EXPECT_EQ(o.faults.sensor_dropouts.size(), 1u);
-  EXPECT_TRUE(o.faults.radio_outages.empty());
+  EXPECT_EQ(o.faults.list("sensor_dropouts").size(), 1u);
+  EXPECT_TRUE(o.faults.list("radio_outages").empty());
+  // A written scenario lists only the models with entries, and `faults: {}` reads as none.
+  const std::string written = io::to_yaml_string(o);
+  EXPECT_NE(written.find("sensor_dropouts"), std::string::npos) << written;
+  EXPECT_EQ(written.find("radio_outages"), std::string::npos) << written;
+  EXPECT_TRUE(io::parse_scenario("faults: {}\n", "empty").faults.empty());
+  // Indexing a list the written base leaves out is an index out of range, not a type error.
+  try {
+    io::load_scenario("linear", {"faults.force_pulses[0].vehicle=1"});
+    ADD_FAILURE() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "faults.force_pulses: index 0 out of range (the list has 0 entries)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // with_overrides (the sweep's case builder) is parse_scenario(to_yaml_string(s)) without the

@@ -10,6 +10,7 @@
 
 #include "platoon/core/controller_family.hpp"
 #include "platoon/core/error.hpp"
+#include "platoon/core/fault_model.hpp"
 #include "platoon/core/trigger_policy.hpp"
 #include "platoon/rt_executor/executor.hpp"
 
@@ -95,7 +96,7 @@ TEST(Controllers, RangeSensorHoldsGapWithTheSensorsBias) {
   core::Scenario s = core::cacc_string_scenario(4);
   s.duration = 3.0;
   s.metrics.t_settle = 1.0;
-  s.faults.sensor_biases.push_back({3, {0.3, 0.0}, 1.0, 2.0});
+  core::add_fault(s, "sensor_biases", {{"vehicle", 3}, {"bias", {0.3, 0.0}}}, 1.0, 2.0);
   struct Gap final : rt::Sink {
     double worst_clean = 0, worst_biased = 0;
     bool wants_samples() const override { return true; }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "platoon/core/error.hpp"
+#include "platoon/core/fault_model.hpp"
 #include "platoon/core/trigger_policy.hpp"
 #include "platoon/rt_executor/executor.hpp"
 
@@ -55,7 +56,7 @@ struct Watch final : rt::Sink {
 // and after; AV4 (listening to AV3) is untouched.
 TEST(Faults, LinkOutageSilencesExactlyItsWindow) {
   core::Scenario s = base();
-  s.faults.link_outages.push_back({2, 3, 2.0, 3.0});
+  core::add_fault(s, "link_outages", {{"from", 2}, {"to", 3}}, 2.0, 3.0);
   rt::Executor ex(s);
   Watch w;
   const rt::RunResult r = ex.run(w);
@@ -70,8 +71,8 @@ TEST(Faults, LinkOutageSilencesExactlyItsWindow) {
 // packets do not reach it); a radio that dies at 3.5 (end .inf) stays silent to the end.
 TEST(Faults, RadioOutageStopsSendingAndReceiving) {
   core::Scenario s = base();
-  s.faults.radio_outages.push_back({2, 2.0, 3.0});
-  s.faults.radio_outages.push_back({4, 3.5, INFINITY});
+  core::add_fault(s, "radio_outages", {{"vehicle", 2}}, 2.0, 3.0);
+  core::add_fault(s, "radio_outages", {{"vehicle", 4}}, 3.5, INFINITY);
   rt::Executor ex(s);
   Watch w;
   ex.run(w);
@@ -86,7 +87,7 @@ TEST(Faults, RadioOutageStopsSendingAndReceiving) {
 // exactly that window and moves again at 2.5 s (the vehicle drives at ~12 m/s).
 TEST(Faults, SensorDropoutFreezesTheMeasurement) {
   core::Scenario s = base();
-  s.faults.sensor_dropouts.push_back({2, 2.0, 2.5});
+  core::add_fault(s, "sensor_dropouts", {{"vehicle", 2}}, 2.0, 2.5);
   rt::Executor ex(s);
   Watch w;
   ex.run(w);
@@ -110,7 +111,7 @@ TEST(Faults, WorkWithEveryPolicy) {
   for (const auto* p : core::trigger_policies().all()) {
     core::Scenario s = base();
     s.trigger.policy = std::string(p->name());
-    s.faults.link_outages.push_back({1, 2, 1.0, 2.0});
+    core::add_fault(s, "link_outages", {{"from", 1}, {"to", 2}}, 1.0, 2.0);
     rt::Executor ex(s);
     Watch w;
     const rt::RunResult r = ex.run(w);
@@ -125,7 +126,7 @@ TEST(Faults, WorkWithEveryPolicy) {
 TEST(Faults, SensorBiasShiftsTheMeasurementForItsWindow) {
   core::Scenario s = base();
   s.measurement.zeta_bar = 0.0;
-  s.faults.sensor_biases.push_back({2, {0.5, -0.2}, 2.0, 3.0});
+  core::add_fault(s, "sensor_biases", {{"vehicle", 2}, {"bias", {0.5, -0.2}}}, 2.0, 3.0);
   rt::Executor ex(s);
   Watch w;
   ex.run(w);
@@ -145,7 +146,8 @@ TEST(Faults, SensorSpikesHitTheirShareOfSamples) {
   for (const double probability : {1.0, 0.1}) {
     core::Scenario s = base();
     s.measurement.zeta_bar = 0.0;
-    s.faults.sensor_spikes.push_back({2, probability, 0.3, 1.0, 2.0});
+    core::add_fault(s, "sensor_spikes",
+                    {{"vehicle", 2}, {"probability", probability}, {"magnitude", 0.3}}, 1.0, 2.0);
     rt::Executor ex(s);
     Watch w;
     ex.run(w);
@@ -214,7 +216,7 @@ TEST(Faults, ForcePulseBrakesTheLeadVehicle) {
   core::Scenario s = base();
   Watch plain;
   rt::Executor(s).run(plain);
-  s.faults.force_pulses.push_back({1, {-3600.0, 0.0}, 2.0, 2.5});
+  core::add_fault(s, "force_pulses", {{"vehicle", 1}, {"force", {-3600.0, 0.0}}}, 2.0, 2.5);
   Watch braked;
   rt::Executor(s).run(braked);
   ASSERT_EQ(plain.samples.size(), braked.samples.size());
@@ -238,12 +240,14 @@ TEST(Faults, ForcePulseBrakesTheLeadVehicle) {
 // Bad windows, unknown vehicles and links that are not in the topology are named.
 TEST(Faults, ValidationNamesTheBadField) {
   core::Scenario s = base();
-  s.faults.link_outages.push_back({1, 3, 1.0, 2.0});  // not a link of the chain
-  s.faults.radio_outages.push_back({9, 1.0, 2.0});    // no AV9
-  s.faults.sensor_dropouts.push_back({2, 2.0, 1.0});  // ends before it starts
-  s.faults.sensor_biases.push_back({2, {NAN, 0.0}, 1.0, 2.0});
-  s.faults.sensor_spikes.push_back({2, 1.5, 0.1, 1.0, 2.0});
-  s.faults.force_pulses.push_back({0, {0.0, 0.0}, 1.0, 2.0});
+  core::add_fault(s, "link_outages", {{"from", 1}, {"to", 3}}, 1.0,
+                  2.0);                                               // not a link of the chain
+  core::add_fault(s, "radio_outages", {{"vehicle", 9}}, 1.0, 2.0);    // no AV9
+  core::add_fault(s, "sensor_dropouts", {{"vehicle", 2}}, 2.0, 1.0);  // ends before it starts
+  core::add_fault(s, "sensor_biases", {{"vehicle", 2}, {"bias", {NAN, 0.0}}}, 1.0, 2.0);
+  core::add_fault(s, "sensor_spikes", {{"vehicle", 2}, {"probability", 1.5}, {"magnitude", 0.1}},
+                  1.0, 2.0);
+  core::add_fault(s, "force_pulses", {{"vehicle", 0}, {"force", {0.0, 0.0}}}, 1.0, 2.0);
   s.plant.du_max = {0.0, 1.0};
   const auto e = core::validation_errors(s);
   auto has = [&](const std::string& part) {

@@ -80,5 +80,8 @@ class ParameterValues {
 // "must be in (0, 1000]" and the like: the range check of every declared parameter, each
 // message "path: must be in [lo, hi] unit, got v" as validation writes it.
 void check_declared_parameters(const ParameterValues& values, std::vector<std::string>& errors);
+// The same check of one value (a fault entry's field, core/fault_model.hpp) at `path`.
+void check_parameter_value(const std::string& path, const Parameter& p, std::array<double, 2> v,
+                           std::vector<std::string>& errors);
 
 }  // namespace platoon::core

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "platoon/core/fault_spec.hpp"
 #include "platoon/core/parameters.hpp"
 #include "platoon/core/plant.hpp"
 #include "platoon/core/reference.hpp"
@@ -112,55 +113,6 @@ struct IntegratorSpec {
   bool operator==(const IntegratorSpec&) const = default;
 };
 
-// Deterministic fault windows (docs/model.md §5, §4; docs/scenario-format.md `faults`), each
-// [start, end) in seconds; `end` may be .inf. They work with every trigger policy.
-struct LinkOutage {  // packets on the link from → to are lost
-  int from = 1, to = 2;
-  double start = 0, end = 0;
-  bool operator==(const LinkOutage&) const = default;
-};
-struct RadioOutage {  // the vehicle neither sends nor receives (end = .inf: its radio dies)
-  int vehicle = 1;
-  double start = 0, end = 0;
-  bool operator==(const RadioOutage&) const = default;
-};
-struct SensorDropout {  // no new position sample: the zero-order hold keeps the last one
-  int vehicle = 1;
-  double start = 0, end = 0;
-  bool operator==(const SensorDropout&) const = default;
-};
-struct SensorBias {  // p̃ = p + ζ + bias while the window is open
-  int vehicle = 1;
-  Vec2 bias{};  // m
-  double start = 0, end = 0;
-  bool operator==(const SensorBias&) const = default;
-};
-// At each sample in the window, independently per axis with `probability`, p̃ gets ±magnitude
-// (sign and occurrence drawn from the seed: docs/model.md §4).
-struct SensorSpikes {
-  int vehicle = 1;
-  double probability = 0.01, magnitude = 1.0;  // per sample and axis; m
-  double start = 0, end = 0;
-  bool operator==(const SensorSpikes&) const = default;
-};
-// An extra force on the plant while the window is open (docs/model.md §3): a hard-braking lead
-// vehicle is vehicle 1 with force x < 0.
-struct ForcePulse {
-  int vehicle = 1;
-  Vec2 force{};  // N
-  double start = 0, end = 0;
-  bool operator==(const ForcePulse&) const = default;
-};
-struct FaultSpec {
-  std::vector<LinkOutage> link_outages;
-  std::vector<RadioOutage> radio_outages;
-  std::vector<SensorDropout> sensor_dropouts;
-  std::vector<SensorBias> sensor_biases;
-  std::vector<SensorSpikes> sensor_spikes;
-  std::vector<ForcePulse> force_pulses;
-  bool operator==(const FaultSpec&) const = default;
-};
-
 struct MetricsSpec {
   double t_settle = 15.0;         // s
   double record_interval = 0.01;  // s, trajectories.csv rows
@@ -188,6 +140,7 @@ struct Scenario {
   ChannelSpec channel;
   IntegratorSpec integrator;
   MetricsSpec metrics;
+  // The entries of each registered fault model (core/fault_model.hpp), by its name.
   FaultSpec faults;
   // The values of the parameters the registered families and plants declare, by path
   // (`controller.K1`, `controller.cacc.h`, `plant.tau`; core/parameters.hpp).

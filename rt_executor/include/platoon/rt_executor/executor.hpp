@@ -55,6 +55,8 @@
 
 namespace platoon::rt {
 
+class FaultTable;  // internal (src/fault_table.hpp)
+
 struct ExecutorOptions {
   QueueKind queue = QueueKind::indexed_heap;
   RealtimeOptions realtime;  // speed 0: as fast as possible; 1: paced to the wall clock
@@ -109,32 +111,12 @@ class Executor {
     std::uint32_t receiver;  // index
     std::uint32_t slot;      // index into the receiver's neighbour table
   };
-  // A fault window [start, end) in ticks (scenario `faults`).
-  struct Window {
-    std::int64_t start, end;
-  };
-  static bool active(const std::vector<Window>& ws, std::int64_t tick) noexcept {
-    for (const Window& w : ws)
-      if (tick >= w.start && tick < w.end) return true;
-    return false;
-  }
-  // A sensor bias or spike fault of one vehicle (scenario `faults.sensor_biases`, `sensor_spikes`).
-  struct SensorOffset {
-    Window window;
-    double bias[2];                 // m, added to p̃ while the window is open
-    double probability, magnitude;  // spikes (probability 0: a bias)
-    std::size_t fault;              // the spike fault's index: its own random stream
-  };
   // The true position vehicle i's sensor samples on one axis at time t (its own by default).
   double sensed_position(std::size_t i, int axis, double t) const noexcept;
-  // What the sensor faults add to vehicle i's sample k at tick, on axis a.
-  void sensor_offset(std::size_t i, std::int64_t k, std::int64_t tick,
-                     double offset[2]) const noexcept;
-  // A packet on link l at tick is lost to a fault: the link is out, or either radio.
-  bool link_faulted(std::uint32_t l, std::size_t sender, std::int64_t tick) const noexcept {
-    return active(link_down_[l], tick) || active(radio_down_[sender], tick) ||
-           active(radio_down_[links_[l].receiver], tick);
-  }
+  // A packet on link l from vehicle index `sender` at tick is lost to a fault.
+  bool link_faulted(std::uint32_t l, std::size_t sender, std::int64_t tick) const noexcept;
+  // A delayed packet on link l arriving at tick is lost to a fault.
+  bool arrival_faulted(std::uint32_t l, std::int64_t tick) const noexcept;
   struct PendingPacket {
     std::uint32_t link;
     core::Packet packet;
@@ -194,9 +176,10 @@ class Executor {
   std::optional<Divergence> divergence_;
   // Real-time runs: the pacer's histograms of each trigger handler's integration and sink time.
   Histogram *trigger_integration_ = nullptr, *trigger_sinks_ = nullptr;
-  std::vector<std::vector<Window>> link_down_, radio_down_, sensor_down_;  // per link / vehicle
-  std::vector<std::vector<SensorOffset>> sensor_offsets_;                  // per vehicle
-  bool link_faults_ = false, sensor_faults_ = false;
+  // The scenario's fault hooks (core/fault_model.hpp), and whether there are any of each kind:
+  // without, a run never calls in.
+  std::unique_ptr<FaultTable> faults_;
+  bool link_faults_ = false, sensor_faults_ = false, actuator_faults_ = false;
   std::array<Event, 8> recent_{};  // ring of the last dispatched events, for diagnostics
   std::uint64_t recent_next_ = 0;  // events dispatched so far
   bool ran_ = false;
