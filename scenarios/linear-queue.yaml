@@ -86,7 +86,7 @@ integrator:
   rtol: 1e-08
   atol: 1e-10
 metrics:
-  t_settle: 15
+  settle_fraction: 0.3  # t_settle = 0.3 x duration unless set
   record_interval: 0.01
   spacing_uub: 0.5
   lateral_uub: 0.1

@@ -84,7 +84,7 @@ Scenario cacc_string_scenario(int n) {
   s.trigger.policy = "periodic";
   s.trigger.T_p = 0.01;
   s.measurement.zeta_bar = 0.0;
-  s.metrics.t_settle = 40.0;
+  s.metrics.settle_fraction = 0.4;  // 40 s of the 100
   s.metrics.min_distance = 5.0;
   const double v0 = 20.0, gap = 10.0 + s.parameters.number("controller.cacc.h") * v0;
   // The spacing policy puts AVi h v0 (i − 1) behind its formation point r + δ_i, which the
@@ -348,7 +348,11 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.range("integrator.atol", in.atol, 1e-20, B::closed, 1e-2, B::closed);
 
   const MetricsSpec& m = s.metrics;
-  c.range("metrics.t_settle", m.t_settle, 0, B::closed, dur, B::open, "s (less than the duration)");
+  if (m.t_settle)
+    c.range("metrics.t_settle", *m.t_settle, 0, B::closed, dur, B::open,
+            "s (less than the duration; leave it out to follow the duration: "
+            "metrics.settle_fraction x duration)");
+  c.range("metrics.settle_fraction", m.settle_fraction, 0, B::closed, 1, B::open);
   c.range("metrics.record_interval", m.record_interval, T, B::closed, dur, B::closed,
           "s (at least T)");
   c.whole_ns("metrics.record_interval", m.record_interval);

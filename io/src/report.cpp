@@ -42,7 +42,7 @@ std::string format_tracking(const core::Scenario& s, const rt::PlatoonMetrics& m
   std::string o = fmt::format(
       "Tracking (after t_settle = {} s; AV1's longitudinal error is to the reference, "
       "the others' to their predecessor's spacing)\n",
-      s.metrics.t_settle);
+      core::settle_time(s));
   o += fmt::format("  {:<8} {:>13} {:>13} {:>15} {:>13} {:>15} {:>13} {:>11}\n", "Vehicle",
                    "RMS long. m", "max long. m", "lat. settle s", "min gap m", "max |p-p^| m",
                    "peak |u_x|", "peak |u_y|");

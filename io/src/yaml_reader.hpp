@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -97,6 +98,18 @@ struct Reader {
       convert(n, path_of(key), value);
     else
       value = fallback;
+  }
+  // A value that may be unset: set when the key is there.
+  template <class T>
+  void optional(const char* key, std::optional<T>& value, const std::optional<T>& fallback) {
+    YAML::Node n = lookup(key, false);
+    if (!n) {
+      value = fallback;
+      return;
+    }
+    T v{};
+    convert(n, path_of(key), v);
+    value = v;
   }
   void finish_frame() {
     const Frame& f = top();

@@ -190,7 +190,8 @@ void visit_scenario(V& v, core::Scenario& s) {
   });
   v.group("metrics", [&] {
     auto& m = s.metrics;
-    v.field("t_settle", m.t_settle);
+    v.optional("t_settle", m.t_settle, std::optional<double>{});  // written when set
+    v.optional("settle_fraction", m.settle_fraction, 0.3);
     v.field("record_interval", m.record_interval);
     v.field("spacing_uub", m.spacing_uub);
     v.field("lateral_uub", m.lateral_uub);

@@ -7,6 +7,7 @@
 // each case (docs/sweeps.md "Throughput").
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,14 @@ struct Setter {
   template <class T>
   void optional(const char* key, T& ref, const T&) {
     field(key, ref);
+  }
+  template <class T>
+  void optional(const char* key, std::optional<T>& ref, const std::optional<T>&) {
+    if (!leaf(key)) return;
+    T v{};
+    Reader::convert(value, path(), v);
+    ref = v;
+    done = true;
   }
   template <class F>
   void group(const char* key, F&& fn) {

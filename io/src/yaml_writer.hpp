@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -42,6 +43,11 @@ struct Writer {
   template <class T>
   void optional(const char* key, T& value, const T&) {
     field(key, value);
+  }
+  // A value that may be unset: written when set.
+  template <class T>
+  void optional(const char* key, std::optional<T>& value, const std::optional<T>&) {
+    if (value) field(key, *value);
   }
   template <class F>
   void optional_group(const char* key, F&& fn) {

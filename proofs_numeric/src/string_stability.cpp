@@ -134,7 +134,7 @@ MeasuredGain measure_gain(const core::Scenario& base, double omega, double ampli
   core::Scenario s = base;
   const double period = 2.0 * std::numbers::pi / omega;
   const double periods = std::ceil(std::max(2.0, 20.0 / period));
-  const double t0 = s.metrics.t_settle, t1 = t0 + periods * period;
+  const double t0 = core::settle_time(s), t1 = t0 + periods * period;
   // The end on the nanosecond grid the validation asks for; the window ends at t1 regardless.
   s.duration = std::ceil((t1 + s.measurement.T) * 1e3) / 1e3;
   s.reference_x.segments = {

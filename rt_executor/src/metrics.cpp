@@ -9,7 +9,7 @@ using core::slot::p;
 
 void MetricsSink::on_start(const RunView& v) {
   m_.vehicles.assign(v.vehicles.size(), VehicleMetrics{});
-  t_settle_ = v.scenario.metrics.t_settle;
+  t_settle_ = core::settle_time(v.scenario);
   lateral_uub_ = v.scenario.metrics.lateral_uub;
 }
 

@@ -332,3 +332,34 @@ TEST(ScenarioIo, AnAliasBombIsRefusedQuickly) {
     EXPECT_NE(std::string(e.what()).find("10^6 YAML nodes"), std::string::npos) << e.what();
   }
 }
+
+// A short run needs only its duration (issue 27): unset, t_settle follows the duration
+// (settle_fraction × duration: 15 s of `linear`'s 50, 40 s of `cacc-string`'s 100), and it
+// stays unset through a written file; set, it is kept, and one past the duration is refused
+// with the way out in the message.
+TEST(ScenarioIo, ASettleTimeFollowsTheDurationUnlessSet) {
+  EXPECT_EQ(core::settle_time(core::linear_scenario()), 15.0);
+  EXPECT_EQ(core::settle_time(core::cacc_string_scenario()), 40.0);
+  const core::Scenario short_run = io::load_scenario("linear", {"duration=5"});
+  EXPECT_TRUE(core::validation_errors(short_run).empty());
+  EXPECT_EQ(core::settle_time(short_run), 1.5);
+  EXPECT_EQ(core::settle_time(io::load_scenario("cacc-string", {"duration=30"})), 12.0);
+  const core::Scenario back = io::parse_scenario(io::to_yaml_string(short_run), "written");
+  EXPECT_FALSE(back.metrics.t_settle.has_value());
+  EXPECT_EQ(back, short_run);
+  const core::Scenario set = io::load_scenario("linear", {"duration=5", "metrics.t_settle=2"});
+  EXPECT_EQ(core::settle_time(set), 2.0);
+  EXPECT_EQ(io::parse_scenario(io::to_yaml_string(set), "written"), set);
+  EXPECT_EQ(core::settle_time(io::with_overrides(short_run, {"metrics.t_settle=3"})), 3.0);
+  try {
+    io::load_scenario("linear", {"duration=5", "metrics.t_settle=15"});
+    ADD_FAILURE() << "accepted t_settle past the duration";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("metrics.t_settle: must be in [0, 5) s"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("leave it out to follow the duration"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(io::load_scenario("linear", {"metrics.settle_fraction=1"}), core::InputError);
+}

@@ -20,6 +20,7 @@ class C3Uub final : public Claim {
 
   ClaimResult check(const RunRecord& r) const override {
     const auto& ms = r.scenario.metrics;
+    const double t_settle = core::settle_time(r.scenario);
     ClaimResult out;
     const std::size_t n = r.rec.samples.size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -41,7 +42,7 @@ class C3Uub final : public Claim {
         const double e_lat =
             core::lateral_error(r.model, i, s.x[static_cast<std::size_t>(st + p)], ry);
         if (std::fabs(e_long) > ms.spacing_uub) settle_long = s.t;
-        if (s.t < ms.t_settle) continue;
+        if (s.t < t_settle) continue;
         if (std::fabs(e_long) > b_long) b_long = std::fabs(e_long), t_long = s.t;
         if (std::fabs(e_lat) > b_lat) b_lat = std::fabs(e_lat), t_lat = s.t;
         for (int a = 0; a < 2; ++a) {

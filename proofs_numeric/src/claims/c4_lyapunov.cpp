@@ -104,11 +104,11 @@ class C4Lyapunov final : public Claim {
     Fit d;
     d.series = lyapunov_series(r.model, r.rec, ideal);
     if (d.series.V.empty()) return out;
-    bound_check(d, r.scenario.metrics.t_settle);
+    bound_check(d, core::settle_time(r.scenario));
     out.verdicts.push_back(verdict_of(d, name(), "max V(t) - [b/a + (V0 - b/a)e^-at]"));
     Fit e;
     e.series = lyapunov_series(r.model, r.rec, ideal, false);
-    bound_check(e, r.scenario.metrics.t_settle);
+    bound_check(e, core::settle_time(r.scenario));
     Verdict ve = verdict_of(e, name(), "same, V without W~ and Theta~ terms");
     ve.asserted = false;
     ve.detail = "diagnostic, not asserted: " + ve.detail;

@@ -36,7 +36,7 @@ class C7String final : public Claim {
     bool finite = true;
     for (std::size_t k = 0; n > 0 && k < r.rec.samples[0].size(); ++k) {
       const double t = r.rec.samples[0][k].t;
-      if (t < r.scenario.metrics.t_settle) continue;
+      if (t < core::settle_time(r.scenario)) continue;
       ++used;
       const double rx = r.model.reference.at(t, 0).p;
       for (std::size_t i = 0; i < n; ++i) {
@@ -63,7 +63,7 @@ class C7String final : public Claim {
           "||e||_2 (RMS) AV{} {:.4g} m, AV{} {:.4g} m over {} sample instants "
           "from t_settle = {} s",
           av - 1, std::sqrt(sq[i - 1] / std::max<double>(1, used)), av,
-          std::sqrt(sq[i] / std::max<double>(1, used)), used, r.scenario.metrics.t_settle);
+          std::sqrt(sq[i] / std::max<double>(1, used)), used, core::settle_time(r.scenario));
       Verdict b = make_verdict(name(), fmt::format("peak gain max|e_{}| / max|e_{}|", av, av - 1),
                                av, linf, Sense::at_most, 1.0);
       b.require(finite && used > 0);

@@ -114,7 +114,11 @@ struct IntegratorSpec {
 };
 
 struct MetricsSpec {
-  double t_settle = 15.0;         // s
+  // s: tracking statistics and ultimate bounds use t ≥ t_settle. Unset, it follows the
+  // duration: settle_fraction × duration (settle_time()), so that a shorter or longer run
+  // needs no other change; set, it is that time.
+  std::optional<double> t_settle;
+  double settle_fraction = 0.3;   // of the duration, when t_settle is unset
   double record_interval = 0.01;  // s, trajectories.csv rows
   double spacing_uub = 0.5;       // m (CLAIMS C3)
   double lateral_uub = 0.1;       // m
@@ -147,6 +151,11 @@ struct Scenario {
   ParameterValues parameters;
   bool operator==(const Scenario&) const = default;
 };
+
+// The settle time a run uses: metrics.t_settle when set, else settle_fraction × duration.
+inline double settle_time(const Scenario& s) noexcept {
+  return s.metrics.t_settle ? *s.metrics.t_settle : s.metrics.settle_fraction * s.duration;
+}
 
 // docs/model.md §10.
 Scenario linear_scenario();
