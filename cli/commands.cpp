@@ -29,8 +29,8 @@ namespace platoon::cli {
 
 namespace fs = std::filesystem;
 
-ProgressLine::ProgressLine(std::string label)
-    : label_(std::move(label)), start_(std::chrono::steady_clock::now()) {}
+ProgressLine::ProgressLine(std::string label, bool quiet)
+    : label_(std::move(label)), start_(std::chrono::steady_clock::now()), quiet_(quiet) {}
 
 ProgressLine::~ProgressLine() {
   if (shown_) std::cerr << "\n";
@@ -39,7 +39,7 @@ ProgressLine::~ProgressLine() {
 void ProgressLine::operator()(double t, double duration) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  if (wall < 2.0) return;  // short runs stay silent
+  if (quiet_ || wall < 2.0) return;  // short runs stay silent
   // On a terminal one line rewritten in place; in a log one line every 10 % of the run.
   const bool tty = ::isatty(2) != 0;
   const int decile = static_cast<int>(10.0 * t / duration);
@@ -56,8 +56,8 @@ std::string parse_policy(const std::string& name, const std::string& option) {
   return std::string(core::trigger_policies().get(name, option).name());
 }
 
-MetricsRun run_metrics(const core::Scenario& s, const std::string& label) {
-  ProgressLine progress(label);
+MetricsRun run_metrics(const core::Scenario& s, const std::string& label, bool quiet) {
+  ProgressLine progress(label, quiet);
   rt::ExecutorOptions opts;
   opts.progress = std::ref(progress);
   rt::Executor ex(s, opts);
@@ -75,7 +75,7 @@ int run_compare(const RunOptions& o, const core::Scenario& base) {
   for (const std::string& name : o.compare) {
     core::Scenario s = base;
     s.trigger.policy = parse_policy(name, "--compare");
-    MetricsRun r = run_metrics(s, base.name + " / " + name);
+    MetricsRun r = run_metrics(s, base.name + " / " + name, o.quiet);
     rows.push_back({name, r.result, r.metrics});
   }
   const fs::path dir = o.out.empty() ? fs::path("out") / (base.name + "-compare") : fs::path(o.out);
@@ -115,7 +115,7 @@ int cmd_run(const RunOptions& o) {
   sinks.add(csv);
   sinks.add(form);
 
-  ProgressLine progress(s.name);
+  ProgressLine progress(s.name, o.quiet);
   rt::ExecutorOptions opts;
   opts.realtime = o.realtime;
   opts.progress = std::ref(progress);

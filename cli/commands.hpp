@@ -34,6 +34,7 @@ struct VerifyOptions {
   std::vector<double> omegas;
   int jobs = 1;
   bool resume = false;  // --random: continue an interrupted sweep
+  bool quiet = false;   // -q: only the last line (the verdict and where verify.json went)
 };
 
 struct SweepOptions {

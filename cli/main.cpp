@@ -14,6 +14,7 @@
 #include "platoon/core/controller_family.hpp"
 #include "platoon/core/error.hpp"
 #include "platoon/core/isa.hpp"
+#include "platoon/core/names.hpp"
 #include "platoon/core/trigger_policy.hpp"
 #include "platoon/proofs_numeric/claim.hpp"
 #include "platoon/rt_executor/integrator.hpp"
@@ -35,6 +36,30 @@ void install_stop_handlers() {
   // Past a file-size limit (ulimit -f) a write fails with EFBIG instead of ending the process:
   // the error is reported like a full disk, and the temporary outputs are removed.
   signal(SIGXFSZ, SIG_IGN);
+}
+// After CLI11 refused an argument it did not expect: for each unknown option of the chosen
+// subcommand (or an unknown subcommand) the closest known one, as "did you mean" lines.
+std::string did_you_mean(CLI::App& app, int argc, char** argv) {
+  const std::vector<CLI::App*> chosen = app.get_subcommands();
+  std::vector<std::string> known;
+  if (chosen.empty()) {
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+      known.push_back(sub->get_name());
+  } else {
+    for (const CLI::Option* opt : chosen.front()->get_options())
+      for (const std::string& l : opt->get_lnames()) known.push_back("--" + l);
+  }
+  const std::vector<std::string_view> names(known.begin(), known.end());
+  std::string hints;
+  for (int i = 1; i < argc; ++i) {
+    std::string token(argv[i]);
+    if (chosen.empty() ? token.rfind('-', 0) == 0 : token.rfind("--", 0) != 0) continue;
+    token = token.substr(0, token.find('='));
+    if (std::find(known.begin(), known.end(), token) != known.end()) continue;
+    const std::string near = platoon::core::closest_name(token, names);
+    if (!near.empty()) hints += fmt::format("'{}': did you mean '{}'?\n", token, near);
+  }
+  return hints;
 }
 }  // namespace
 
@@ -154,6 +179,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   verify_cmd->add_flag("--resume", verify.resume,
                        "With --random: continue an interrupted run in --out (docs/sweeps.md)");
+  verify_cmd->add_flag("--quiet,-q", verify.quiet,
+                       "Print only the last line: the verdict and where verify.json went");
   verify_cmd->add_flag("--trend", verify.trend,
                        "Also check C3's trend: 6 more runs with s_sigma and s_D at 2x, 1x, 1/2x");
   verify_cmd->add_flag("--frequency-sweep", verify.frequency_sweep,
@@ -193,6 +220,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr || app.get_subcommands().empty())
+      std::cerr << did_you_mean(app, argc, argv);
     return code == 0 ? 0 : 2;
   }
   try {

@@ -13,13 +13,15 @@ namespace platoon::cli {
 // "[platoon] label: t = 12 / 50 s (24%)" on stderr, only once a run has taken 2 s of wall time.
 class ProgressLine {
  public:
-  explicit ProgressLine(std::string label);
+  // quiet: never shows anything (-q).
+  explicit ProgressLine(std::string label, bool quiet = false);
   ~ProgressLine();
   void operator()(double t, double duration);
 
  private:
   std::string label_;
   std::chrono::steady_clock::time_point start_;
+  bool quiet_;
   bool shown_ = false;
   int last_decile_ = -1;
 };
@@ -40,6 +42,6 @@ struct MetricsRun {
   rt::RunResult result;
   rt::PlatoonMetrics metrics;
 };
-MetricsRun run_metrics(const core::Scenario& s, const std::string& label);
+MetricsRun run_metrics(const core::Scenario& s, const std::string& label, bool quiet = false);
 
 }  // namespace platoon::cli

@@ -33,19 +33,29 @@ std::string who(int vehicle) {
 }
 
 std::string fmt_num(double v) {
-  return std::isnan(v) ? "-" : fmt::format("{:.4g}", v);
+  return std::isfinite(v) ? fmt::format("{:.4g}", v) : "-";  // none (NaN), or none found (±inf)
 }
 
 std::string verdict_table(const std::vector<proofs::Verdict>& vs) {
   std::string o =
       fmt::format("  {:<8} {:<7} {:<36} {:>6} {:>12} {:>12} {:>12} {:>10}\n", "id", "vehicle",
                   "quantity", "result", "measured", "bound", "margin", "at t [s]");
+  bool starred = false;
   for (const auto& v : vs) {
-    const std::string result = v.pass ? "pass" : (v.asserted ? "FAIL" : "viol.");
+    std::string result = v.pass ? "pass" : (v.asserted ? "FAIL" : "viol.");
+    // Failed on a condition the numbers do not show (Verdict::require): the margin holds, or
+    // there is none. The reason is in the verdict's line below the table.
+    if (!v.pass && !(v.margin < 0)) {
+      result += '*';
+      starred = true;
+    }
     o += fmt::format("  {:<8} {:<7} {:<36} {:>6} {:>12} {:>12} {:>12} {:>10}\n", v.claim,
                      who(v.vehicle), v.what, result, fmt_num(v.measured), fmt_num(v.bound),
                      fmt_num(v.margin), fmt_num(v.time));
   }
+  if (starred)
+    o += "  * failed on a condition beside the bound (no value, or a rule of the claim): the "
+         "reason is on its line below\n";
   return o;
 }
 
@@ -183,21 +193,23 @@ int cmd_verify(const VerifyOptions& o) {
   if (o.random > 0) return verify_random(o);
   core::Scenario s = io::load_scenario(o.scenario, o.overrides);
   if (!o.policy.empty()) s.trigger.policy = parse_policy(o.policy);
-  ProgressLine progress(s.name + " verify");
+  ProgressLine progress(s.name + " verify", o.quiet);
   rt::ExecutorOptions opts;
   opts.progress = std::ref(progress);
   std::vector<std::string> also;
   if (o.trend) also.emplace_back("C3-trend");
   if (o.frequency_sweep || !o.omegas.empty()) also.emplace_back("C7-frequency");
   const proofs::Report rep = proofs::verify_scenario(s, opts, also, o.omegas);
-  std::cout << fmt::format("Claims on {} (policy {}, {} timing, {} s; fingerprint {})\n", s.name,
-                           s.trigger.policy, core::to_string(s.trigger.timing), s.duration,
-                           io::hex64(rep.result.fingerprint))
-            << verdict_table(rep.verdicts);
-  for (const auto& c : rep.claims)
-    for (const auto& v : c.result.verdicts)
-      if (!v.pass || c.claim->explain_always())
-        std::cout << fmt::format("  {} {}: {}\n", v.claim, who(v.vehicle), v.detail);
+  if (!o.quiet) {
+    std::cout << fmt::format("Claims on {} (policy {}, {} timing, {} s; fingerprint {})\n", s.name,
+                             s.trigger.policy, core::to_string(s.trigger.timing), s.duration,
+                             io::hex64(rep.result.fingerprint))
+              << verdict_table(rep.verdicts);
+    for (const auto& c : rep.claims)
+      for (const auto& v : c.result.verdicts)
+        if (!v.pass || c.claim->explain_always())
+          std::cout << fmt::format("  {} {}: {}\n", v.claim, who(v.vehicle), v.detail);
+  }
   const fs::path json_path =
       o.json.empty() ? fs::path("out") / s.name / "verify.json" : fs::path(o.json);
   std::error_code ec;

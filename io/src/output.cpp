@@ -78,10 +78,18 @@ OutputDir::OutputDir(fs::path final_dir, std::string marker, std::string option)
   remove_stale_partials(final_);
   tmp_ = fs::path(final_.string() + ".partial-" + std::to_string(::getpid()));
   fs::remove_all(tmp_, ec);
-  if (!fs::create_directory(tmp_, ec) || ec)
+  if (!fs::create_directory(tmp_, ec) || ec) {
+    // mkdir in /proc or /sys fails with ENOENT although the folder exists: say what it is.
+    std::error_code dir_ec;
+    const bool virtual_fs =
+        ec == std::errc::no_such_file_or_directory && fs::is_directory(parent, dir_ec);
     throw core::InputError(
-        option_, "cannot write in '" + parent.string() +
-                     "': " + (ec ? reason(ec) : std::string("cannot create a folder there")));
+        option_, "cannot write in '" + parent.string() + "': " +
+                     (virtual_fs ? std::string("it does not take new folders (a virtual file "
+                                               "system such as /proc or /sys)")
+                      : ec       ? reason(ec)
+                                 : std::string("cannot create a folder there")));
+  }
 }
 
 OutputDir::~OutputDir() {

@@ -228,12 +228,15 @@ std::string format_compare(const core::Scenario& s, const std::vector<CompareRow
       "vehicle's longitudinal error after t_settle; rho = |u - u_bar| / (s_sigma|u| + s_D) "
       "at sample instants, CLAIMS C2)\n",
       s.name, core::to_string(s.trigger.timing));
-  o += fmt::format("  {:<12} {:>10} {:>10} {:>12} {:>10} {:>12} {:>13}\n", "policy", "triggers",
+  // The policy column is as wide as the longest name (a policy of yours may be long).
+  std::size_t w = 12;
+  for (const auto& row : rows) w = std::max(w, row.policy.size());
+  o += fmt::format("  {:<{}} {:>10} {:>10} {:>12} {:>10} {:>12} {:>13}\n", "policy", w, "triggers",
                    "ratio %", "RMS long. m", "max rho", "rho>1 %", "min tau ms");
   for (const auto& row : rows) {
     const CompareStats c = stats_of(row.result, row.metrics);
-    o += fmt::format("  {:<12} {:>10} {:>10.2f} {:>12.4f} {:>10.3f} {:>12.3f} {:>13.4f}\n",
-                     row.policy, c.triggers, c.ratio, c.rms, c.rho, c.frac, 1e3 * c.tau);
+    o += fmt::format("  {:<{}} {:>10} {:>10.2f} {:>12.4f} {:>10.3f} {:>12.3f} {:>13.4f}\n",
+                     row.policy, w, c.triggers, c.ratio, c.rms, c.rho, c.frac, 1e3 * c.tau);
   }
   return o;
 }

@@ -7,6 +7,7 @@
 #include "platoon/core/fault_model.hpp"
 #include "platoon/io/plot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -292,4 +293,29 @@ TEST(Cli, FileSizeLimitIsAnErrorAndLeavesNothing) {
       << slurp(dir / "err.txt");
   for (const auto& e : fs::directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find("limited"), std::string::npos) << e.path();
+}
+
+// A user's first hour (issue 27): `verify -q` prints only its last line; a mistyped option or
+// subcommand gets a did-you-mean; `cacc-string-N` taken literally says what N is; an --out
+// under /proc says why it cannot be written.
+TEST(Cli, FirstHourMessages) {
+  const fs::path json = scratch("quiet_verify") / "v.json";
+  const Result q = run("verify -q --set duration=2 --json " + json.string());
+  EXPECT_TRUE(q.code == 0 || q.code == 3) << q.err;
+  EXPECT_EQ(std::count(q.out.begin(), q.out.end(), '\n'), 1) << q.out;
+  EXPECT_NE(q.out.find("wrote " + json.string()), std::string::npos) << q.out;
+  EXPECT_EQ(q.err, "");
+  const Result sett = run("run --sett duration=1");
+  EXPECT_EQ(sett.code, 2);
+  EXPECT_NE(sett.err.find("'--sett': did you mean '--set'?"), std::string::npos) << sett.err;
+  const Result rn = run("rn linear");
+  EXPECT_EQ(rn.code, 2);
+  EXPECT_NE(rn.err.find("'rn': did you mean 'run'?"), std::string::npos) << rn.err;
+  const Result n = run("run cacc-string-N");
+  EXPECT_EQ(n.code, 2);
+  EXPECT_NE(n.err.find("takes the vehicle count N as a number in [2, 1000]"), std::string::npos)
+      << n.err;
+  const Result proc = run("run --set duration=1 --out /proc/platoon-test");
+  EXPECT_EQ(proc.code, 2);
+  EXPECT_NE(proc.err.find("does not take new folders"), std::string::npos) << proc.err;
 }

@@ -89,7 +89,7 @@ TEST(HostileInput, BadInputExitsTwoNamingTheField) {
       {"run cacc-string --set topology.kind=bidirectional --set controller.cacc.k_d=0.01",
        "controller.cacc.k_d: must exceed plant.tau * k_p"},
       {"run cacc-string-1", "N must be in [2, 1000]"},
-      {"run cacc-string-x", "cacc-string-N"},
+      {"run cacc-string-x", "cacc-string-<N> takes the vehicle count N"},
   };
   for (const auto& c : cases) {
     const Result r = run(c.args + " " + kShort + " --out " + out.string());

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "platoon/core/controller_family.hpp"
@@ -106,6 +107,27 @@ TEST(ExtensionExamples, TheFaultModelActsAtTheActuator) {
       fingerprint_of({"duration=3", "metrics.t_settle=1",
                       "faults.actuator_losses=[{vehicle: 2, efficiency: 1, start: 1, end: 2}]"}),
       fingerprint_of({"duration=3", "metrics.t_settle=1"}));
+}
+
+// `--compare` keeps its columns aligned with a policy name longer than the built-ins'.
+TEST(ExtensionExamples, CompareAlignsALongPolicyName) {
+  const fs::path dir = fs::path(testing::TempDir()) / "platoon_compare_long";
+  fs::remove_all(dir);
+  std::string out;
+  ASSERT_EQ(
+      run(PLATOON_EXAMPLES_BINARY,
+          "run linear --compare self,relative-threshold --set duration=1 --out " + dir.string(),
+          out),
+      0)
+      << out;
+  std::vector<std::string> lines;
+  std::istringstream in(out);
+  for (std::string l; std::getline(in, l);)
+    if (l.rfind("  policy", 0) == 0 || l.rfind("  self", 0) == 0 || l.rfind("  relative", 0) == 0)
+      lines.push_back(l);
+  ASSERT_EQ(lines.size(), 3u) << out;
+  for (const std::string& l : lines) EXPECT_EQ(l.size(), lines[0].size()) << out;
+  fs::remove_all(dir);
 }
 
 // Through the CLI built with them: listed, configurable by --set, validated by name (exit 2),
