@@ -1,7 +1,9 @@
 platoon_add_library(sweep
   SOURCES src/spec.cpp src/case.cpp src/outcome.cpp src/progress.cpp src/summary.cpp src/runner.cpp
-          src/mpi.cpp src/report.cpp src/stream.cpp
+          src/resume.cpp src/mpi.cpp src/report.cpp src/stream.cpp
   DEPS platoon::io platoon::proofs_numeric yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+# identity.json records the version that started a sweep (src/resume.cpp).
+target_compile_definitions(platoon_sweep PRIVATE PLATOON_VERSION="${PROJECT_VERSION}")
 
 # -DPLATOON_MPI=ON: `mpirun -n R platoon sweep ...` shares the cases across ranks (docs/sweeps.md),
 # with Debian's OpenMPI.

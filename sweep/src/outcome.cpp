@@ -30,9 +30,7 @@ json run_line(const Case& c, const rt::RunResult& r) {
   json l;
   l["index"] = c.index;
   l["seed"] = io::hex64(c.seed);
-  json params = json::object();
-  for (const auto& [k, v] : c.drawn) params[k] = value_json(v);
-  l["params"] = params;
+  l["params"] = params_json(c);
   l["fingerprint"] = io::hex64(r.fingerprint);
   l["events"] = r.events;
   l["status"] = r.divergence ? "diverged" : "ok";
@@ -118,6 +116,12 @@ Outcome run_case(const SweepSpec& spec, const Case& c) {
   l["max_long_error"] = max_long;
   o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return o;
+}
+
+json params_json(const Case& c) {
+  json params = json::object();
+  for (const auto& [k, v] : c.drawn) params[k] = value_json(v);
+  return params;
 }
 
 std::string line_text(const json& line) {

@@ -22,6 +22,7 @@
 #include "platoon/sweep/case.hpp"
 #include "platoon/sweep/outcome.hpp"
 #include "progress.hpp"
+#include "resume.hpp"
 #include "summary.hpp"
 
 namespace platoon::sweep {
@@ -62,32 +63,6 @@ class LineFile {
   int fd_;
   std::mutex mutex_;
 };
-
-// The complete lines of results.jsonl, one per case index (the first if repeated): a last line
-// without its newline, cut short by a kill, is dropped and redone.
-std::vector<json> read_results(const fs::path& p, std::uint64_t cases) {
-  std::vector<json> out;
-  std::vector<bool> seen(cases, false);
-  const std::string text = io::read_file(p);
-  std::size_t start = 0, number = 0;
-  for (std::size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1) {
-    ++number;
-    json l = json::parse(text.begin() + static_cast<std::ptrdiff_t>(start),
-                         text.begin() + static_cast<std::ptrdiff_t>(nl), nullptr, false);
-    if (l.is_discarded() || !l.is_object() || !l.contains("index") ||
-        !l["index"].is_number_unsigned())
-      throw InputError("--resume",
-                       fmt::format("{} line {} is not a sweep result", p.string(), number));
-    const auto k = l["index"].get<std::uint64_t>();
-    if (k >= cases)
-      throw InputError("--resume", fmt::format("{} line {} is case {}, beyond the spec's {} cases",
-                                               p.string(), number, k, cases));
-    if (seen[k]) continue;
-    seen[k] = true;
-    out.push_back(std::move(l));
-  }
-  return out;
-}
 
 void write_lines(const fs::path& p, const std::vector<json>& lines) {
   std::string text;
@@ -152,27 +127,44 @@ SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o) {
   const fs::path dir = o.out;
   const fs::path results = dir / "results.jsonl", spec_copy = dir / "sweep.yaml";
   std::error_code ec;
-  if (o.resume) {
-    if (!fs::exists(spec_copy, ec))
-      throw InputError("--resume",
-                       "'" + dir.string() + "' holds no sweep to resume (no sweep.yaml)");
-    if (io::read_file(spec_copy) != spec.text)
-      throw InputError("--resume", "the spec differs from the one '" + dir.string() +
-                                       "' was started with (sweep.yaml); resume with that one");
-  } else if (fs::exists(dir, ec)) {
+  // Empty but for the lock file another sweep left (it stays: removing it would race).
+  const auto empty = [&] {
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().filename() != ".lock") return false;
+    return true;
+  };
+  const auto fresh = [&] {
     if (fs::exists(spec_copy, ec) || fs::exists(results, ec))
       throw InputError("--out", "'" + dir.string() +
                                     "' holds a sweep already: --resume continues it, or choose "
                                     "another --out");
-    if (!fs::is_directory(dir, ec) || !fs::is_empty(dir, ec))
+    if (!fs::is_directory(dir, ec) || !empty())
       throw InputError("--out", "'" + dir.string() + "' exists and is not an empty folder");
+  };
+  if (o.resume) {
+    if (!fs::exists(spec_copy, ec))
+      throw InputError("--resume",
+                       "'" + dir.string() + "' holds no sweep to resume (no sweep.yaml)");
+  } else if (fs::exists(dir, ec)) {
+    fresh();
   }
   fs::create_directories(dir, ec);
   if (ec) throw InputError("--out", "cannot create '" + dir.string() + "': " + ec.message());
-  if (!o.resume) io::write_file_atomic(spec_copy, spec.text);
+  // One sweep at a time in a folder; the checks again once it is ours.
+  const detail::FolderLock lock(dir, o.resume ? "--resume" : "--out");
+  if (o.resume) {
+    if (io::read_file(spec_copy) != spec.text)
+      throw InputError("--resume", "the spec differs from the one '" + dir.string() +
+                                       "' was started with (sweep.yaml); resume with that one");
+    detail::check_identity(dir, spec);
+  } else {
+    fresh();
+    io::write_file_atomic(dir / "identity.json", detail::sweep_identity(spec).dump(2) + "\n");
+    io::write_file_atomic(spec_copy, spec.text);
+  }
 
   std::vector<json> done =
-      fs::exists(results) ? read_results(results, spec.cases) : std::vector<json>{};
+      fs::exists(results) ? detail::read_results(results, spec) : std::vector<json>{};
   write_lines(results, done);  // without a cut-off last line, so appends start on a fresh line
   std::vector<bool> have(spec.cases, false);
   for (const json& l : done) have[l["index"].get<std::uint64_t>()] = true;
@@ -200,7 +192,8 @@ SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o) {
       detail::run_threads(spec, todo, jobs, record);
     progress.finish();
   }
-  std::vector<json> lines = read_results(results, spec.cases);
+  // The lines this run wrote, and those it checked before: not checked again.
+  std::vector<json> lines = detail::read_results(results, spec, /*check=*/false);
   if (lines.size() < spec.cases) {
     r.interrupted = true;
     return r;

@@ -1,7 +1,11 @@
 // The sweep engine (docs/sweeps.md): specs validated by name, cases a function of (seed, index)
 // alone, results independent of the thread count, loss-free resume, `--case K`.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -181,6 +185,7 @@ TEST(Sweep, ResumeRedoesOnlyWhatIsMissing) {
   ASSERT_EQ(l.size(), 12u);
   fs::create_directories(cut);
   std::ofstream(cut / "sweep.yaml") << kSpec;
+  fs::copy_file(whole / "identity.json", cut / "identity.json");
   std::ofstream(cut / "results.jsonl") << l[3] << "\n"
                                        << l[0] << "\n"
                                        << l[9] << "\n"
@@ -196,4 +201,130 @@ TEST(Sweep, ResumeRedoesOnlyWhatIsMissing) {
   sweep::SweepSpec other = spec;
   other.text += "# changed\n";
   EXPECT_THROW(run(other, cut, 1, true), core::InputError);
+}
+
+namespace {
+
+// A sweep of kSpec cut after its first `keep` lines (as an interrupt leaves it), and the lines.
+std::vector<std::string> cut_sweep(const sweep::SweepSpec& spec, const fs::path& dir,
+                                   std::size_t keep) {
+  run(spec, dir, 2);
+  std::vector<std::string> l;
+  std::istringstream in(slurp(dir / "results.jsonl"));
+  for (std::string x; std::getline(in, x);) l.push_back(x);
+  std::ofstream out(dir / "results.jsonl", std::ios::trunc);
+  for (std::size_t k = 0; k < keep; ++k) out << l[k] << "\n";
+  return l;
+}
+
+std::string resume_error(const sweep::SweepSpec& spec, const fs::path& dir) {
+  try {
+    run(spec, dir, 1, true);
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "(resumed)";
+}
+
+void write_lines(const fs::path& dir, const std::vector<std::string>& lines) {
+  std::ofstream out(dir / "results.jsonl", std::ios::trunc);
+  for (const std::string& l : lines) out << l << "\n";
+}
+
+}  // namespace
+
+// A resume refuses what would mix two sweeps (issue 28 item 1): a base scenario file changed
+// since the start, another platoon version, a folder without its identity.
+TEST(Sweep, ResumeRefusesWhatWouldMixTwoSweeps) {
+  const fs::path dir = fresh("identity"),
+                 base = fs::path(testing::TempDir()) / "identity_base.yaml";
+  std::ofstream(base) << "base: linear\nchannel: {delay: 0.01}\n";
+  std::string text = kSpec;
+  text.replace(text.find("base: linear"), 12, "base: " + base.string());
+  const sweep::SweepSpec spec = sweep::parse_spec(text, "t.yaml");
+  cut_sweep(spec, dir, 5);
+  std::ofstream(base) << "base: linear\nchannel: {delay: 0.02}\n";
+  const sweep::SweepSpec changed = sweep::parse_spec(text, "t.yaml");
+  EXPECT_NE(resume_error(changed, dir)
+                .find("the base scenario (base: " + base.string() +
+                      ") changed since the sweep was started"),
+            std::string::npos)
+      << resume_error(changed, dir);
+  EXPECT_EQ(resume_error(spec, dir), "(resumed)");  // the same base again: it continues
+
+  const fs::path old = fresh("identity_old");
+  const sweep::SweepSpec plain = sweep::parse_spec(kSpec, "t.yaml");
+  cut_sweep(plain, old, 3);
+  std::string id = slurp(old / "identity.json");
+  id.replace(id.find("\"platoon_version\": \""), 20, "\"platoon_version\": \"9");
+  std::ofstream(old / "identity.json", std::ios::trunc) << id;
+  EXPECT_NE(resume_error(plain, old).find("it was started by platoon 9"), std::string::npos)
+      << resume_error(plain, old);
+  fs::remove(old / "identity.json");
+  EXPECT_NE(resume_error(plain, old).find("has no identity.json"), std::string::npos);
+}
+
+// Every kept line is checked before anything runs (issue 28 item 2): a bare index, a wrongly
+// typed field, another sweep's line and two different lines for one case are refused naming
+// the file and line; the same line twice is kept once.
+TEST(Sweep, ResumeChecksEveryLineItKeeps) {
+  const sweep::SweepSpec spec = sweep::parse_spec(kSpec, "t.yaml");
+  const fs::path dir = fresh("lines");
+  const std::vector<std::string> l = cut_sweep(spec, dir, 0);
+  const std::string file = (dir / "results.jsonl").string();
+  const auto refused = [&](const std::vector<std::string>& lines, const std::string& line_no,
+                           const std::string& what) {
+    write_lines(dir, lines);
+    const std::string e = resume_error(spec, dir);
+    EXPECT_NE(e.find(file + " line " + line_no + ": "), std::string::npos) << e;
+    EXPECT_NE(e.find(what), std::string::npos) << e;
+  };
+  refused({l[0], "{\"index\":3}"}, "2", "case 3: it has no status");
+  std::string typed = l[1];
+  const auto at = typed.find("\"pass\":");
+  ASSERT_NE(at, std::string::npos) << typed;
+  typed.replace(at, 11, "\"pass\":\"yes\"");
+  typed.replace(typed.find("\"yes\"") + 5,
+                typed.find_first_of(",}", at + 13) - (typed.find("\"yes\"") + 5), "");
+  refused({typed}, "1", "must have pass (true or false)");
+  std::string foreign = l[2];
+  foreign.replace(foreign.find("\"seed\":\"") + 8, 1, "0");
+  if (foreign == l[2]) foreign.replace(foreign.find("\"seed\":\"") + 8, 1, "1");
+  refused({foreign}, "1", "the line is another sweep's");
+  refused({l[4], l[0], l[4].substr(0, l[4].size() - 1) + ",\"extra\":1}"}, "3",
+          "a second, different record of case 4 (the first is line 1)");
+  write_lines(dir, {l[0], l[0], l[1]});
+  EXPECT_EQ(resume_error(spec, dir), "(resumed)");
+  EXPECT_EQ(slurp(dir / "results.jsonl").size(), [&] {
+    std::size_t n = 0;
+    for (const std::string& x : l) n += x.size() + 1;
+    return n;
+  }());
+}
+
+// A second sweep on a folder in use is refused naming the holder's PID (issue 28 item 10).
+TEST(Sweep, AFolderInUseIsRefusedNamingItsHolder) {
+  const sweep::SweepSpec spec = sweep::parse_spec(kSpec, "t.yaml");
+  const fs::path dir = fresh("locked");
+  cut_sweep(spec, dir, 2);
+  const int fd = ::open((dir / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  ASSERT_GE(fd, 0);
+  const pid_t child = ::fork();
+  if (child == 0) {  // holds the lock (flock is per open file: another process must hold it)
+    const int own = ::open((dir / ".lock").c_str(), O_RDWR);
+    ::flock(own, LOCK_EX);
+    const std::string pid = "424242\n";
+    ::pwrite(own, pid.data(), pid.size(), 0);
+    ::pause();
+    ::_exit(0);
+  }
+  for (int i = 0; i < 200 && slurp(dir / ".lock").find("424242") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_NE(resume_error(spec, dir).find("is in use by another platoon (PID 424242)"),
+            std::string::npos)
+      << resume_error(spec, dir);
+  ::kill(child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
+  ::close(fd);
+  EXPECT_EQ(resume_error(spec, dir), "(resumed)");  // released with its holder
 }

@@ -17,6 +17,10 @@ struct Outcome {
 // Runs and verifies the case (metrics and the claims' recording; no trajectory files).
 Outcome run_case(const SweepSpec& spec, const Case& c);
 
+// The case's draws as its record's `params` holds them: a value that reads as a number as that
+// number, else its text (a policy name).
+nlohmann::json params_json(const Case& c);
+
 // The record's text: one line, no trailing newline, keys sorted (nlohmann's default).
 std::string line_text(const nlohmann::json& line);
 
