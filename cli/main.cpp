@@ -19,6 +19,7 @@
 #include "platoon/proofs_numeric/claim.hpp"
 #include "platoon/rt_executor/integrator.hpp"
 #include "platoon/rt_executor/interrupt.hpp"
+#include "platoon/sweep/runner.hpp"
 
 namespace {
 // SIGINT/SIGTERM ask every run to stop (it unwinds, removing its temporary output folder);
@@ -175,7 +176,7 @@ int main(int argc, char** argv) {
   verify_cmd
       ->add_option("--jobs,-j", verify.jobs,
                    "Threads for --random (default: all cores; results do not depend on it)")
-      ->check(CLI::Range(1, 256))
+      ->check(CLI::Range(1, platoon::sweep::kMaxJobs))
       ->capture_default_str();
   verify_cmd->add_flag("--resume", verify.resume,
                        "With --random: continue an interrupted run in --out (docs/sweeps.md)");
@@ -206,7 +207,7 @@ int main(int argc, char** argv) {
   sweep_cmd
       ->add_option("--jobs,-j", sweep.jobs,
                    "Threads (default: all cores; results do not depend on it)")
-      ->check(CLI::Range(1, 256))
+      ->check(CLI::Range(1, platoon::sweep::kMaxJobs))
       ->capture_default_str();
   sweep_cmd->add_flag("--resume", sweep.resume,
                       "Continue an interrupted sweep in --out: run only the cases without a line");

@@ -143,13 +143,13 @@ int verify_random(const VerifyOptions& o) {
     // fit, or the sweep would run out of memory part-way.
     const core::Scenario largest =
         proofs::random_case(proofs::draw_case(o.seed, hi, hi, o.duration));
-    const double bytes = proofs::recording_bytes(largest) * std::clamp(o.jobs, 1, 256);
+    const double bytes = proofs::recording_bytes(largest) * sweep::clamp_jobs(o.jobs);
     if (bytes > proofs::kMaxRecordingBytes)
       throw core::InputError(
           "--vehicles", fmt::format("{} threads of {}-vehicle cases of {} s would record {:.1f} "
                                     "GiB at once, more than 4 GiB: fewer vehicles, a shorter "
                                     "--duration or fewer --jobs",
-                                    std::clamp(o.jobs, 1, 256), hi, o.duration, bytes / (1 << 30)));
+                                    sweep::clamp_jobs(o.jobs), hi, o.duration, bytes / (1 << 30)));
   }
   if (!o.policy.empty()) parse_policy(o.policy);  // bad input fails before any work
   // A thin alias of a sweep (docs/sweeps.md): the same generator, engine and outputs. The spec

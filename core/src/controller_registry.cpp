@@ -4,12 +4,11 @@
 namespace platoon::core {
 
 Registry<ControllerFamily>& controller_families() {
-  static Registry<ControllerFamily> registry("controller family",
-                                             [](Registry<ControllerFamily>& r) {
-                                               r.add(make_paper_controller());
-                                               r.add(make_cacc_controller());
-                                               r.add(make_acc_controller());
-                                             });
+#define PLATOON_ADD_CONTROLLER(n) r.add(make_##n##_controller());
+  static Registry<ControllerFamily> registry(
+      "controller family",
+      [](Registry<ControllerFamily>& r) { PLATOON_BUILTIN_CONTROLLERS(PLATOON_ADD_CONTROLLER) });
+#undef PLATOON_ADD_CONTROLLER
   return registry;
 }
 

@@ -4,10 +4,10 @@
 namespace platoon::core {
 
 Registry<PlantModel>& plant_models() {
-  static Registry<PlantModel> registry("plant", [](Registry<PlantModel>& r) {
-    r.add(make_point_mass_plant());
-    r.add(make_linear_lag_plant());
-  });
+#define PLATOON_ADD_PLANT(n) r.add(make_##n##_plant());
+  static Registry<PlantModel> registry(
+      "plant", [](Registry<PlantModel>& r) { PLATOON_BUILTIN_PLANTS(PLATOON_ADD_PLANT) });
+#undef PLATOON_ADD_PLANT
   return registry;
 }
 

@@ -229,7 +229,8 @@ sweep::SweepSpec spec_of(const py::object& spec) {
 int jobs_of(const py::object& jobs) {
   if (jobs.is_none()) return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const int j = typed<int>(jobs, "jobs", "None or an integer");
-  if (j < 1 || j > 256) throw core::InputError("jobs", "must be in [1, 256]");
+  if (j < 1 || j > sweep::kMaxJobs)
+    throw core::InputError("jobs", "must be in [1, " + std::to_string(sweep::kMaxJobs) + "]");
   return j;
 }
 

@@ -185,7 +185,7 @@ SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o) {
               .dump());
       progress.case_done(failed_claims(oc.line));
     };
-    const int jobs = std::clamp(o.jobs, 1, 256);
+    const int jobs = clamp_jobs(o.jobs);
     if (o.mpi)
       detail::run_mpi(spec, todo, jobs, record);
     else

@@ -3,12 +3,13 @@
 #include <algorithm>
 
 #include "execution.hpp"
+#include "platoon/sweep/runner.hpp"
 
 namespace platoon::sweep {
 
 CaseStream::CaseStream(SweepSpec spec, int jobs)
-    : spec_(std::move(spec)), window_(4 * static_cast<std::size_t>(std::clamp(jobs, 1, 256))) {
-  for (int j = 0; j < std::clamp(jobs, 1, 256); ++j) pool_.emplace_back([this] { work(); });
+    : spec_(std::move(spec)), window_(4 * static_cast<std::size_t>(clamp_jobs(jobs))) {
+  for (int j = 0; j < clamp_jobs(jobs); ++j) pool_.emplace_back([this] { work(); });
 }
 
 CaseStream::~CaseStream() {

@@ -1,13 +1,14 @@
 #pragma once
-// Internal to core: the built-in controller families, each defined in its own file.
+// The built-in controller families, one line each, in the order help texts list them. A
+// built-in family is a file here defining make_<name>_controller() plus one entry in this list.
 #include <memory>
 
 #include "platoon/core/controller_family.hpp"
 
+#define PLATOON_BUILTIN_CONTROLLERS(X) X(paper) X(cacc) X(acc)
+
 namespace platoon::core {
-
-std::unique_ptr<ControllerFamily> make_paper_controller();
-std::unique_ptr<ControllerFamily> make_cacc_controller();
-std::unique_ptr<ControllerFamily> make_acc_controller();
-
+#define PLATOON_DECLARE_CONTROLLER(n) std::unique_ptr<ControllerFamily> make_##n##_controller();
+PLATOON_BUILTIN_CONTROLLERS(PLATOON_DECLARE_CONTROLLER)
+#undef PLATOON_DECLARE_CONTROLLER
 }  // namespace platoon::core

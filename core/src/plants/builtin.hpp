@@ -1,12 +1,14 @@
 #pragma once
-// Internal to core: the built-in plants, each defined in its own file.
+// The built-in plants, one line each, in the order help texts list them. A built-in plant is a
+// file here defining make_<name>_plant() plus one entry in this list.
 #include <memory>
 
 #include "platoon/core/plant_model.hpp"
 
+#define PLATOON_BUILTIN_PLANTS(X) X(point_mass) X(linear_lag)
+
 namespace platoon::core {
-
-std::unique_ptr<PlantModel> make_point_mass_plant();
-std::unique_ptr<PlantModel> make_linear_lag_plant();
-
+#define PLATOON_DECLARE_PLANT(n) std::unique_ptr<PlantModel> make_##n##_plant();
+PLATOON_BUILTIN_PLANTS(PLATOON_DECLARE_PLANT)
+#undef PLATOON_DECLARE_PLANT
 }  // namespace platoon::core

@@ -13,6 +13,13 @@
 
 namespace platoon::sweep {
 
+// Worker threads per process: --jobs, Python's jobs=, a sweep's and verify --random's. The
+// bound is written here once; the CLI refuses outside it, the engine clamps to it.
+inline constexpr int kMaxJobs = 256;
+inline int clamp_jobs(int jobs) noexcept {
+  return jobs < 1 ? 1 : jobs > kMaxJobs ? kMaxJobs : jobs;
+}
+
 struct RunOptions {
   std::filesystem::path out;
   int jobs = 1;
