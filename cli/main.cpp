@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
 
   bool parameters_markdown = false;
   auto* parameters_cmd = app.add_subcommand(
-      "parameters", "List the parameters the controller families and plants declare");
+      "parameters", "List the parameters the controller families, plants and policies declare");
   parameters_cmd->add_flag("--markdown", parameters_markdown,
                            "As the table of docs/scenario-format.md");
 

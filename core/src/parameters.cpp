@@ -10,6 +10,7 @@
 #include "platoon/core/controller_family.hpp"
 #include "platoon/core/names.hpp"
 #include "platoon/core/plant_model.hpp"
+#include "platoon/core/trigger_policy.hpp"
 
 namespace platoon::core {
 
@@ -55,6 +56,8 @@ std::vector<DeclaredParameter> collect() {
     add("controller.family " + std::string(f->name()), f->parameter_blocks());
   for (const PlantModel* p : plant_models().all())
     add("plant.kind " + std::string(p->name()), p->parameter_blocks());
+  for (const TriggerPolicy* p : trigger_policies().all())
+    add("trigger.policy " + std::string(p->name()), p->parameter_blocks());
   return out;
 }
 
@@ -71,7 +74,8 @@ const std::vector<DeclaredParameter>& declared_parameters() {
   static std::mutex mutex;
   static std::vector<std::unique_ptr<const std::vector<DeclaredParameter>>> lists;
   static std::size_t built_for = 0;
-  const std::size_t plugins = controller_families().all().size() + plant_models().all().size();
+  const std::size_t plugins = controller_families().all().size() + plant_models().all().size() +
+                              trigger_policies().all().size();
   const std::lock_guard<std::mutex> lock(mutex);
   if (lists.empty() || built_for != plugins) {
     lists.push_back(std::make_unique<const std::vector<DeclaredParameter>>(collect()));

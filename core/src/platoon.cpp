@@ -16,6 +16,7 @@ PlatoonModel build_platoon(const Scenario& s) {
   pm.reference = ReferenceTrajectory(s.reference_x, s.reference_y);
   pm.trigger = s.trigger;
   pm.policy = &trigger_policy(s.trigger.policy);
+  pm.policy->configure(s, pm.trigger);
   pm.T = s.measurement.T;
   pm.zeta_bar = s.measurement.zeta_bar;
   pm.udot_step = s.controller.udot_step;

@@ -81,10 +81,11 @@ void check_parameter_declarations() {
   visit_scenario(c, s);
   for (const core::DeclaredParameter& d : all) {
     const std::string section(d.block->section);
-    if (section != "controller" && section != "plant" && section != "observer")
+    if (section != "controller" && section != "plant" && section != "observer" &&
+        section != "trigger")
       throw std::logic_error(d.owners + " declares " + d.path + " in section '" + section +
                              "', which the scenario schema does not read (controller, plant, "
-                             "observer)");
+                             "observer, trigger)");
     const std::string group =
         d.block->group.empty() ? std::string() : section + "." + std::string(d.block->group);
     if (c.paths.count(d.path) || (!group.empty() && c.paths.count(group)))

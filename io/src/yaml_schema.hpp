@@ -12,10 +12,11 @@
 #include "platoon/core/parameters.hpp"
 #include "platoon/core/plant_model.hpp"
 #include "platoon/core/scenario.hpp"
+#include "platoon/core/trigger_policy.hpp"
 
 namespace platoon::io {
 
-// Whether a scenario uses a block: a block of its controller family or of its plant.
+// Whether a scenario uses a block: a block of its controller family, its plant or its policy.
 inline bool block_in_use(const core::Scenario& s, const core::ParameterBlock* b) {
   const auto has = [&](const auto* plugin) {
     if (plugin == nullptr) return false;
@@ -23,7 +24,8 @@ inline bool block_in_use(const core::Scenario& s, const core::ParameterBlock* b)
     return std::any_of(blocks.begin(), blocks.end(), [&](const auto& x) { return &x == b; });
   };
   return has(core::controller_families().find(s.controller.family)) ||
-         has(core::plant_models().find(s.plant.kind));
+         has(core::plant_models().find(s.plant.kind)) ||
+         has(core::trigger_policies().find(s.trigger.policy));
 }
 
 // The parameters the registered plug-ins declare in one section of the file
@@ -168,6 +170,7 @@ void visit_scenario(V& v, core::Scenario& s) {
     v.field("s_Lambda", t.s_Lambda);
     v.field("T_max", t.T_max);
     v.field("T_p", t.T_p);
+    visit_parameters(v, s, "trigger");
   });
   v.group("channel", [&] {
     auto& c = s.channel;

@@ -9,8 +9,10 @@
 #include <filesystem>
 
 #include "platoon/core/error.hpp"
+#include "platoon/core/parameters.hpp"
 #include "platoon/io/scenario_io.hpp"
 #include "platoon/proofs_numeric/verification.hpp"
+#include "platoon/rt_executor/executor.hpp"
 #include "platoon/rt_executor/recorder.hpp"
 #include "run_binary.hpp"
 
@@ -52,7 +54,8 @@ TEST(RelativeThreshold, KnownToTheSchema) {
 
 // What the policy promises, checked on a run: it never schedules (every trigger after t = 0 is
 // ended by a check, at a sample instant, so intervals are whole periods), and at every sample
-// instant, after that instant's triggers, the hold error is below s_sigma|u| on both axes.
+// instant, after that instant's triggers, the hold error is below sigma|u| on both axes (sigma:
+// the policy's own trigger.relative.sigma).
 TEST(RelativeThreshold, TriggersOnlyAtSamplesAndKeepsItsThreshold) {
   const core::Scenario s = short_run();
   rt::Executor ex(s);
@@ -74,8 +77,10 @@ TEST(RelativeThreshold, TriggersOnlyAtSamplesAndKeepsItsThreshold) {
   for (const auto& rows : rec.recording().samples)
     for (const auto& row : rows)
       for (int a = 0; a < 2; ++a)
-        ASSERT_LE(std::fabs(row.u[a] - row.u_bar[a]),
-                  s.trigger.s_sigma * std::fabs(row.u[a]) * (1 + 1e-12) + 1e-12)
+        ASSERT_LE(
+            std::fabs(row.u[a] - row.u_bar[a]),
+            s.parameters.number("trigger.relative.sigma") * std::fabs(row.u[a]) * (1 + 1e-12) +
+                1e-12)
             << "t = " << row.t << ", axis " << a;
 }
 
@@ -130,4 +135,32 @@ TEST(RelativeThreshold, ThroughTheCli) {
   EXPECT_EQ(run(PLATOON_BINARY, "run linear --set trigger.policy=relative-threshold", out), 2)
       << out;
   EXPECT_NE(out.find("trigger.policy"), std::string::npos) << out;
+}
+
+// Its own constant is declared (by the policy, under its own group), configurable by --set,
+// range-checked by name, and used: another sigma, another run; at sigma = s_sigma = 0.2 the
+// same bound as the test above.
+TEST(RelativeThreshold, ItsOwnConstantIsDeclaredAndUsed) {
+  const core::DeclaredParameter* d = core::find_parameter("trigger.relative.sigma");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->owners, "trigger.policy relative-threshold");
+  core::Scenario s = short_run();
+  EXPECT_EQ(s.parameters.number("trigger.relative.sigma"), 0.1);
+  const auto fingerprint = [](const core::Scenario& x) {
+    rt::Executor ex(x);
+    rt::Sink none;
+    return ex.run(none).fingerprint;
+  };
+  const std::uint64_t at_default = fingerprint(s);
+  s.parameters.set("trigger.relative.sigma", 0.3);
+  EXPECT_NE(fingerprint(s), at_default);
+  EXPECT_EQ(io::with_overrides(short_run(), {"trigger.relative.sigma=0.3"}), s);
+  try {
+    io::with_overrides(short_run(), {"trigger.relative.sigma=1"});
+    ADD_FAILURE() << "accepted sigma = 1";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("trigger.relative.sigma: must be in (0, 1), got 1"),
+              std::string::npos)
+        << e.what();
+  }
 }

@@ -35,8 +35,9 @@ struct Parameter {
 };
 
 struct ParameterBlock {
-  std::string_view section;  // "controller", "plant" or "observer" (io's schema visits these)
-  std::string_view group;    // "cacc" (controller.cacc.k_p), or "" (controller.K1)
+  std::string_view
+      section;  // "controller", "plant", "observer" or "trigger" (io's schema visits these)
+  std::string_view group;  // "cacc" (controller.cacc.k_p), or "" (controller.K1)
   std::span<const Parameter> parameters;
   // The YAML path of one of its parameters: "controller.cacc.k_p".
   std::string path(const Parameter& p) const;
@@ -50,7 +51,8 @@ struct DeclaredParameter {
   std::string owners;  // the plug-ins that declare it ("controller.family cacc, acc")
 };
 
-// Every block of every registered family and plant, in registry order (families, then plants),
+// Every block of every registered family, plant and trigger policy, in registry order (families,
+// then plants, then policies),
 // a block shared by several plug-ins (one object) once.
 // @throws std::logic_error when two blocks declare one path.
 const std::vector<DeclaredParameter>& declared_parameters();

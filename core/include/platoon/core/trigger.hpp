@@ -3,6 +3,7 @@
 // threshold, the self-trigger rule (paper eq. (4)) and `sampled` rounding. All policies share
 // the hold law u(t) = u(t_k) on [t_k, t_{k+1}) (paper eq. (3)); they differ in how t_{k+1} is
 // chosen, which each states in its own file under core/src/trigger_policies/ (trigger_policy.hpp).
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -45,6 +46,9 @@ struct TriggerParams {
   double s_Lambda = 1.0;  // m/s³
   double T_max = 0.2;     // s
   double T_p = 0.001;     // periodic period, s
+  // The policy's own constants (TriggerPolicy::configure, from the parameters it declares);
+  // not part of the scenario's `trigger` group, which holds the shared ones above.
+  std::array<double, 4> constants{};
   bool operator==(const TriggerParams&) const = default;
 };
 

@@ -19,14 +19,18 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "platoon/core/parameters.hpp"
 #include "platoon/core/registry.hpp"
 #include "platoon/core/trigger.hpp"
 
 namespace platoon::core {
+
+struct Scenario;
 
 // What a policy sees at one trigger t_k of one vehicle.
 struct TriggerInstant {
@@ -65,6 +69,13 @@ class TriggerPolicy {
   virtual std::string_view name() const noexcept = 0;
   // One line for help texts and docs.
   virtual std::string_view summary() const noexcept = 0;
+  // Constants of its own, declared once (core/parameters.hpp; section `trigger`, a group of
+  // its own: `trigger.relative.sigma`), and where a run's copy of them goes: configure()
+  // writes TriggerParams::constants from the scenario's values, which next_trigger() and
+  // check() then read in the TriggerParams they are given. The shared s_sigma, s_D, s_Lambda,
+  // T_max, T_p need no declaration.
+  virtual std::span<const ParameterBlock> parameter_blocks() const noexcept { return {}; }
+  virtual void configure(const Scenario&, TriggerParams&) const {}
 
   // Whether next_trigger() reads u̇̂(t_k) (an Euler copy of the controller: ~half a trigger's
   // cost, so only computed when asked for).
