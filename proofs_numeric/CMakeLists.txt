@@ -3,5 +3,5 @@ platoon_add_library(proofs_numeric
           src/claims/c1_zeno.cpp src/claims/c2_hold_error.cpp src/claims/c3_uub.cpp
           src/claims/c3_trend.cpp src/claims/c4_lyapunov.cpp src/claims/c5_topology.cpp
           src/claims/c6_safety.cpp src/claims/c7_string.cpp
-          src/claims/c7_frequency.cpp src/string_stability.cpp
+          src/claims/c7_frequency.cpp src/claims/bounds.cpp src/string_stability.cpp
   DEPS platoon::rt_executor Eigen3::Eigen Boost::graph fmt::fmt)

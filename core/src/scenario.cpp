@@ -362,6 +362,36 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   c.positive("metrics.divergence_bound", m.divergence_bound, 1e9, "m");
 
   const int N = static_cast<int>(s.vehicles.size());
+  for (std::size_t k = 0; k < m.bounds.size(); ++k) {  // the claim `bounds`
+    const OutputBound& b = m.bounds[k];
+    std::string f = "metrics.bounds[";
+    f += std::to_string(k);
+    f += ']';
+    if (b.name.empty() || b.name.size() > 40)
+      c.errors.push_back(f + ".name: must have 1 to 40 characters, got " +
+                         std::to_string(b.name.size()));
+    if (b.terms.empty() || b.terms.size() > 64)
+      c.errors.push_back(f + ".terms: must list 1 to 64 terms, got " +
+                         std::to_string(b.terms.size()));
+    for (std::size_t j = 0; j < b.terms.size() && j < 64; ++j) {
+      std::string g = f + ".terms[";
+      g += std::to_string(j);
+      g += ']';
+      if (b.terms[j].vehicle < 1 || b.terms[j].vehicle > N)
+        c.errors.push_back(g + ".vehicle: must be a vehicle id in [1, " + std::to_string(N) +
+                           "], got " + std::to_string(b.terms[j].vehicle));
+      c.finite(g + ".gain", b.terms[j].gain, 1e12);
+    }
+    if (std::isnan(b.lo) || std::isnan(b.hi) || !(b.lo <= b.hi) ||
+        (std::isinf(b.lo) && std::isinf(b.hi)))
+      c.errors.push_back(f + ": lo and hi must satisfy lo <= hi with at least one finite, got [" +
+                         num(b.lo) + ", " + num(b.hi) + "]");
+    if (!(std::isfinite(b.start) && b.start >= 0))
+      c.errors.push_back(f + ".start: must be a finite time >= 0 s, got " + num(b.start));
+    else if (!(b.end > b.start))
+      c.errors.push_back(f + ".end: must be greater than start (" + num(b.start) +
+                         " s; .inf for the whole run), got " + num(b.end));
+  }
   auto window = [&](const std::string& f, double start, double end) {
     if (!(std::isfinite(start) && start >= 0))
       c.errors.push_back(f + ".start: must be a finite time >= 0 s, got " + num(start));

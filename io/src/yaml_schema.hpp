@@ -200,6 +200,19 @@ void visit_scenario(V& v, core::Scenario& s) {
     v.field("lateral_uub", m.lateral_uub);
     v.field("min_distance", m.min_distance);
     v.optional("divergence_bound", m.divergence_bound, 1000.0);
+    if (!V::writing || !m.bounds.empty())  // written when there are any
+      v.optional_list("bounds", m.bounds, [&](core::OutputBound& b) {
+        v.field("name", b.name);
+        v.list("terms", b.terms, [&](core::OutputTerm& t) {
+          v.field("signal", t.signal);
+          v.field("vehicle", t.vehicle);
+          v.optional("gain", t.gain, 1.0);
+        });
+        v.optional("lo", b.lo, -core::kInfinity);
+        v.optional("hi", b.hi, core::kInfinity);
+        v.optional("start", b.start, 0.0);
+        v.optional("end", b.end, core::kInfinity);
+      });
   });
   // Each registered fault model's list (core/fault_model.hpp): entries of its declared fields,
   // then the window [start, end). Written are the lists with entries: a file written by a

@@ -363,3 +363,43 @@ TEST(ScenarioIo, ASettleTimeFollowsTheDurationUnlessSet) {
   }
   EXPECT_THROW(io::load_scenario("linear", {"metrics.settle_fraction=1"}), core::InputError);
 }
+
+// Output bounds (metrics.bounds, the claim `bounds`) round-trip, are written only when there
+// are any, and are validated by name.
+TEST(ScenarioIo, OutputBoundsRoundTripAndAreValidated) {
+  core::Scenario s = core::linear_scenario();
+  EXPECT_EQ(io::to_yaml_string(s).find("bounds"), std::string::npos);
+  s.metrics.bounds = {
+      {"BND30", {{core::OutputSignal::spacing_error, 2, 1.0}}, -30.0, INFINITY, 0.0, 20.0},
+      {"rel",
+       {{core::OutputSignal::v_x, 1, 1.0}, {core::OutputSignal::v_x, 2, -1.0}},
+       -1.0,
+       1.0,
+       5.0,
+       INFINITY}};
+  EXPECT_EQ(io::parse_scenario(io::to_yaml_string(s), "roundtrip"), s);
+  const auto errors_of = [](const std::string& set) {
+    try {
+      io::load_scenario("linear", {set});
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(errors_of("metrics.bounds=[{name: b, terms: [{signal: gap, vehicle: 5}], lo: 0}]")
+                .find("metrics.bounds[0].terms[0].vehicle: must be a vehicle id in [1, 4], got 5"),
+            std::string::npos);
+  EXPECT_NE(
+      errors_of("metrics.bounds=[{name: b, terms: [{signal: gap, vehicle: 1}], lo: 2, hi: 1}]")
+          .find("metrics.bounds[0]: lo and hi must satisfy lo <= hi"),
+      std::string::npos);
+  EXPECT_NE(errors_of("metrics.bounds=[{name: b, terms: [{signal: gap, vehicle: 1}]}]")
+                .find("with at least one finite"),
+            std::string::npos);
+  EXPECT_NE(errors_of("metrics.bounds=[{name: b, terms: [], lo: 0}]")
+                .find("metrics.bounds[0].terms: must list 1 to 64 terms, got 0"),
+            std::string::npos);
+  EXPECT_NE(errors_of("metrics.bounds=[{name: b, terms: [{signal: gapp, vehicle: 1}], lo: 0}]")
+                .find("did you mean 'gap'?"),
+            std::string::npos);
+}

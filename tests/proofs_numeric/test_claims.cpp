@@ -90,8 +90,8 @@ int run_binary(const std::string& args, std::string& out) {
 // Every registered claim has its must-fail and must-pass cases in this file (C7-frequency's in
 // test_string_stability.cpp): registering a claim without adding them makes this test fail.
 TEST(Claims, EveryRegisteredClaimIsTestedToFail) {
-  const std::set<std::string> tested = {"C1", "C2", "C3", "C3-trend",    "C4",
-                                        "C5", "C6", "C7", "C7-frequency"};
+  const std::set<std::string> tested = {"C1", "C2", "C3", "C3-trend",     "C4",
+                                        "C5", "C6", "C7", "C7-frequency", "bounds"};
   std::set<std::string> registered;
   for (const auto* c : proofs::claims().all()) registered.emplace(c->name());
   EXPECT_EQ(registered, tested);
@@ -449,4 +449,37 @@ TEST(C7, AmplificationDownTheChain) {
       EXPECT_EQ(x.pass, k <= 1.0) << x.what;
     }
   }
+}
+
+// bounds: AV1's spacing error is e(t) = −0.5 sin(πt/20) on [0, 20] s, −0.5 at t = 10 s. A lower
+// bound −0.2 fails there (measured −0.5, margin −0.3, at 10 s); −1 passes; a window after 11 s
+// on [−0.2, ∞) still sees −0.5 sin(11π/20) ≈ −0.494 and fails; a window where the error is
+// above −0.2 (t ≥ 18 s: −0.5 sin(0.9π) = −0.155) passes; a window past the run has no instant
+// and fails; an upper bound 0.1 on −e passes... and on e with hi −0.6 fails.
+TEST(Bounds, AnOutputOutsideItsBoundFails) {
+  Trace tr;
+  tr.samples([](double t) { return -0.5 * std::sin(M_PI * t / 20.0); }, [](double) { return 0.0; });
+  const auto with = [&](double lo, double hi, double start, double end, double gain = 1.0) {
+    tr.s.metrics.bounds = {
+        {"B", {{core::OutputSignal::spacing_error, 1, gain}}, lo, hi, start, end}};
+    return tr.check("bounds");
+  };
+  auto v = with(-0.2, INFINITY, 0, INFINITY);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_FALSE(v[0].pass);
+  EXPECT_NEAR(v[0].measured, -0.5, 1e-12);
+  EXPECT_NEAR(v[0].margin, -0.3, 1e-12);
+  EXPECT_NEAR(v[0].time, 10.0, 1e-9);
+  EXPECT_TRUE(with(-1.0, INFINITY, 0, INFINITY)[0].pass);
+  EXPECT_FALSE(with(-0.2, INFINITY, 11, INFINITY)[0].pass);
+  EXPECT_TRUE(with(-0.2, INFINITY, 18, INFINITY)[0].pass);
+  EXPECT_FALSE(with(-0.2, INFINITY, 30, INFINITY)[0].pass);  // no sample instant in the window
+  v = with(-INFINITY, 0.6, 0, INFINITY, -1.0);  // −e ≤ 0.6 everywhere (max 0.5 at 10 s)
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_TRUE(v[0].pass);
+  EXPECT_NEAR(v[0].measured, 0.5, 1e-12);
+  EXPECT_FALSE(with(-INFINITY, -0.6, 0, INFINITY)[0].pass);
+  EXPECT_EQ(with(-1.0, 1.0, 0, INFINITY).size(), 2u);  // a verdict per finite side
+  tr.s.metrics.bounds.clear();
+  EXPECT_TRUE(tr.check("bounds").empty());
 }

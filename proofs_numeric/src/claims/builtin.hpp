@@ -9,7 +9,7 @@
 #include "platoon/proofs_numeric/claim.hpp"
 
 #define PLATOON_BUILTIN_CLAIMS(X) \
-  X(c1) X(c2) X(c3) X(c3_trend) X(c4) X(c5) X(c6) X(c7) X(c7_frequency)
+  X(c1) X(c2) X(c3) X(c3_trend) X(c4) X(c5) X(c6) X(c7) X(c7_frequency) X(bounds)
 
 namespace platoon::proofs {
 #define PLATOON_DECLARE_CLAIM(n) std::unique_ptr<Claim> make_##n##_claim();

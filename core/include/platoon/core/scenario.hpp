@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "platoon/core/fault_spec.hpp"
+#include "platoon/core/output_bound.hpp"
 #include "platoon/core/parameters.hpp"
 #include "platoon/core/plant.hpp"
 #include "platoon/core/reference.hpp"
@@ -126,6 +127,8 @@ struct MetricsSpec {
   // m: a vehicle farther than this from its formation point r + δ_i, or with any state not
   // finite, has diverged: the run stops there with a diagnostic (docs/model.md §11).
   double divergence_bound = 1000.0;
+  // Outputs that must stay within bounds (core/output_bound.hpp; the claim `bounds`).
+  std::vector<OutputBound> bounds;
   bool operator==(const MetricsSpec&) const = default;
 };
 
