@@ -8,10 +8,12 @@ perturbation as the only excitation), one `platoon verify --frequency-sweep`: th
 implemented CACC loop (docs/model.md section 13), plus each policy's triggering ratio from a
 `platoon run`. Deterministic: the same build gives the same tables.
 
-    python3 scripts/string_stability.py            # into docs/verification.md
-    python3 scripts/string_stability.py --out DIR  # tables into DIR/string-stability.md
+    python3 scripts/string_stability.py                # tables into out/string-stability.md
+    python3 scripts/string_stability.py --out DIR      # tables into DIR/string-stability.md
+    python3 scripts/string_stability.py --update-docs  # into docs/verification.md
 
-Replaces the block between the markers in docs/verification.md; files are written whole and
+With --update-docs (for the maintainers) it replaces the block between the markers in
+docs/verification.md; otherwise the checkout is not touched. Files are written whole and
 renamed into place.
 """
 import argparse
@@ -82,8 +84,12 @@ def table(results, with_closed):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--binary", default=os.path.join(ROOT, "build/release/cli/platoon"))
-    ap.add_argument("--out", help="write DIR/string-stability.md instead of docs/verification.md")
+    ap.add_argument("--out", help="write DIR/string-stability.md (default out/)")
+    ap.add_argument("--update-docs", action="store_true",
+                    help="replace the tables of docs/verification.md")
     a = ap.parse_args()
+    if a.update_docs and a.out:
+        sys.exit("string_stability.py: --update-docs writes docs/; it takes no --out")
     with tempfile.TemporaryDirectory() as work:
         cacc = {p: sweep(a.binary, "cacc-string", p, [], work) for p in POLICIES}
         print("cacc-string done", file=sys.stderr)
@@ -98,9 +104,10 @@ def main():
             cacc["periodic"]["closed"].split("; ")[-1] + ".\n\n"
             "**The paper's controller**, `scenarios/linear-8.yaml`, disturbances and noise off "
             "(the leader's sinusoid is the only excitation):\n\n" + table(paper, False))
-    if a.out:
-        os.makedirs(a.out, exist_ok=True)
-        path, new = os.path.join(a.out, "string-stability.md"), text
+    if not a.update_docs:
+        out = a.out or "out"
+        os.makedirs(out, exist_ok=True)
+        path, new = os.path.join(out, "string-stability.md"), text
     else:
         path = os.path.join(ROOT, "docs/verification.md")
         with open(path) as f:

@@ -45,6 +45,11 @@ if(Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/robustness.py --smoke
             --binary $<TARGET_FILE:platoon> --out ${CMAKE_CURRENT_BINARY_DIR}/robustness-smoke)
   set_tests_properties(robustness_matrix_smoke PROPERTIES LABELS scripts TIMEOUT 120)
+  # Run as the README shows it, the script writes out/robustness/, not docs/ (--update-docs).
+  add_test(NAME scripts_leave_docs_alone
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_script_outputs.py
+            $<TARGET_FILE:platoon> ${CMAKE_CURRENT_BINARY_DIR}/scripts-default-out)
+  set_tests_properties(scripts_leave_docs_alone PROPERTIES LABELS scripts TIMEOUT 120)
 endif()
 
 # The fuzz targets' seeds and every input they found, replayed (fuzz/, docs/robustness.md).
