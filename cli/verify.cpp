@@ -173,6 +173,7 @@ int verify_random(const VerifyOptions& o) {
   ro.out = o.out.empty() ? fs::path("out") / "verify-random" : fs::path(o.out);
   ro.jobs = o.jobs;
   ro.resume = o.resume;
+  ro.progress = !o.quiet;
   const sweep::SweepResult r = sweep::run_sweep(spec, ro);
   if (r.interrupted) {
     std::cerr << fmt::format(
@@ -181,9 +182,11 @@ int verify_random(const VerifyOptions& o) {
         ro.out.string());
     return interrupted_exit_code();
   }
-  std::cout << fmt::format("Random admissible topologies: {} cases, {}..{} vehicles, {} s each\n",
-                           o.random, lo, hi, o.duration)
-            << r.summary_text << sweep_written(ro.out.string(), r.failed);
+  if (!o.quiet)
+    std::cout << fmt::format("Random admissible topologies: {} cases, {}..{} vehicles, {} s each\n",
+                             o.random, lo, hi, o.duration)
+              << r.summary_text;
+  std::cout << sweep_written(ro.out.string(), r.failed);
   return r.failed ? 3 : 0;
 }
 

@@ -407,6 +407,11 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   // Every fault entry: its declared fields, then its window (core/fault_model.hpp); what only
   // its model sees comes with the topology, below.
   const std::vector<const FaultModel*> fault_list = fault_models().all();
+  for (const FaultModel* fm : fault_list)  // a programming error in the model, not bad input
+    if (fm->fields().size() > kMaxFaultFields)
+      throw std::logic_error("fault model '" + std::string(fm->name()) + "' declares " +
+                             std::to_string(fm->fields().size()) + " fields; at most " +
+                             std::to_string(kMaxFaultFields));
   const auto each_fault = [&](auto&& fn) {
     for (const FaultModel* fm : fault_list) {
       const std::vector<FaultEntry>& entries = s.faults.list(fm->name());

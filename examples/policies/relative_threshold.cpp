@@ -28,7 +28,8 @@ class RelativeThreshold final : public TriggerPolicy {
  public:
   std::string_view name() const noexcept override { return "relative-threshold"; }
   std::string_view summary() const noexcept override {
-    return "example: event trigger when |u - u_bar| >= s_sigma|u| at a sample instant";
+    return "example: event trigger when |u - u_bar| >= sigma|u| at a sample instant "
+           "(sigma: trigger.relative.sigma)";
   }
   std::span<const ParameterBlock> parameter_blocks() const noexcept override { return kBlocks; }
   // The run's copy of σ, which check() reads in the TriggerParams it is given.

@@ -210,7 +210,8 @@ core::Scenario load_scenario(const std::string& name_or_path,
     std::string all;
     for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
     all += ", cacc-string-<N> for N in [2, 1000] (e.g. cacc-string-16)";
-    if (name_or_path.rfind("cacc-string-", 0) == 0)  // `cacc-string-N` taken literally
+    if (name_or_path.rfind("cacc-string-", 0) == 0 &&  // `cacc-string-N` taken literally
+        name_or_path.find_first_of("/.") == std::string::npos)
       throw InputError("scenario", "'" + name_or_path +
                                        "': cacc-string-<N> takes the vehicle count N as a "
                                        "number in [2, 1000], e.g. cacc-string-16");

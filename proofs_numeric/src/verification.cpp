@@ -37,7 +37,7 @@ Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
     for (const Claim* c : claims().all()) {
       if (!c->by_default() && std::find(also.begin(), also.end(), c->name()) == also.end())
         continue;
-      if (!c->applies_to(*ex.model().family)) continue;
+      if (!c->applies_to(*ex.model().family) || !c->applies_to_scenario(s)) continue;
       Verdict v = make_verdict(c->name(), "not checked: the run diverged", d.vehicle, d.t,
                                Sense::at_least, s.duration);
       v.time = d.t;
@@ -54,7 +54,7 @@ Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
   const RunRecord rr{s, ex.model(), topology, rec.recording(), metrics.metrics(), omegas};
   for (const Claim* c : claims().all()) {
     if (!c->by_default() && std::find(also.begin(), also.end(), c->name()) == also.end()) continue;
-    if (!c->applies_to(*ex.model().family)) continue;
+    if (!c->applies_to(*ex.model().family) || !c->applies_to_scenario(s)) continue;
     ClaimOutcome o{c, c->check(rr)};
     rep.verdicts.insert(rep.verdicts.end(), o.result.verdicts.begin(), o.result.verdicts.end());
     rep.claims.push_back(std::move(o));

@@ -18,7 +18,9 @@ FaultTable::FaultTable(const core::Scenario& s, std::int64_t (*ticks)(double))
 }
 
 core::TickWindow FaultTable::window(const core::FaultEntry& e) const noexcept {
-  // An end at or past the duration (or .inf) never closes.
+  // An end at or past the duration (or .inf) never closes; a start at or past it never opens
+  // (and is not converted: start·1e9 past 2^63 ns would overflow the ticks).
+  if (e.start >= duration_) return {INT64_MAX, INT64_MAX};
   return {ticks_(e.start), e.end >= duration_ ? INT64_MAX : ticks_(e.end)};
 }
 

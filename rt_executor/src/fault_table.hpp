@@ -2,6 +2,7 @@
 // Internal to rt_executor: the fault hooks of one run (core/fault_model.hpp), installed from
 // the scenario's entries in registry order, and what the executor asks of them at its sample,
 // trigger and delivery points. Empty for a run without faults, which then never calls in.
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>

@@ -5,7 +5,10 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -51,8 +54,7 @@ std::string line_problem(const json& l, const SweepSpec& spec, std::uint64_t k) 
   } catch (const InputError&) {
     drawable = false;  // the spec draws a scenario validation refuses: an `invalid` line
   }
-  if (status == "invalid") {
-    if (drawable) return "it says the case is invalid, but the spec draws a valid one";
+  if (status == "invalid") {  // refused when drawn, or by the run (its event budget, memory)
     if (!l.contains("error") || !l["error"].is_string()) return "an invalid case without its error";
     return "";
   }

@@ -131,7 +131,7 @@ SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o) {
   const auto empty = [&] {
     for (const auto& e : fs::directory_iterator(dir, ec))
       if (e.path().filename() != ".lock") return false;
-    return true;
+    return !ec;  // unreadable: not known to be empty
   };
   const auto fresh = [&] {
     if (fs::exists(spec_copy, ec) || fs::exists(results, ec))

@@ -263,3 +263,20 @@ TEST(Faults, ValidationNamesTheBadField) {
   EXPECT_TRUE(has("faults.force_pulses[0].vehicle: must be a vehicle id in [1, 4], got 0"));
   EXPECT_TRUE(has("plant.du_max[0]"));
 }
+
+// A window that opens at or after the end of the run never opens, however far away its start
+// (start·1e9 past 2^63 ns used to overflow the ticks and open it at t = 0).
+TEST(Faults, AWindowPastTheRunNeverOpens) {
+  const auto fingerprint = [](const core::Scenario& s) {
+    rt::Executor ex(s);
+    rt::Sink none;
+    return ex.run(none).fingerprint;
+  };
+  const core::Scenario clean = base();
+  for (const double start : {4.0, 1e10, 1e300}) {
+    core::Scenario s = base();
+    core::add_fault(s, "radio_outages", {{"vehicle", 2}}, start, INFINITY);
+    core::add_fault(s, "sensor_biases", {{"vehicle", 3}, {"bias", {5.0, 5.0}}}, start, INFINITY);
+    EXPECT_EQ(fingerprint(s), fingerprint(clean)) << start;
+  }
+}

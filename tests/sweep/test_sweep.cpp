@@ -293,6 +293,9 @@ TEST(Sweep, ResumeChecksEveryLineItKeeps) {
   refused({foreign}, "1", "the line is another sweep's");
   refused({l[4], l[0], l[4].substr(0, l[4].size() - 1) + ",\"extra\":1}"}, "3",
           "a second, different record of case 4 (the first is line 1)");
+  // A case the run refused (its event budget, memory) is `invalid` though the spec draws it.
+  write_lines(dir, {R"({"error":"refused by the run","index":0,"status":"invalid"})"});
+  EXPECT_EQ(resume_error(spec, dir), "(resumed)");
   write_lines(dir, {l[0], l[0], l[1]});
   EXPECT_EQ(resume_error(spec, dir), "(resumed)");
   EXPECT_EQ(slurp(dir / "results.jsonl").size(), [&] {

@@ -78,6 +78,10 @@ class Bounds final : public Claim {
            "instant of its window";
   }
 
+  bool applies_to_scenario(const core::Scenario& s) const override {
+    return !s.metrics.bounds.empty();
+  }
+
   ClaimResult check(const RunRecord& r) const override {
     ClaimResult out;
     for (const core::OutputBound& b : r.scenario.metrics.bounds) {

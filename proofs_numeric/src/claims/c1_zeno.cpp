@@ -22,8 +22,9 @@ class C1Zeno final : public Claim {
   bool explain_always() const noexcept override { return true; }
 
   ClaimResult check(const RunRecord& r) const override {
-    const core::TriggerParams& tp = r.scenario.trigger;
+    core::TriggerParams tp = r.scenario.trigger;
     const core::TriggerPolicy& policy = core::trigger_policy(tp.policy);
+    policy.configure(r.scenario, tp);  // the policy's own constants, as the run had them
     const double T = r.scenario.measurement.T;
     ClaimResult out;
     for (std::size_t i = 0; i < r.rec.triggers.size(); ++i) {

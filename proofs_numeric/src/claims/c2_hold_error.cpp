@@ -34,7 +34,8 @@ class C2HoldError final : public Claim {
   }
 
   ClaimResult check(const RunRecord& r) const override {
-    const core::TriggerParams& tp = r.scenario.trigger;
+    core::TriggerParams tp = r.scenario.trigger;
+    core::trigger_policy(tp.policy).configure(r.scenario, tp);  // its own constants, as the run
     const bool asserted = core::trigger_policy(tp.policy).keeps_hold_error_bound();
     ClaimResult out;
     for (std::size_t i = 0; i < r.rec.samples.size(); ++i) {

@@ -133,6 +133,7 @@ std::size_t field_index(const FaultModel& m, std::string_view key);
 // A field's value for add_fault: a number (a vehicle id) or a pair.
 struct FaultValue {
   FaultValue(std::string_view k, double v) : key(k), value{v, 0.0} {}
+  FaultValue(std::string_view k, int v) : key(k), value{static_cast<double>(v), 0.0} {}
   FaultValue(std::string_view k, std::array<double, 2> v) : key(k), value(v) {}
   std::string_view key;
   std::array<double, 2> value;

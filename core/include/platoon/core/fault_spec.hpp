@@ -4,6 +4,7 @@
 // fields the model declares and a window [start, end) in seconds (`end` may be .inf). Plain
 // values: the model gives them meaning.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -22,7 +23,12 @@ struct FaultEntry {
   double start = 0.0, end = 0.0;  // s
 
   double number(std::size_t field) const noexcept { return values[field][0]; }
-  int vehicle(std::size_t field) const noexcept { return static_cast<int>(values[field][0]); }
+  // A vehicle id; 0 (no vehicle) for a value that is not a whole number an int holds
+  // (validation refuses those, but a model's own checks may see them first).
+  int vehicle(std::size_t field) const noexcept {
+    const double v = values[field][0];
+    return v >= -2147483648.0 && v <= 2147483647.0 && v == std::floor(v) ? static_cast<int>(v) : 0;
+  }
   const std::array<double, 2>& pair(std::size_t field) const noexcept { return values[field]; }
   bool operator==(const FaultEntry&) const = default;
 };

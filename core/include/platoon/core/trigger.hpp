@@ -46,7 +46,8 @@ struct TriggerParams {
   double s_Lambda = 1.0;  // m/s³
   double T_max = 0.2;     // s
   double T_p = 0.001;     // periodic period, s
-  // The policy's own constants (TriggerPolicy::configure, from the parameters it declares);
+  // The policy's own constants, at most 4 (TriggerPolicy::configure, from the parameters it
+  // declares);
   // not part of the scenario's `trigger` group, which holds the shared ones above.
   std::array<double, 4> constants{};
   bool operator==(const TriggerParams&) const = default;

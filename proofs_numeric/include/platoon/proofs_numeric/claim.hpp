@@ -103,6 +103,9 @@ class Claim {
   // Whether the claim is about this controller family at all (C4's Lyapunov function is the
   // paper's); verify skips the claims that do not apply.
   virtual bool applies_to(const core::ControllerFamily&) const { return true; }
+  // Whether the scenario gives the claim anything to check (`bounds`: its metrics.bounds);
+  // verify skips it otherwise, also on a diverged run.
+  virtual bool applies_to_scenario(const core::Scenario&) const { return true; }
   virtual ClaimResult check(const RunRecord& r) const = 0;
 };
 
