@@ -34,6 +34,7 @@ cmp "$tmp/one/summary.json" "$tmp/two/summary.json"
 # Resume across rank counts: the first 9 lines (and half a tenth) as one process left them.
 mkdir "$tmp/three"
 cp "$tmp/spec.yaml" "$tmp/three/sweep.yaml"
+cp "$tmp/one/identity.json" "$tmp/three/identity.json"  # what the sweep was started with
 { head -n 9 "$tmp/one/results.jsonl"; sed -n 10p "$tmp/one/results.jsonl" | head -c 40; } > "$tmp/three/results.jsonl"
 status "${run_mpi[@]}" "$mpi" sweep "$tmp/spec.yaml" -q -j 1 --out "$tmp/three" --resume > /dev/null
 cmp "$tmp/one/results.jsonl" "$tmp/three/results.jsonl"

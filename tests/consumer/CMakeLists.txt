@@ -16,6 +16,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)
 endif()
 
-platoon_add_cli(my_platoon ${PLATOON_EXAMPLES_DIR}/controllers/pd_consensus.cpp
-                           ${PLATOON_EXAMPLES_DIR}/plants/linear_drag.cpp
-                           ${PLATOON_EXAMPLES_DIR}/faults/actuator_losses.cpp speed_limit_claim.cpp)
+# The command is built in the plain build only (PLATOON_CONSUMER_COMMAND=OFF under a
+# sanitizer: CI time; the same plug-ins run under the sanitizers in tests/examples).
+option(PLATOON_CONSUMER_COMMAND "Build the user's own command (my_platoon)" ON)
+if(PLATOON_CONSUMER_COMMAND)
+  platoon_add_cli(my_platoon ${PLATOON_EXAMPLES_DIR}/controllers/pd_consensus.cpp
+                             ${PLATOON_EXAMPLES_DIR}/plants/linear_drag.cpp
+                             ${PLATOON_EXAMPLES_DIR}/faults/actuator_losses.cpp speed_limit_claim.cpp)
+endif()

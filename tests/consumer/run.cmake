@@ -8,7 +8,7 @@ endif()
 set(flags "")
 if(SANITIZE)
   set(flags "-DCMAKE_CXX_FLAGS=-fsanitize=${SANITIZE} -fno-omit-frame-pointer"
-            "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=${SANITIZE}")
+            "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=${SANITIZE}" -DPLATOON_CONSUMER_COMMAND=OFF)
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
                         -DPLATOON_EXAMPLES_DIR=${EXAMPLES_DIR} ${flags} RESULT_VARIABLE r)
@@ -24,7 +24,9 @@ if(r)
   message(FATAL_ERROR "consumer run failed: ${r}")
 endif()
 # The user's own command (built out of tree with platoon_add_cli): each of its plug-ins is
-# listed, configurable by --set, validated by name (exit 2) and used.
+# listed, configurable by --set, validated by name (exit 2) and used. (Not in a sanitized
+# build: see CMakeLists.txt.)
+if(NOT SANITIZE)
 set(mine ${WORK_DIR}/build/my_platoon)
 function(expect_run code pattern)
   execute_process(COMMAND ${mine} ${ARGN} RESULT_VARIABLE r OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -53,6 +55,7 @@ expect_run(any "speed-limit +AV1 +max [^\n]* pass" verify linear --set controlle
 expect_run(3 "speed-limit +AV1 +max [^\n]* FAIL" verify linear --set controller.family=pd-consensus
            --set reference.x.v0=45 --set duration=2 --set metrics.t_settle=1
            --json ${WORK_DIR}/verify-fail.json)
+endif()
 # The installed Python package imports and runs from the prefix's site-packages (docs/python.md).
 if(PYTHON AND PYTHON_SITE)
   execute_process(
