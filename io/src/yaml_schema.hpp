@@ -33,6 +33,32 @@ inline bool block_in_use(const core::Scenario& s, const core::ParameterBlock* b)
 // registry order. Every declared key is optional; an absent one reads as its default. Written
 // are the blocks the scenario uses and those it changed: a file written by a command with more
 // plug-ins linked in still reads where they are not (unless it sets their values).
+// One declared value (a plug-in's parameter, a fault entry's field) by its kind: a pair, an
+// integer (read as an int, so "2.5" is refused by name), or a number. `required`: a field the
+// file must give; otherwise absent reads as the declared default.
+template <class V>
+void visit_value(V& v, const core::Parameter& p, std::array<double, 2>& slot, bool required) {
+  const std::string name(p.key);
+  const char* key = name.c_str();
+  const bool whole =
+      std::isfinite(slot[0]) && std::fabs(slot[0]) < 1e9 && slot[0] == std::floor(slot[0]);
+  const auto visit = [&](auto& value, const auto& fallback) {
+    if (required)
+      v.field(key, value);
+    else
+      v.optional(key, value, fallback);
+  };
+  if (p.kind == core::ParameterKind::pair) {
+    visit(slot, p.default_value);
+  } else if (p.kind == core::ParameterKind::integer && (whole || !V::writing)) {
+    int n = whole ? static_cast<int>(slot[0]) : 0;
+    visit(n, static_cast<int>(p.default_value[0]));
+    slot[0] = n;
+  } else {  // a number (or an integer set to a fraction in code: written as is)
+    visit(slot[0], p.default_value[0]);
+  }
+}
+
 template <class V>
 void visit_parameters(V& v, core::Scenario& s, std::string_view section) {
   if constexpr (requires { V::collects_generic_paths; }) {
@@ -40,21 +66,7 @@ void visit_parameters(V& v, core::Scenario& s, std::string_view section) {
   } else {
     const auto& all = core::declared_parameters();
     const auto one = [&](const core::DeclaredParameter& d) {
-      std::array<double, 2>& slot = s.parameters.slot(d);
-      const core::Parameter& p = *d.parameter;
-      const std::string name(p.key);
-      const char* key = name.c_str();
-      const bool whole =
-          std::isfinite(slot[0]) && std::fabs(slot[0]) < 1e9 && slot[0] == std::floor(slot[0]);
-      if (p.kind == core::ParameterKind::pair) {
-        v.optional(key, slot, p.default_value);
-      } else if (p.kind == core::ParameterKind::integer && (whole || !V::writing)) {
-        int n = whole ? static_cast<int>(slot[0]) : 0;
-        v.optional(key, n, static_cast<int>(p.default_value[0]));
-        slot[0] = n;
-      } else {  // a number (or an integer parameter set to a fraction in code: written as is)
-        v.optional(key, slot[0], p.default_value[0]);
-      }
+      visit_value(v, *d.parameter, s.parameters.slot(d), /*required=*/false);
     };
     const auto written = [&](const core::ParameterBlock* b) {
       if (!V::writing || block_in_use(s, b)) return true;
@@ -223,22 +235,8 @@ void visit_scenario(V& v, core::Scenario& s) {
       const std::string key(m->name());
       const std::span<const core::FaultField> fields = m->fields();
       v.optional_list(key.c_str(), s.faults.list(m->name()), [&](core::FaultEntry& e) {
-        for (std::size_t k = 0; k < fields.size(); ++k) {
-          const core::Parameter& p = fields[k].parameter;
-          const std::string name(p.key);
-          std::array<double, 2>& value = e.values[k];
-          const bool whole = std::isfinite(value[0]) && std::fabs(value[0]) < 1e9 &&
-                             value[0] == std::floor(value[0]);
-          if (p.kind == core::ParameterKind::pair) {
-            v.field(name.c_str(), value);
-          } else if (p.kind == core::ParameterKind::integer && (whole || !V::writing)) {
-            int n = whole ? static_cast<int>(value[0]) : 0;
-            v.field(name.c_str(), n);
-            value[0] = n;
-          } else {  // a number (or an integer field set to a fraction in code: written as is)
-            v.field(name.c_str(), value[0]);
-          }
-        }
+        for (std::size_t k = 0; k < fields.size(); ++k)
+          visit_value(v, fields[k].parameter, e.values[k], /*required=*/true);
         v.field("start", e.start);
         v.field("end", e.end);
       });

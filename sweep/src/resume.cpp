@@ -47,18 +47,16 @@ std::string digest(const std::string& text) {
 std::string line_problem(const json& l, const SweepSpec& spec, std::uint64_t k) {
   if (!l.contains("status") || !l["status"].is_string()) return "it has no status";
   const std::string status = l["status"].get<std::string>();
-  Case c;
-  bool drawable = true;
-  try {
-    c = make_case(spec, k);
-  } catch (const InputError&) {
-    drawable = false;  // the spec draws a scenario validation refuses: an `invalid` line
-  }
   if (status == "invalid") {  // refused when drawn, or by the run (its event budget, memory)
     if (!l.contains("error") || !l["error"].is_string()) return "an invalid case without its error";
     return "";
   }
-  if (!drawable) return "the spec draws an invalid scenario for this case, but the line has a run";
+  Case c;
+  try {
+    c = make_case(spec, k);
+  } catch (const InputError&) {
+    return "the spec draws an invalid scenario for this case, but the line has a run";
+  }
   if (status != "ok" && status != "diverged")
     return "status must be ok, diverged or invalid, got '" + status + "'";
   const auto is = [&](const char* key, auto&& pred) { return l.contains(key) && pred(l[key]); };
