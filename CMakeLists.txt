@@ -84,7 +84,7 @@ install(DIRECTORY core/include/ rt_executor/include/ proofs_numeric/include/ io/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(PLATOON_CLI_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/platoon/cli)
 install(FILES cli/main.cpp cli/commands.cpp cli/verify.cpp cli/sweep.cpp cli/faults.cpp cli/commands.hpp
-              cli/run_support.hpp
+              cli/run_support.hpp cli/validators.hpp
         DESTINATION ${PLATOON_CLI_INSTALL_DIR})
 install(FILES cmake/platoonCli.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/platoon)
 install(TARGETS platoon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -20,6 +20,7 @@
 #include "platoon/rt_executor/integrator.hpp"
 #include "platoon/rt_executor/interrupt.hpp"
 #include "platoon/sweep/runner.hpp"
+#include "validators.hpp"
 
 namespace {
 // SIGINT/SIGTERM ask every run to stop (it unwinds, removing its temporary output folder);
@@ -91,7 +92,8 @@ int main(int argc, char** argv) {
       "run", "Run a scenario: Table 1, tracking and interval statistics, CSV/JSON outputs");
   run_cmd->add_option("scenario", run.scenario, "Built-in scenario name or YAML file")
       ->capture_default_str();
-  run_cmd->add_option("--out,-o", run.out, "Output directory (default out/<scenario name>)");
+  run_cmd->add_option("--out,-o", run.out, "Output directory (default out/<scenario name>)")
+      ->check(platoon::cli::kNonEmptyPath);
   run_cmd->add_option("--set", run.overrides, "Override a field: key.path=value (repeatable)")
       ->allow_extra_args(false);
   run_cmd->add_flag("--plot", run.plot, "Also draw Figures 2 and 3 with gnuplot (PNG and SVG)");
@@ -103,7 +105,7 @@ int main(int argc, char** argv) {
       run_cmd
           ->add_option("--realtime", run.realtime.speed,
                        "Pace dispatch to the wall clock at this speed factor (1 = real time)")
-          ->check(CLI::PositiveNumber);
+          ->check(platoon::cli::kFinitePositive);
   // docs/realtime.md: what the OS refuses (no privilege) is a warning, and the run goes on.
   run_cmd
       ->add_option("--rt-priority", run.realtime.priority,
@@ -159,19 +161,24 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("--set", verify.overrides, "Override a field: key.path=value (repeatable)")
       ->allow_extra_args(false);
   verify_cmd->add_option("--policy", verify.policy, "Trigger policy: " + policies);
-  verify_cmd->add_option("--json", verify.json,
-                         "Where to write verify.json (default out/<scenario>/verify.json)");
+  verify_cmd
+      ->add_option("--json", verify.json,
+                   "Where to write verify.json (default out/<scenario>/verify.json)")
+      ->check(platoon::cli::kNonEmptyPath);
   verify_cmd
       ->add_option("--random", verify.random,
                    "Instead: N random admissible topologies (docs/claims.md generators)")
       ->check(CLI::Range(1, 100000));
   verify_cmd->add_option("--vehicles", verify.vehicles,
                          "Vehicle-count range for --random, A..B (default 2..12)");
-  verify_cmd->add_option("--seed", verify.seed, "Seed of the random cases");
+  verify_cmd->add_option("--seed", verify.seed, "Seed of the random cases")
+      ->check(platoon::cli::kWholeNumber);
   verify_cmd->add_option("--duration", verify.duration,
                          "Simulated seconds per random case (default 10)");
-  verify_cmd->add_option("--out,-o", verify.out,
-                         "Output directory for --random (default out/verify-random)");
+  verify_cmd
+      ->add_option("--out,-o", verify.out,
+                   "Output directory for --random (default out/verify-random)")
+      ->check(platoon::cli::kNonEmptyPath);
   verify.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   verify_cmd
       ->add_option("--jobs,-j", verify.jobs,
@@ -200,9 +207,12 @@ int main(int argc, char** argv) {
       "Random or grid stress test: many cases from a spec, in parallel, resumable "
       "(docs/sweeps.md)");
   sweep_cmd->add_option("spec", sweep.spec, "Sweep spec YAML (docs/sweeps.md)");
-  sweep_cmd->add_option("--report", sweep.report,
-                        "Instead: draw the figures and report.html of the finished sweep in DIR");
-  sweep_cmd->add_option("--out,-o", sweep.out, "Output directory (default out/<spec name>)");
+  sweep_cmd
+      ->add_option("--report", sweep.report,
+                   "Instead: draw the figures and report.html of the finished sweep in DIR")
+      ->check(platoon::cli::kNonEmptyPath);
+  sweep_cmd->add_option("--out,-o", sweep.out, "Output directory (default out/<spec name>)")
+      ->check(platoon::cli::kNonEmptyPath);
   sweep.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   sweep_cmd
       ->add_option("--jobs,-j", sweep.jobs,
@@ -214,7 +224,7 @@ int main(int argc, char** argv) {
   sweep_cmd
       ->add_option("--case", sweep.case_index,
                    "Run case K alone and print its results line (writes nothing)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(platoon::cli::kWholeNumber);
   sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress display");
 
   try {

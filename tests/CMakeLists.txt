@@ -57,6 +57,7 @@ platoon_add_test(test_fuzz_replay
   SOURCES fuzz/test_fuzz_replay.cpp
   LIBS platoon::fuzz LABELS fuzz)
 target_compile_definitions(test_fuzz_replay PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_fuzz_replay PRIVATE ${PROJECT_SOURCE_DIR}/sweep/src)
 
 # The installed package works for a consumer: install into a scratch prefix, then configure and
 # build tests/consumer against it with find_package(platoon).

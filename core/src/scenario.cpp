@@ -277,12 +277,27 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   const auto& rt = s.topology.random;
   c.nonneg("topology.random.extra_edge_probability", rt.extra_edge_probability, 1.0);
   c.nonneg("topology.random.pin_probability", rt.pin_probability, 1.0);
-  // A random topology draws every ordered pair: O(N²). 10,000 vehicles are 10^8 draws (~1 s).
-  if (s.topology.kind == TopologyKind::random && s.vehicles.size() > 10000)
-    c.errors.push_back(
-        "topology.kind: random draws every pair of vehicles; at most 10000 "
-        "vehicles, got " +
-        std::to_string(s.vehicles.size()));
+  // A random topology draws every ordered pair: O(N²). 10,000 vehicles are 10^8 draws (~1 s);
+  // and it keeps N(N−1)·p extra edges, each a link and a held packet of its receiver. Both are
+  // checked before the topology is built (which would take minutes and gigabytes first).
+  bool build_topology = true;
+  if (s.topology.kind == TopologyKind::random) {
+    const double n = static_cast<double>(s.vehicles.size());
+    const double edges = n * (n - 1.0) * rt.extra_edge_probability;
+    if (s.vehicles.size() > kMaxRandomTopologyVehicles) {
+      c.errors.push_back("topology.kind: random draws every pair of vehicles; at most " +
+                         std::to_string(kMaxRandomTopologyVehicles) + " vehicles, got " +
+                         std::to_string(s.vehicles.size()));
+      build_topology = false;
+    } else if (edges > kMaxRandomTopologyEdges) {
+      c.errors.push_back(
+          "topology.random.extra_edge_probability: " + number_text(rt.extra_edge_probability) +
+          " draws N(N-1)p = " + number_text(std::round(edges)) + " edges among " +
+          std::to_string(s.vehicles.size()) + " vehicles, more than 10^6: at most " +
+          number_text(kMaxRandomTopologyEdges / (n * (n - 1.0))) + " for this N");
+      build_topology = false;
+    }
+  }
   if (s.topology.kind != TopologyKind::explicit_edges && !s.topology.edges.empty())
     c.errors.push_back("topology.edges: only allowed with kind: explicit (kind is " +
                        std::string(to_string(s.topology.kind)) + ")");
@@ -443,7 +458,7 @@ std::vector<std::string> validation_errors(const Scenario& s, std::optional<Topo
   };
 
   // Topology last: its constructor checks edge ranges, then admissibility (docs/model.md §1).
-  if (!s.vehicles.empty() && s.vehicles.size() <= kMaxVehicles) {
+  if (!s.vehicles.empty() && s.vehicles.size() <= kMaxVehicles && build_topology) {
     try {
       Topology t = Topology::build(s.topology, static_cast<int>(s.vehicles.size()));
       t.require_admissible();

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "platoon/core/error.hpp"
+#include "platoon/core/interrupt.hpp"
 #include "platoon/core/noise.hpp"
 
 namespace platoon::core {
@@ -22,19 +23,25 @@ std::vector<Edge> random_edges(const RandomTopologySpec& r, int n) {
   for (int i = 0; i < n; ++i) order[i] = i + 1;
   for (int i = n - 1; i > 0; --i)
     std::swap(order[i], order[draw(0, i) % static_cast<std::uint64_t>(i + 1)]);
-  std::set<std::pair<int, int>> edges;  // (to, from): sorted by receiver, deterministic
+  std::vector<std::pair<int, int>> edges;  // (to, from): sorted by receiver below
   for (int k = 0; k < n; ++k) {
     const std::uint64_t pick = draw(1, k) % static_cast<std::uint64_t>(k + 1);
-    edges.insert({order[k], pick == 0 ? 0 : order[pick - 1]});
+    edges.emplace_back(order[k], pick == 0 ? 0 : order[pick - 1]);
   }
   for (int i = 1; i <= n; ++i) {
-    if (unit_uniform(draw(2, i)) < r.pin_probability) edges.insert({i, 0});
+    if (i % 256 == 0) throw_if_interrupted();  // 10^4 vehicles: 10^8 draws
+    if (unit_uniform(draw(2, i)) < r.pin_probability) edges.emplace_back(i, 0);
     for (int j = 1; j <= n; ++j)
       if (j != i && unit_uniform(draw(3, static_cast<std::uint64_t>(i) * 1000003ULL + j)) <
                         r.extra_edge_probability)
-        edges.insert({i, j});
+        edges.emplace_back(i, j);
   }
+  // Sorted and unique, as a std::set kept them (a tree edge may be drawn again), in a tenth of
+  // the memory.
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   std::vector<Edge> out;
+  out.reserve(edges.size());
   for (auto [to, from] : edges) out.push_back({from, to});
   return out;
 }

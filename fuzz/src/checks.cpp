@@ -6,6 +6,9 @@
 
 #include "platoon/core/error.hpp"
 #include "platoon/io/scenario_io.hpp"
+#include "platoon/sweep/case.hpp"
+#include "platoon/sweep/spec.hpp"
+#include "resume.hpp"  // sweep/src: what --resume trusts
 
 namespace platoon::fuzz {
 
@@ -25,14 +28,21 @@ std::string round_trip(const core::Scenario& s) {
 
 }  // namespace
 
-std::string check_loading(const std::function<core::Scenario()>& load) {
+std::string check_reading(const std::function<void()>& read) {
   try {
-    return round_trip(load());
+    read();
+    return "";
   } catch (const core::InputError&) {
     return "";  // a clear refusal: exit 2
   } catch (const std::exception& e) {
     return std::string("not an InputError (exit 1, internal failure): ") + e.what();
   }
+}
+
+std::string check_loading(const std::function<core::Scenario()>& load) {
+  std::string differs;
+  const std::string failed = check_reading([&] { differs = round_trip(load()); });
+  return failed.empty() ? differs : failed;
 }
 
 std::string check_scenario_text(std::string_view text) {
@@ -48,6 +58,33 @@ std::string check_set_paths(std::string_view text) {
     from = nl + 1;
   }
   return check_loading([&] { return io::parse_scenario("{}", "fuzz", overrides); });
+}
+
+std::string check_sweep_spec(std::string_view text) {
+  return check_reading([&] {
+    // A folder that does not exist: a `base:` file name is refused, never read.
+    const sweep::SweepSpec spec =
+        sweep::parse_spec(std::string(text), "fuzz.yaml", "/nonexistent-platoon-fuzz");
+    sweep::make_case(spec, 0);
+    sweep::make_case(spec, spec.cases - 1);
+  });
+}
+
+const char* const resume_spec_text =
+    "name: fuzz-resume\n"
+    "base: linear\n"
+    "cases: 8\n"
+    "seed: 3\n"
+    "vary:\n"
+    "  trigger.s_sigma: [0.05, 0.2]\n"
+    "  trigger.s_D: {values: [0.03, 0.1]}\n";
+
+std::string check_resume(std::string_view text) {
+  static const sweep::SweepSpec spec = sweep::parse_spec(resume_spec_text, "fuzz-resume.yaml");
+  return check_reading([&] {
+    const auto lines = sweep::detail::parse_results(std::string(text), "results.jsonl", spec);
+    if (lines.size() > spec.cases) throw std::logic_error("more kept lines than cases");
+  });
 }
 
 }  // namespace platoon::fuzz

@@ -165,14 +165,7 @@ std::string to_yaml_string(const core::Scenario& s) {
 
 core::Scenario parse_scenario(const std::string& text, const std::string& origin,
                               const std::vector<std::string>& overrides) {
-  YAML::Node doc;
-  try {
-    doc = load_one_document(text, origin, "a scenario file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(
-        origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
-        "malformed YAML: " + e.msg);
-  }
+  YAML::Node doc = load_one_document(text, origin, "a scenario file");
   if (doc.IsNull()) doc = YAML::Node(YAML::NodeType::Map);
   if (!doc.IsMap())
     throw InputError(origin, "a scenario file must be a YAML mapping at the top level");

@@ -1,5 +1,6 @@
 #include "platoon/io/yaml_document.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 
 #include <set>
@@ -83,13 +84,23 @@ void refuse_duplicate_keys(const YAML::Node& root, const std::string& origin) {
 
 YAML::Node load_one_document(const std::string& text, const std::string& origin,
                              const std::string& what) {
-  YAML::Mark second;
-  if (has_second_document(text, second))
-    throw InputError(at(origin, second),
-                     "a second YAML document starts here (documents are separated by ---, and "
-                     "a stray ',' outside [...] or {...} starts one too); " +
-                         what + " holds one");
-  YAML::Node doc = YAML::Load(text);
+  YAML::Node doc;
+  try {
+    YAML::Mark second;
+    if (has_second_document(text, second))
+      throw InputError(at(origin, second),
+                       "a second YAML document starts here (documents are separated by ---, and "
+                       "a stray ',' outside [...] or {...} starts one too); " +
+                           what + " holds one");
+    doc = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp words its depth limit as "bad file".
+    throw InputError(at(origin, e.mark),
+                     "malformed YAML: nested more than " + std::to_string(e.depth() - 1) +
+                         " levels deep (yaml-cpp's limit); " + what + " needs a handful");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(at(origin, e.mark), "malformed YAML: " + e.msg);
+  }
   refuse_duplicate_keys(doc, origin);
   return doc;
 }

@@ -10,6 +10,13 @@ namespace platoon::python {
 
 namespace py = pybind11;
 
+const std::string& without_nul(const std::string& text, const std::string& field) {
+  if (const auto at = text.find('\0'); at != std::string::npos)
+    throw core::InputError(field, "contains a NUL character (at byte " + std::to_string(at) +
+                                      "); names, key paths and values cannot");
+  return text;
+}
+
 std::string override_text(const std::string& key, const py::handle& value) {
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
   // Through the exact Python type: a subclass's repr (NumPy 2's `np.float64(0.2)`) is not
@@ -18,19 +25,40 @@ std::string override_text(const std::string& key, const py::handle& value) {
     return py::repr(py::int_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
   if (py::isinstance<py::float_>(value))
     return py::repr(py::float_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::str>(value)) return without_nul(value.cast<std::string>(), key);
+  const auto too_many = [&](long n) {
+    if (n > kMaxOverrideElements)
+      throw core::InputError(key, "a value of " + std::to_string(n) +
+                                      " elements; a scenario value holds at most 10^5");
+  };
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) ||
-      py::isinstance<py::dict>(value))
-    return py::module_::import("json").attr("dumps")(value).cast<std::string>();
-  // NumPy scalars and other numbers: integers through int() (an integer field must not get
-  // "3.0"), NumPy's bool_ as a bool, the rest through float().
-  if (py::hasattr(value, "dtype") && py::str(value.attr("dtype")).cast<std::string>() == "bool")
-    return value.cast<bool>() ? "true" : "false";
-  if (py::hasattr(value, "__index__"))
-    return py::repr(py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr())))
-        .cast<std::string>();
-  if (py::hasattr(value, "__float__"))
-    return py::repr(py::float_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
+      py::isinstance<py::dict>(value)) {
+    too_many(static_cast<long>(py::len(value)));
+    try {
+      return without_nul(py::module_::import("json").attr("dumps")(value).cast<std::string>(), key);
+    } catch (const py::error_already_set& e) {  // a value json cannot write (NaN is fine)
+      throw core::InputError(key, std::string("cannot write it as YAML: ") + e.what());
+    }
+  }
+  // NumPy: a 0-d array or a scalar is its Python value (.item()), an array its nested list.
+  if (py::hasattr(value, "ndim") && py::hasattr(value, "item") && py::hasattr(value, "tolist")) {
+    if (py::int_(value.attr("ndim")).cast<long>() == 0)
+      return override_text(key, value.attr("item")());
+    too_many(py::int_(value.attr("size")).cast<long>());
+    return override_text(key, value.attr("tolist")());
+  }
+  // Other numbers: integers through int() (an integer field must not get "3.0"), the rest
+  // through float().
+  if (py::hasattr(value, "__index__")) {
+    if (PyObject* i = PyNumber_Index(value.ptr()))
+      return py::repr(py::reinterpret_steal<py::object>(i)).cast<std::string>();
+    PyErr_Clear();
+  }
+  if (py::hasattr(value, "__float__")) {
+    if (PyObject* f = PyNumber_Float(value.ptr()))
+      return py::repr(py::reinterpret_steal<py::object>(f)).cast<std::string>();
+    PyErr_Clear();
+  }
   throw core::InputError(key, "cannot set a value of Python type '" +
                                   py::str(value.get_type().attr("__name__")).cast<std::string>() +
                                   "' (use a number, bool, str, list or dict)");

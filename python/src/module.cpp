@@ -10,12 +10,14 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <thread>
 #include <type_traits>
 
 #include "columns.hpp"
 #include "convert.hpp"
+#include "initialised.hpp"
 #include "off_gil.hpp"
 #include "platoon/core/controller_family.hpp"
 #include "platoon/core/error.hpp"
@@ -31,6 +33,8 @@
 #include "platoon/sweep/runner.hpp"
 #include "platoon/sweep/stream.hpp"
 
+PLATOON_PYTHON_INITIALISED(platoon::core::Scenario);
+
 namespace py = pybind11;
 using namespace platoon;
 
@@ -40,6 +44,7 @@ namespace {
 std::vector<std::string> override_texts(const py::object& overrides, const py::kwargs& kw) {
   std::vector<std::string> out;
   auto add = [&](std::string key, const py::handle& value) {
+    python::without_nul(key, "overrides");
     out.push_back(key + "=" + python::override_text(key, value));
   };
   if (!overrides.is_none()) {
@@ -77,12 +82,27 @@ T typed(const py::handle& value, const std::string& field, const char* expected)
   if (!ok)
     throw core::InputError(field, std::string("expected ") + expected + ", got " +
                                       py::repr(value).cast<std::string>());
-  if constexpr (std::is_same_v<T, bool>)
+  if constexpr (std::is_same_v<T, bool>) {
     return value.cast<bool>();
-  else if constexpr (std::is_integral_v<T>)
-    return py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr())).cast<T>();
-  else
+  } else if constexpr (std::is_integral_v<T>) {
+    // Within T's range (10**30 jobs is an InputError, not pybind11's cast error).
+    PyObject* i = PyNumber_Index(value.ptr());
+    int overflow = 0;
+    const long long v = i ? PyLong_AsLongLongAndOverflow(i, &overflow) : 0;
+    Py_XDECREF(i);
+    if (i == nullptr || overflow != 0 || (v == -1 && PyErr_Occurred()) ||
+        v < static_cast<long long>(std::numeric_limits<T>::min()) ||
+        (v > 0 && static_cast<unsigned long long>(v) > std::numeric_limits<T>::max())) {
+      PyErr_Clear();
+      throw core::InputError(field, std::string("expected ") + expected + " in [" +
+                                        std::to_string(std::numeric_limits<T>::min()) + ", " +
+                                        std::to_string(std::numeric_limits<T>::max()) + "], got " +
+                                        py::repr(value).cast<std::string>());
+    }
+    return static_cast<T>(v);
+  } else {
     return py::float_(py::reinterpret_borrow<py::object>(value)).cast<T>();
+  }
 }
 
 rt::RealtimeOptions realtime_options(const py::object& realtime) {
@@ -221,17 +241,24 @@ sweep::SweepSpec spec_of(const py::object& spec) {
                              "<dict>");
   if (!py::isinstance<py::str>(spec) && !py::hasattr(spec, "__fspath__"))
     throw core::InputError("spec", "expected a file path, YAML text or a dict");
-  const std::string text = py::str(py::module_::import("os").attr("fspath")(spec));
+  const std::string text = python::without_nul(
+      py::str(py::module_::import("os").attr("fspath")(spec)).cast<std::string>(), "spec");
   if (text.find('\n') != std::string::npos) return sweep::parse_spec(text, "<string>");
   return sweep::load_spec(text);
 }
 
 int jobs_of(const py::object& jobs) {
   if (jobs.is_none()) return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const int j = typed<int>(jobs, "jobs", "None or an integer");
-  if (j < 1 || j > sweep::kMaxJobs)
-    throw core::InputError("jobs", "must be in [1, " + std::to_string(sweep::kMaxJobs) + "]");
-  return j;
+  const std::string range = "must be None or an integer in [1, " + std::to_string(sweep::kMaxJobs) +
+                            "], got " + py::repr(jobs).cast<std::string>();
+  long long j = 0;
+  try {
+    j = typed<long long>(jobs, "jobs", "None or an integer");
+  } catch (const core::InputError&) {
+    throw core::InputError("jobs", range);  // beyond a long long (10**30)
+  }
+  if (j < 1 || j > sweep::kMaxJobs) throw core::InputError("jobs", range);
+  return static_cast<int>(j);
 }
 
 // platoon.sweep's iterator: the cases' records in index order while `jobs` threads run ahead.
@@ -274,7 +301,7 @@ py::dict sweep_to(const std::string& dir, const py::object& spec_arg, const py::
                   bool resume, bool progress) {
   const sweep::SweepSpec spec = spec_of(spec_arg);
   sweep::RunOptions o;
-  o.out = dir;
+  o.out = python::without_nul(dir, "dir");
   o.jobs = jobs_of(jobs);
   o.resume = resume;
   o.progress = progress;
@@ -301,6 +328,8 @@ std::vector<std::string> names_of(const core::Registry<T>& r) {
 
 }  // namespace
 
+PLATOON_PYTHON_INITIALISED(SweepIterator);
+
 PYBIND11_MODULE(_platoon, m) {
   m.doc() = "platoon's C++ core (docs/python.md); use the `platoon` package, not this module.";
 
@@ -323,7 +352,7 @@ PYBIND11_MODULE(_platoon, m) {
       .def_static(
           "from_yaml",
           [](const std::string& text, const std::string& origin) {
-            return io::parse_scenario(text, origin);
+            return io::parse_scenario(python::without_nul(text, "text"), origin);
           },
           py::arg("text"), py::arg("origin") = "<string>")
       .def("to_yaml", [](const core::Scenario& s) { return io::to_yaml_string(s); })
@@ -332,6 +361,7 @@ PYBIND11_MODULE(_platoon, m) {
       .def(
           "set",
           [](core::Scenario& s, const std::string& key, const py::handle& value) {
+            python::without_nul(key, "key");
             s = io::with_overrides(s, {key + "=" + python::override_text(key, value)});
           },
           py::arg("key"), py::arg("value"))
@@ -364,7 +394,8 @@ PYBIND11_MODULE(_platoon, m) {
   m.def(
       "scenario",
       [](const std::string& name, const py::object& overrides, const py::kwargs& kw) {
-        return io::load_scenario(name, override_texts(overrides, kw));
+        return io::load_scenario(python::without_nul(name, "scenario"),
+                                 override_texts(overrides, kw));
       },
       py::arg("name_or_path") = "linear", py::arg("overrides") = py::none());
   m.def("scenarios", &core::builtin_scenario_names);

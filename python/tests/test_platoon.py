@@ -140,6 +140,46 @@ def test_bad_overrides_raise_naming_the_field_as_the_cli_prints_it():
         platoon.scenario("linear-queue"), record=False).fingerprint
 
 
+def test_uninitialised_instances_are_refused_not_read():
+    # Issue 28: `Scenario.__new__(Scenario)` then any use crashed (SIGSEGV) or read garbage.
+    from platoon import _platoon
+    base_new = _platoon.Scenario.__mro__[1].__new__
+    for make in (lambda: platoon.Scenario.__new__(platoon.Scenario),
+                 lambda: base_new(_platoon.Scenario)):
+        s = make()
+        for use in (lambda: s.name, lambda: repr(s), lambda: s.to_yaml(), lambda: s.copy(),
+                    lambda: s.set("duration", 1), lambda: s == platoon.scenario("linear"),
+                    lambda: platoon.scenario("linear") == s, lambda: platoon.run(s)):
+            with pytest.raises(TypeError, match="uninitialised"):
+                use()
+    it = _platoon.SweepIterator.__new__(_platoon.SweepIterator)
+    for use in (lambda: next(it), lambda: it.cases, lambda: it.close()):
+        with pytest.raises(TypeError, match="uninitialised"):
+            use()
+
+
+def test_numpy_and_hostile_python_values_are_input_errors():
+    s = platoon.scenario("linear")
+    # A NumPy scalar or 0-d array is its value; an array its list.
+    s.set("duration", np.array(2.5))
+    s.set("seed", np.int64(7))
+    s.set("vehicles[0].p0", np.array([51.0, 6.0]))
+    assert (s.duration, s.seed, s.to_dict()["vehicles"][0]["p0"]) == (2.5, 7, [51, 6])
+    for call, field in [
+            (lambda: s.set("duration", np.zeros(10**7)), "duration"),  # was SystemError
+            (lambda: s.set("duration", np.array([1.0, 2.0])), "duration"),
+            (lambda: s.set("name", "a\0b"), "name"),                  # was silently 'a'
+            (lambda: s.set("dura\0tion", 1), "key"),
+            (lambda: platoon.scenario("lin\0ear"), "scenario"),
+            (lambda: platoon.scenario("linear", {"dura\0tion": 1}), "overrides"),
+            (lambda: platoon.Scenario.from_yaml("name: a\0b"), "text"),
+            (lambda: platoon.sweep({"cases": 1}, jobs=10**30), "jobs"),  # was RuntimeError
+            (lambda: platoon.sweep({"cases": 1}, jobs=0), "jobs"),
+            (lambda: platoon.run(short(1), realtime={"speed": 1, "cpu": 10**30}), "realtime.cpu")]:
+        with pytest.raises(platoon.InputError) as e:
+            call()
+        assert e.value.field == field, (field, str(e.value))
+
 def test_scenario_api_round_trips():
     s = platoon.scenario("linear")
     assert s.name == "linear" and s.vehicles == 4 and s.policy == "self"

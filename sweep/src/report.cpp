@@ -2,8 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -69,39 +74,112 @@ void mark_pareto(std::vector<Point>& pts) {
   }
 }
 
+// A report's files are drawn in a temporary folder inside DIR and moved beside the sweep's
+// only when every one is written, so a failure (a malformed results line, gnuplot, a full
+// disk) leaves DIR as it was.
+class Staging {
+ public:
+  explicit Staging(const fs::path& dir) {
+    std::string tmpl = (dir / ".report-XXXXXX").string();
+    if (::mkdtemp(tmpl.data()) == nullptr)
+      throw core::InputError("--report",
+                             "cannot write in '" + dir.string() + "': " + std::strerror(errno));
+    path_ = tmpl;
+  }
+  ~Staging() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  Staging(const Staging&) = delete;
+  Staging& operator=(const Staging&) = delete;
+  const fs::path& path() const noexcept { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// The JSON of one line or file, or InputError("--report") naming it.
+json parse_json(const std::string& text, const std::string& where) {
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw core::InputError("--report", where + ": not a JSON object; is this a sweep's folder?");
+  return j;
+}
+
+struct Inputs {
+  json summary;
+  std::vector<Point> pts;
+};
+
+// summary.json and results.jsonl, every field the report uses checked (nlohmann's type errors
+// become InputError naming the file and line).
+Inputs read_inputs(const fs::path& dir) {
+  Inputs in;
+  const std::string summary_file = (dir / "summary.json").string();
+  try {
+    in.summary = parse_json(io::read_file(dir / "summary.json"), summary_file);
+    (void)in.summary.at("cases").get<std::size_t>();
+    for (const char* key : {"failing_cases", "diverged", "invalid"})
+      (void)in.summary.at(key).get<int>();
+    for (const auto& [id, c] : in.summary.at("claims").items()) {
+      (void)c.at("cases").get<int>(), (void)c.at("passed").get<int>();
+      (void)c.at("pass_rate").get<double>();
+      const json& w = c.at("worst");
+      (void)w.at("index").get<std::uint64_t>(), (void)w.at("what").get<std::string>();
+    }
+    for (const char* key : {"triggering_ratio_percent", "min_inter_event_time"})
+      if (in.summary.contains(key) && !in.summary[key].is_null())
+        for (const char* q : {"min", "p05", "median", "p95", "max"})
+          (void)in.summary[key].at(q).get<double>();
+  } catch (const json::exception& e) {
+    throw core::InputError("--report", summary_file + ": " + e.what());
+  }
+  const std::string results_file = (dir / "results.jsonl").string();
+  std::istringstream lines(io::read_file(dir / "results.jsonl"));
+  std::size_t number = 0;
+  for (std::string text; std::getline(lines, text);) {
+    const std::string where = results_file + " line " + std::to_string(++number);
+    try {
+      const json l = parse_json(text, where);
+      Point p;
+      p.index = l.at("index").get<std::uint64_t>();
+      p.n = param(l, "vehicles");
+      if (l.contains("triggering_ratio_percent")) {
+        const auto& r = l["triggering_ratio_percent"];
+        if (!std::isfinite(p.n)) p.n = static_cast<double>(r.size());
+        double sum = 0;
+        for (const auto& x : r) sum += x.is_number() ? x.get<double>() : NAN;
+        if (!r.empty()) p.ratio = sum / static_cast<double>(r.size());
+      }
+      p.s_sigma = param(l, "trigger.s_sigma");
+      p.s_D = param(l, "trigger.s_D");
+      if (l.contains("max_long_error") && l["max_long_error"].is_number())
+        p.error = l["max_long_error"].get<double>();
+      if (l.contains("min_inter_event_time") && l["min_inter_event_time"].is_number())
+        p.interval = l["min_inter_event_time"].get<double>();
+      if (l.contains("claims"))
+        for (const auto& [id, c] : l["claims"].items())
+          if (c.at("asserted").get<int>() > 0) p.pass[id] = c.at("pass").get<bool>();
+      in.pts.push_back(std::move(p));
+    } catch (const json::exception& e) {
+      throw core::InputError("--report", where + ": " + e.what());
+    }
+  }
+  return in;
+}
+
 }  // namespace
 
-std::vector<std::string> write_report(const fs::path& dir) {
-  if (!fs::exists(dir / "summary.json") || !fs::exists(dir / "results.jsonl"))
-    throw core::InputError("--report", "'" + dir.string() +
+std::vector<std::string> write_report(const fs::path& final_dir) {
+  if (!fs::exists(final_dir / "summary.json") || !fs::exists(final_dir / "results.jsonl"))
+    throw core::InputError("--report", "'" + final_dir.string() +
                                            "' holds no finished sweep (summary.json and "
                                            "results.jsonl are written when every case is done)");
-  const json summary = json::parse(io::read_file(dir / "summary.json"));
-  std::vector<Point> pts;
-  std::istringstream lines(io::read_file(dir / "results.jsonl"));
-  for (std::string text; std::getline(lines, text);) {
-    const json l = json::parse(text);
-    Point p;
-    p.index = l["index"].get<std::uint64_t>();
-    p.n = param(l, "vehicles");
-    if (l.contains("triggering_ratio_percent")) {
-      const auto& r = l["triggering_ratio_percent"];
-      if (!std::isfinite(p.n)) p.n = static_cast<double>(r.size());
-      double sum = 0;
-      for (const auto& x : r) sum += x.get<double>();
-      if (!r.empty()) p.ratio = sum / static_cast<double>(r.size());
-    }
-    p.s_sigma = param(l, "trigger.s_sigma");
-    p.s_D = param(l, "trigger.s_D");
-    if (l.contains("max_long_error") && l["max_long_error"].is_number())
-      p.error = l["max_long_error"].get<double>();
-    if (l.contains("min_inter_event_time") && l["min_inter_event_time"].is_number())
-      p.interval = l["min_inter_event_time"].get<double>();
-    if (l.contains("claims"))
-      for (const auto& [id, c] : l["claims"].items())
-        if (c["asserted"].get<int>() > 0) p.pass[id] = c["pass"].get<bool>();
-    pts.push_back(std::move(p));
-  }
+  Inputs in = read_inputs(final_dir);
+  const json& summary = in.summary;
+  std::vector<Point>& pts = in.pts;
+  const Staging staging(final_dir);
+  const fs::path& dir = staging.path();
   mark_pareto(pts);
   std::vector<std::string> written;
   auto nan = [](double x) {
@@ -187,8 +265,8 @@ std::vector<std::string> write_report(const fs::path& dir) {
     written.push_back("report.gp");
     const std::string cmd = "cd '" + dir.string() + "' && gnuplot report.gp 2> report.gp.log";
     if (std::system(cmd.c_str()) != 0)
-      throw std::runtime_error("gnuplot failed on " + (dir / "report.gp").string() +
-                               " (see report.gp.log)");
+      throw std::runtime_error("gnuplot failed on the report's figures: " +
+                               io::read_file(dir / "report.gp.log"));
   }
   // report.html: self-contained (the SVGs inline).
   std::string h =
@@ -246,6 +324,18 @@ std::vector<std::string> write_report(const fs::path& dir) {
   h += "</body></html>\n";
   io::write_file_atomic(dir / "report.html", h);
   written.push_back("report.html");
+  // Every file is drawn: in place beside the sweep's, each by a rename within one folder.
+  for (const std::string& name : written)
+    if (std::error_code ec; fs::is_directory(final_dir / name, ec))
+      throw core::InputError("--report", "'" + (final_dir / name).string() +
+                                             "' is a directory; the report writes a file there");
+  for (const std::string& name : written) {
+    std::error_code ec;
+    fs::rename(dir / name, final_dir / name, ec);
+    if (ec)
+      throw core::InputError("--report",
+                             "cannot write '" + (final_dir / name).string() + "': " + ec.message());
+  }
   return written;
 }
 

@@ -157,17 +157,21 @@ void check_identity(const fs::path& dir, const SweepSpec& spec) {
 }
 
 std::vector<json> read_results(const fs::path& p, const SweepSpec& spec, bool check) {
+  return parse_results(io::read_file(p), p.string(), spec, check);
+}
+
+std::vector<json> parse_results(const std::string& text, const std::string& origin,
+                                const SweepSpec& spec, bool check) {
   std::vector<json> out;
   std::vector<std::size_t> line_of(spec.cases, 0);  // the kept line of each case (1-based)
   std::vector<std::size_t> slot(spec.cases, 0);
-  const std::string text = io::read_file(p);
   std::size_t start = 0, number = 0;
   for (std::size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1) {
     ++number;
     const auto where = [&](const std::string& what) {
       return InputError("--resume", fmt::format("{} line {}: {}; remove the line (its case "
                                                 "runs again) or start the sweep anew",
-                                                p.string(), number, what));
+                                                origin, number, what));
     };
     json l = json::parse(text.begin() + static_cast<std::ptrdiff_t>(start),
                          text.begin() + static_cast<std::ptrdiff_t>(nl), nullptr, false);

@@ -29,6 +29,9 @@ void check_identity(const std::filesystem::path& dir, const SweepSpec& spec);
 // check = false: only the index of each line (lines this process wrote or checked).
 std::vector<nlohmann::json> read_results(const std::filesystem::path& p, const SweepSpec& spec,
                                          bool check = true);
+// The same from the file's text (`origin` names it in messages; fuzz/ feeds it directly).
+std::vector<nlohmann::json> parse_results(const std::string& text, const std::string& origin,
+                                          const SweepSpec& spec, bool check = true);
 
 // An exclusive lock (flock) on DIR/.lock, held while the object lives; the file holds the
 // holder's PID. @throws core::InputError(option) naming the PID when another process holds it.

@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 #include "platoon/core/error.hpp"
+#include "platoon/core/interrupt.hpp"
 #include "platoon/core/names.hpp"
 #include "platoon/io/output.hpp"
 #include "platoon/io/scenario_io.hpp"
@@ -84,14 +86,7 @@ Dimension dimension(const std::string& key, const YAML::Node& n) {
 
 SweepSpec parse_spec(const std::string& text, const std::string& origin,
                      const std::string& folder) {
-  YAML::Node doc;
-  try {
-    doc = io::load_one_document(text, origin, "a sweep spec");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(
-        origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
-        "malformed YAML: " + e.msg);
-  }
+  const YAML::Node doc = io::load_one_document(text, origin, "a sweep spec");
   if (!doc.IsMap()) throw InputError(origin, "a sweep spec must be a YAML mapping");
   only_known(doc, "",
              {"name", "base", "seed", "cases", "grid", "vehicles", "vary", "claims", "mode"});
@@ -189,15 +184,20 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
   }
   // Every dimension's extremes (a range's ends, every value of a set), with the others as case 0
   // draws them, must make a valid scenario: a misspelt key or an out-of-range value fails here,
-  // naming vary.<key>.
+  // naming vary.<key>. One copy of the spec serves every probe, and a value listed twice is
+  // drawn once: linear in the values (a set of 10^5 values takes seconds, polling the
+  // interrupt request).
+  SweepSpec one = s;
+  one.grid = false;
   for (std::size_t k = 0; k < s.vary.size(); ++k) {
-    const Dimension d = s.vary[k];
+    const Dimension& d = s.vary[k];
     const std::vector<std::string> probe =
         d.range ? std::vector<std::string>{core::number_text(d.lo), core::number_text(d.hi)}
                 : d.values;
+    std::unordered_set<std::string_view> probed;
     for (const std::string& value : probe) {
-      SweepSpec one = s;  // the other dimensions as case 0 draws them
-      one.grid = false;
+      if (!probed.insert(value).second) continue;
+      core::throw_if_interrupted();
       one.vary[k] = Dimension{d.key, false, 0, 0, {value}};
       try {
         make_case(one, 0);
@@ -205,6 +205,7 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
         throw InputError("vary." + d.key, "with " + value + ": " + e.what());
       }
     }
+    one.vary[k] = d;
   }
   make_case(s, 0);  // and the dimensions together
   return s;
@@ -214,6 +215,11 @@ SweepSpec load_spec(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError("spec", "'" + path + "' is not a readable file");
+  // As for a scenario file: a huge spec is refused before it is read.
+  constexpr std::uintmax_t kMaxSpecBytes = 1 << 20;
+  if (const std::uintmax_t size = std::filesystem::file_size(path, ec); !ec && size > kMaxSpecBytes)
+    throw InputError("spec", "'" + path + "' has " + std::to_string(size) +
+                                 " bytes; a sweep spec has at most 1 MiB");
   const std::string folder = std::filesystem::path(path).parent_path().string();
   return parse_spec(io::read_file(path), path, folder.empty() ? "." : folder);
 }

@@ -11,8 +11,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -100,6 +100,53 @@ TEST(HostileInput, BadInputExitsTwoNamingTheField) {
   // The escaping names wrote nothing outside out/ either.
   EXPECT_FALSE(fs::exists("/tmp/escaped"));
   EXPECT_FALSE(fs::exists(dir.parent_path().parent_path() / "escaped"));
+}
+
+// The rest of issue 28's reproducers (items 7 and 14): each exits 2 naming the option or field,
+// promptly (a random topology of 10,001 vehicles was refused only after 2 minutes and 1.3 GB,
+// once it had been drawn), and writes nothing.
+TEST(HostileInput, LateAndLaxRefusals) {
+  const fs::path dir = scratch("late");
+  fs::create_directories(dir);
+  const auto aliases = [&](const std::string& name, int n, const std::string& topology) {
+    std::ofstream f(dir / name);
+    f << "base: linear\ntopology: " << topology << "\nvehicles:\n  - &v {mass: 1800, "
+      << "mass_actuator: 1800, c_r: 0.01, cda: 0.68, p0: [0, 0], v0: [15, 0], p_hat0: [0, 0], "
+      << "v_hat0: [15, 0], delta: [0, 0]}\n";
+    for (int i = 1; i < n; ++i) f << "  - *v\n";
+  };
+  aliases("random10001.yaml", 10001, "{kind: random}");
+  aliases("dense3000.yaml", 3000, "{kind: random}");
+  {
+    std::ofstream f(dir / "deep.yaml");
+    f << "duration: 1\nx: " << std::string(1000, '[') << std::string(1000, ']') << "\n";
+  }
+  const std::string out_ = " --out " + (dir / "out").string(), short_ = std::string(" ") + kShort;
+  const fs::path out = dir / "out";
+  const struct {
+    std::string args, names;
+  } cases[] = {
+      {"run " + (dir / "random10001.yaml").string() + out_, "at most 10000 vehicles, got 10001"},
+      {"run " + (dir / "dense3000.yaml").string() + out_,
+       "topology.random.extra_edge_probability: 0.2 draws N(N-1)p = 1799400 edges"},
+      {"run " + (dir / "deep.yaml").string() + out_, "levels deep"},
+      {"run linear --realtime nan" + short_ + out_,
+       "--realtime: must be a finite number > 0, got 'nan'"},
+      {"run linear --realtime inf" + short_ + out_, "--realtime: must be a finite number > 0"},
+      {"run linear --out ''", "--out: must be a path"},
+      {"verify linear --json ''", "--json: must be a path"},
+      {"verify --random 2 --seed -1" + out_, "--seed: must be a whole number in [0, 2^64 - 1]"},
+      {"verify --random 2 --seed 1e3" + out_, "--seed: must be a whole number"},
+      {"sweep " + std::string(PLATOON_SOURCE_DIR) + "/examples/sweeps/throughput.yaml --case -1",
+       "--case: must be a whole number in [0, 2^64 - 1], got '-1'"},
+      {"sweep --report ''", "--report: must be a path"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << "\n" << r.err;
+    expect_nothing_at(out);
+  }
 }
 
 // An output folder that is not platoon's is never replaced, and an unwritable one is bad input.

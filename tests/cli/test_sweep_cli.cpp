@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -151,6 +153,83 @@ TEST(SweepCli, ASpecNamedDotDotIsRefused) {
     EXPECT_NE(r.err.find("name: must be"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::is_empty(dir / "work")) << name;
   }
+}
+
+// `--report` on a folder that is not a finished sweep's, or that cannot take the report, exits
+// 2 naming the option and the file (it was exit 1, "internal error: json parse_error"), and
+// leaves no figure or temporary behind.
+TEST(SweepCli, ReportOnAMalformedFolderExitsTwoAndLeavesNothing) {
+  const fs::path dir = fs::path(testing::TempDir()) / "sweep_cli_report_bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "spec.yaml") << "name: r\ncases: 3\nseed: 2\nvary:\n"
+                                      "  duration: {values: [1]}\n"
+                                      "  metrics.t_settle: {values: [0.5]}\n";
+  const fs::path good = dir / "good";
+  ASSERT_NE(run("sweep " + (dir / "spec.yaml").string() + " -q --out " + good.string()), 2);
+  const auto files = [](const fs::path& d) {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(d)) names.insert(e.path().filename().string());
+    return names;
+  };
+  const struct {
+    const char* name;
+    std::function<void(const fs::path&)> spoil;
+    const char* says;
+  } cases[] = {
+      {"summary", [](const fs::path& d) { std::ofstream(d / "summary.json") << "garbage"; },
+       "summary.json: not a JSON object"},
+      {"summary-fields", [](const fs::path& d) { std::ofstream(d / "summary.json") << "{}"; },
+       "summary.json"},
+      {"line",
+       [](const fs::path& d) { std::ofstream(d / "results.jsonl", std::ios::app) << "{\n"; },
+       "results.jsonl line 4"},
+      {"line-type",
+       [](const fs::path& d) {
+         std::ofstream(d / "results.jsonl", std::ios::app) << "{\"index\":\"x\"}\n";
+       },
+       "results.jsonl line 4"},
+      {"html-dir", [](const fs::path& d) { fs::create_directory(d / "report.html"); },
+       "report.html' is a directory"},
+  };
+  for (const auto& c : cases) {
+    const fs::path d = dir / c.name;
+    fs::copy(good, d, fs::copy_options::recursive);
+    c.spoil(d);
+    const auto before = files(d);
+    const Result r = run_in(dir, "sweep --report " + d.string());
+    EXPECT_EQ(r.code, 2) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find("--report"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_EQ(files(d), before) << c.name << ": the report left files behind";
+  }
+}
+
+// A spec's value set is validated in linear time (a 90,000-value set in seconds, where 10^5
+// took minutes), and a spec file over 1 MiB is refused before it is read.
+TEST(SweepCli, HugeSpecsAreValidatedInLinearTimeOrRefused) {
+  const fs::path dir = fs::path(testing::TempDir()) / "sweep_cli_huge";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto spec = [&](const char* name, int n) {
+    std::ofstream f(dir / name);
+    f << "name: huge\ncases: 2\nvary:\n  trigger.s_sigma: {values: [";
+    for (int i = 0; i < n; ++i) f << (i ? ", " : "") << "0." << 10000 + i;
+    f << "]}\n";
+  };
+  spec("ok.yaml", 90000);  // 720 kB
+  Result r = run_in(dir, "sweep ok.yaml --case 1");
+  EXPECT_NE(r.code, 2) << r.err;  // accepted: the case ran (3 when a claim fails)
+  spec("big.yaml", 150000);       // 1.2 MB
+  r = run_in(dir, "sweep big.yaml --case 1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("at most 1 MiB"), std::string::npos) << r.err;
+  // And one value out of range among them is named.
+  spec("bad.yaml", 20000);
+  std::ofstream(dir / "bad.yaml", std::ios::app) << "  trigger.s_D: {values: [0.05, -1]}\n";
+  r = run_in(dir, "sweep bad.yaml --case 0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("trigger.s_D: must be in (0, 10000]"), std::string::npos) << r.err;
 }
 
 // `--report DIR`: the figures and a self-contained report.html, rendered by headless Chromium to

@@ -13,6 +13,8 @@
 #include "platoon/core/error.hpp"
 #include "platoon/fuzz/checks.hpp"
 #include "platoon/io/scenario_io.hpp"
+#include "platoon/sweep/spec.hpp"
+#include "resume.hpp"  // sweep/src
 
 using namespace platoon;
 namespace fs = std::filesystem;
@@ -53,6 +55,18 @@ TEST(FuzzReplay, SetPathInputsAreHandled) {
   for (const auto& f : files) EXPECT_EQ(fuzz::check_set_paths(read(f)), "") << f;
 }
 
+TEST(FuzzReplay, SweepSpecInputsAreHandled) {
+  const auto files = inputs("sweep_spec");
+  ASSERT_GE(files.size(), 3u);
+  for (const auto& f : files) EXPECT_EQ(fuzz::check_sweep_spec(read(f)), "") << f;
+}
+
+TEST(FuzzReplay, ResumeInputsAreHandled) {
+  const auto files = inputs("resume");
+  ASSERT_GE(files.size(), 3u);
+  for (const auto& f : files) EXPECT_EQ(fuzz::check_resume(read(f)), "") << f;
+}
+
 // The seeds are accepted, not refused: they start the fuzzer inside the valid region.
 TEST(FuzzReplay, SeedsAreAccepted) {
   const auto seed = [](const fs::path& f) {
@@ -70,6 +84,36 @@ TEST(FuzzReplay, SeedsAreAccepted) {
     for (std::string l; std::getline(in, l);) lines.push_back(l);
     EXPECT_NO_THROW(io::parse_scenario("{}", f.string(), lines)) << f;
   }
+  for (const auto& f : inputs("sweep_spec"))
+    if (seed(f)) {
+      EXPECT_NO_THROW(sweep::parse_spec(read(f), f.string())) << f;
+    }
+  // The resume seeds are the fixed spec's own records: every line is kept.
+  const sweep::SweepSpec spec = sweep::parse_spec(fuzz::resume_spec_text, "resume spec");
+  for (const auto& f : inputs("resume"))
+    if (seed(f)) {
+      const std::string text = read(f);
+      EXPECT_EQ(sweep::detail::parse_results(text, f.string(), spec).size(),
+                static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) -
+                    (f.filename() == "repeat-and-error.jsonl" ? 1 : 0))
+          << f;
+    }
+}
+
+// The regressions of issue 28 are refusals, not acceptances: a line with only an index, a
+// verdict of the wrong type, two different records of a case; a spec named `..`.
+TEST(FuzzReplay, HostileResumeLinesAndSpecsAreRefused) {
+  const sweep::SweepSpec spec = sweep::parse_spec(fuzz::resume_spec_text, "resume spec");
+  const fs::path dir = fs::path(PLATOON_SOURCE_DIR) / "fuzz" / "regressions";
+  for (const char* name : {"index-only.jsonl", "pass-as-string.jsonl", "two-records.jsonl"})
+    EXPECT_THROW(sweep::detail::parse_results(read(dir / "resume" / name), name, spec),
+                 core::InputError)
+        << name;
+  for (const char* name :
+       {"dot-dot-name.yaml", "duplicate-key.yaml", "two-documents.yaml", "base-outside.yaml"})
+    EXPECT_THROW(sweep::parse_spec(read(dir / "sweep_spec" / name), name, "/nonexistent"),
+                 core::InputError)
+        << name;
 }
 
 // The contract fails for what the CLI would turn into exit 1 and for a scenario that does not
@@ -85,4 +129,8 @@ TEST(FuzzReplay, TheContractCanFail) {
   EXPECT_EQ(fuzz::check_loading([]() -> core::Scenario { throw core::InputError("x", "bad"); }),
             "");
   EXPECT_EQ(fuzz::check_loading([] { return core::linear_scenario(); }), "");
+  // The sweep targets' contract: the same, for a reader that returns nothing to compare.
+  EXPECT_NE(fuzz::check_reading([] { throw std::logic_error("boom"); }), "");
+  EXPECT_EQ(fuzz::check_reading([] { throw core::InputError("x", "bad"); }), "");
+  EXPECT_EQ(fuzz::check_reading([] {}), "");
 }

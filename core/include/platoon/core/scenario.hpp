@@ -21,6 +21,10 @@ using Vec2 = std::array<double, 2>;
 // Limits that come from the event queue's packed keys (rt_executor/event_queue.hpp: vehicle
 // 20 bits, insertion counter 42 bits), checked by validation so that no run can overflow them.
 inline constexpr std::size_t kMaxVehicles = 100000;  // < 2^20 − 1 (node ids 0..N)
+// A random topology's size (validate refuses more before drawing it): its vehicles, and the
+// expected number of its extra edges N(N−1)·p.
+inline constexpr std::size_t kMaxRandomTopologyVehicles = 10000;
+inline constexpr double kMaxRandomTopologyEdges = 1e6;
 inline constexpr std::uint64_t kMaxScheduledEvents = 1ULL << 42;
 
 struct VehicleSpec {

@@ -14,6 +14,10 @@ namespace platoon::fuzz {
 // back equal from its own YAML, or throws core::InputError; otherwise what went wrong.
 std::string check_loading(const std::function<core::Scenario()>& load);
 
+// The same for a reader that returns nothing to compare: "" when `read` returns or throws
+// core::InputError.
+std::string check_reading(const std::function<void()>& read);
+
 // A scenario file's text through the CLI's loading path (parse, merge onto its base,
 // validate). Returns "" when it was handled as `platoon` must handle it: accepted, or refused
 // with an InputError (exit 2); and an accepted scenario reads back equal from its own YAML.
@@ -23,5 +27,17 @@ std::string check_scenario_text(std::string_view text);
 // `--set` assignments, one per line (at most 16), applied to the built-in `linear`; the same
 // contract as check_scenario_text.
 std::string check_set_paths(std::string_view text);
+
+// A sweep spec's text through `platoon sweep`'s reader and validator (sweep::parse_spec, with
+// no folder to read a `base:` file from: built-in bases only). The same contract: accepted, or
+// refused with an InputError; an accepted spec's first and last cases can be drawn.
+std::string check_sweep_spec(std::string_view text);
+
+// A results.jsonl's text as `--resume` reads it (sweep's parse_results) for a fixed small spec
+// (resume_spec_text): every line accepted as its case's record, or the file refused with an
+// InputError naming the line.
+std::string check_resume(std::string_view text);
+// That spec: random cases of `linear` with two trigger constants drawn, a few seconds each.
+extern const char* const resume_spec_text;
 
 }  // namespace platoon::fuzz

@@ -1,0 +1,2 @@
+cases: 2
+base: ../../etc/passwd

@@ -1,0 +1,3 @@
+name: ..
+base: linear
+cases: 2

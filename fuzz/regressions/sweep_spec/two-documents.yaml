@@ -1,0 +1,3 @@
+cases: 2
+---
+cases: 3
