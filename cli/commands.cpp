@@ -46,10 +46,29 @@ void ProgressLine::operator()(double t, double duration) {
   if (!tty && decile == last_decile_) return;
   last_decile_ = decile;
   shown_ = tty;
-  std::cerr << fmt::format("{}[platoon] {}: t = {:.0f} / {:.0f} s ({:.0f}%), {:.1f} s wall{}",
-                           tty ? "\r" : "", label_, t, duration, 100.0 * t / duration, wall,
-                           tty ? "" : "\n")
+  // The time left, at the rate so far (a run's cost per simulated second changes little).
+  const double left = t > 0 ? wall * (duration - t) / t : 0.0;
+  std::cerr << fmt::format(
+                   "{}[platoon] {}: t = {:.0f} / {:.0f} s ({:.0f}%), {:.1f} s wall, about {:.0f} s "
+                   "left{}",
+                   tty ? "\r" : "", label_, t, duration, 100.0 * t / duration, wall, left,
+                   tty ? "   " : "\n")
             << std::flush;
+}
+
+void require_consent(const core::WorkEstimate& w, double runs, bool yes, int jobs) {
+  const double seconds = w.seconds * runs / std::max(1, jobs);
+  if (yes || !(seconds > kConsentSeconds)) return;
+  core::WorkEstimate all = w;
+  all.vehicle_samples *= runs;
+  all.link_samples *= runs;
+  all.seconds = seconds;
+  throw core::InputError(
+      "--yes", fmt::format("this is estimated at {}{} on the reference machine, more than {:.0f} "
+                           "min (docs/scenario-format.md \"Long runs\"): pass --yes to run it, "
+                           "or shorten duration, raise measurement.T or use fewer vehicles or links",
+                           all.text(), runs > 1 ? fmt::format(" ({:.0f} runs)", runs) : "",
+                           kConsentSeconds / 60));
 }
 
 std::string parse_policy(const std::string& name, const std::string& option) {
@@ -99,6 +118,8 @@ int run_compare(const RunOptions& o, const core::Scenario& base) {
 
 int cmd_run(const RunOptions& o) {
   const core::Scenario s = io::load_scenario(o.scenario, o.overrides);
+  require_consent(core::estimate_work(s),
+                  o.compare.empty() ? 1.0 : static_cast<double>(o.compare.size()), o.yes);
   if (!o.compare.empty()) return run_compare(o, s);
   const std::string yaml = io::to_yaml_string(s);
   const fs::path dir = o.out.empty() ? fs::path("out") / s.name : fs::path(o.out);

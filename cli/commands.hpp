@@ -13,6 +13,7 @@ struct RunOptions {
   std::vector<std::string> compare;
   bool plot = false;
   bool quiet = false;
+  bool yes = false;              // --yes: run even when the estimate is long
   rt::RealtimeOptions realtime;  // --realtime, --rt-priority, --mlock, --cpu, --spin-us
 };
 struct ShowOptions {
@@ -35,6 +36,7 @@ struct VerifyOptions {
   int jobs = 1;
   bool resume = false;  // --random: continue an interrupted sweep
   bool quiet = false;   // -q: only the last line (the verdict and where verify.json went)
+  bool yes = false;     // --yes: run even when the estimate is long
 };
 
 struct SweepOptions {

@@ -125,6 +125,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 10000.0))
       ->needs(realtime);
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print only the output directory");
+  run_cmd->add_flag("--yes,-y", run.yes,
+                    "Run even when the work is estimated at more than 10 min (it asks otherwise)");
 
   platoon::cli::ShowOptions show;
   auto* show_cmd = app.add_subcommand("show-config", "Print the effective scenario as YAML");
@@ -187,6 +189,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   verify_cmd->add_flag("--resume", verify.resume,
                        "With --random: continue an interrupted run in --out (docs/sweeps.md)");
+  verify_cmd->add_flag("--yes,-y", verify.yes,
+                       "Run even when the work is estimated at more than 10 min (it asks "
+                       "otherwise)");
   verify_cmd->add_flag("--quiet,-q", verify.quiet,
                        "Print only the last line: the verdict and where verify.json went");
   verify_cmd->add_flag("--trend", verify.trend,

@@ -5,12 +5,14 @@
 #include <string>
 
 #include "platoon/core/scenario.hpp"
+#include "platoon/core/work_estimate.hpp"
 #include "platoon/rt_executor/executor.hpp"
 #include "platoon/rt_executor/metrics.hpp"
 
 namespace platoon::cli {
 
-// "[platoon] label: t = 12 / 50 s (24%)" on stderr, only once a run has taken 2 s of wall time.
+// "[platoon] label: t = 12 / 50 s (24%), 3.0 s wall, about 9 s left" on stderr, only once a run
+// has taken 2 s of wall time.
 class ProgressLine {
  public:
   // quiet: never shows anything (-q).
@@ -25,6 +27,12 @@ class ProgressLine {
   bool shown_ = false;
   int last_decile_ = -1;
 };
+
+// Long work asks first: when `runs` runs of the estimated cost (on `jobs` threads) would take
+// more than kConsentSeconds, an InputError("--yes") with the estimate unless `yes`; with `yes`
+// (or below the threshold) nothing. docs/scenario-format.md "Long runs".
+inline constexpr double kConsentSeconds = 600;
+void require_consent(const core::WorkEstimate& w, double runs, bool yes, int jobs = 1);
 
 // The exit code of a run stopped by the interrupt flag (rt::interrupt_request): 128 + the
 // signal that set it (130 for SIGINT, 143 for SIGTERM), as for a process the signal ended.

@@ -143,6 +143,7 @@ int verify_random(const VerifyOptions& o) {
     // fit, or the sweep would run out of memory part-way.
     const core::Scenario largest =
         proofs::random_case(proofs::draw_case(o.seed, hi, hi, o.duration));
+    require_consent(core::estimate_work(largest), o.random, o.yes, sweep::clamp_jobs(o.jobs));
     const double bytes = proofs::recording_bytes(largest) * sweep::clamp_jobs(o.jobs);
     if (bytes > proofs::kMaxRecordingBytes)
       throw core::InputError(
@@ -202,6 +203,15 @@ int cmd_verify(const VerifyOptions& o) {
   std::vector<std::string> also;
   if (o.trend) also.emplace_back("C3-trend");
   if (o.frequency_sweep || !o.omegas.empty()) also.emplace_back("C7-frequency");
+  // The run, C3-trend's 6 more, C7-frequency's one per frequency (6 by default); each of
+  // C7-frequency's may be longer than the base run (whole periods of the slowest frequency):
+  // counted as the base run's cost.
+  require_consent(core::estimate_work(s),
+                  1.0 + (o.trend ? 6.0 : 0.0) +
+                      (o.frequency_sweep || !o.omegas.empty()
+                           ? static_cast<double>(o.omegas.empty() ? 6 : o.omegas.size())
+                           : 0.0),
+                  o.yes);
   const proofs::Report rep = proofs::verify_scenario(s, opts, also, o.omegas);
   if (!o.quiet) {
     std::cout << fmt::format("Claims on {} (policy {}, {} timing, {} s; fingerprint {})\n", s.name,

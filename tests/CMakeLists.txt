@@ -2,7 +2,7 @@ include(GoogleTest)
 
 platoon_add_test(test_core
   SOURCES core/test_reference.cpp core/test_noise.cpp core/test_rbf.cpp core/test_simd.cpp core/test_controller.cpp core/test_reference_rhs.cpp
-          core/test_trigger.cpp core/test_topology.cpp core/test_scenario.cpp
+          core/test_trigger.cpp core/test_topology.cpp core/test_scenario.cpp core/test_work_estimate.cpp
   LIBS platoon::core LABELS core)
 
 platoon_add_test(test_rt_executor

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/breadth_first_search.hpp>
-#include <set>
 
 #include "platoon/core/error.hpp"
 #include "platoon/core/interrupt.hpp"
@@ -69,20 +68,30 @@ std::vector<Edge> topology_edges(const TopologySpec& spec, int n) {
 }
 
 Topology::Topology(int vehicles, std::vector<Edge> edges) : n_(vehicles), edges_(std::move(edges)) {
-  std::set<std::pair<int, int>> seen;
+  // The first edge that repeats an earlier one, found by sorting (a std::set of 10^6 edges took
+  // seconds and a quarter of a GB): among equal edges in order of index, the second.
+  std::size_t duplicate = edges_.size();
+  {
+    std::vector<std::pair<std::pair<int, int>, std::size_t>> keyed(edges_.size());
+    for (std::size_t k = 0; k < edges_.size(); ++k) keyed[k] = {{edges_[k].from, edges_[k].to}, k};
+    std::sort(keyed.begin(), keyed.end());
+    for (std::size_t k = 1; k < keyed.size(); ++k)
+      if (keyed[k].first == keyed[k - 1].first && (k < 2 || keyed[k - 2].first != keyed[k].first))
+        duplicate = std::min(duplicate, keyed[k].second);
+  }
   for (std::size_t k = 0; k < edges_.size(); ++k) {
     const Edge& e = edges_[k];
-    const std::string f = "topology.edges[" + std::to_string(k) + "]";
+    const auto f = [k] { return "topology.edges[" + std::to_string(k) + "]"; };
     if (e.from < 0 || e.from > n_)
-      throw InputError(f + ".from", "must be a node id in [0, " + std::to_string(n_) + "], got " +
-                                        std::to_string(e.from));
+      throw InputError(f() + ".from", "must be a node id in [0, " + std::to_string(n_) + "], got " +
+                                          std::to_string(e.from));
     if (e.to < 1 || e.to > n_)
-      throw InputError(f + ".to", "must be a vehicle id in [1, " + std::to_string(n_) + "], got " +
-                                      std::to_string(e.to));
+      throw InputError(f() + ".to", "must be a vehicle id in [1, " + std::to_string(n_) +
+                                        "], got " + std::to_string(e.to));
     if (e.from == e.to)
-      throw InputError(f, "self-loop on AV" + std::to_string(e.to) + " is not allowed");
-    if (!seen.insert({e.from, e.to}).second)
-      throw InputError(f,
+      throw InputError(f(), "self-loop on AV" + std::to_string(e.to) + " is not allowed");
+    if (k == duplicate)
+      throw InputError(f(),
                        "duplicate edge " + std::to_string(e.from) + " -> " + std::to_string(e.to));
   }
   const auto nodes = static_cast<std::size_t>(n_) + 1;

@@ -140,6 +140,14 @@ TEST(HostileInput, LateAndLaxRefusals) {
       {"sweep " + std::string(PLATOON_SOURCE_DIR) + "/examples/sweeps/throughput.yaml --case -1",
        "--case: must be a whole number in [0, 2^64 - 1], got '-1'"},
       {"sweep --report ''", "--report: must be a path"},
+      // Item 8: admitted, but an hour's work: the estimate, and --yes to run it anyway.
+      {"run linear --set duration=1e6" + out_,
+       "--yes: this is estimated at 4e+09 vehicle-samples and 4e+09 link-samples"},
+      {"run linear --set measurement.T=1e-5 --set controller.udot_step=1e-6 "
+       "--set integrator.h_max=1e-5 --set duration=10000" +
+           out_,
+       "pass --yes to run it"},
+      {"verify --random 100 --vehicles 900..1000 --duration 100" + out_, "(100 runs)"},
   };
   for (const auto& c : cases) {
     const Result r = run(c.args);
@@ -241,8 +249,9 @@ TEST(HostileInput, InterruptLeavesNothing) {
   for (const int sig : {SIGINT, SIGTERM}) {
     const fs::path dir = scratch("interrupt");
     const std::string out = dir.string();
-    const char* argv[] = {PLATOON_BINARY, "run",   "linear",    "--set", "duration=100000",
-                          "-q",           "--out", out.c_str(), nullptr};
+    // An hour's run (the work estimate asks for --yes; with it, the run starts).
+    const char* argv[] = {PLATOON_BINARY, "run", "linear", "--set",     "duration=1000000",
+                          "--yes",        "-q",  "--out",  out.c_str(), nullptr};
     pid_t pid = 0;
     ASSERT_EQ(
         posix_spawn(&pid, PLATOON_BINARY, nullptr, nullptr, const_cast<char**>(argv), environ), 0);
