@@ -64,11 +64,12 @@ void require_consent(const core::WorkEstimate& w, double runs, bool yes, int job
   all.link_samples *= runs;
   all.seconds = seconds;
   throw core::InputError(
-      "--yes", fmt::format("this is estimated at {}{} on the reference machine, more than {:.0f} "
-                           "min (docs/scenario-format.md \"Long runs\"): pass --yes to run it, "
-                           "or shorten duration, raise measurement.T or use fewer vehicles or links",
-                           all.text(), runs > 1 ? fmt::format(" ({:.0f} runs)", runs) : "",
-                           kConsentSeconds / 60));
+      "--yes",
+      fmt::format("this is estimated at {}{} on the reference machine, more than {:.0f} "
+                  "min (docs/scenario-format.md \"Long runs\"): pass --yes to run it, "
+                  "or shorten duration, raise measurement.T or use fewer vehicles or links",
+                  all.text(), runs > 1 ? fmt::format(" ({:.0f} runs)", runs) : "",
+                  kConsentSeconds / 60));
 }
 
 std::string parse_policy(const std::string& name, const std::string& option) {
@@ -118,6 +119,7 @@ int run_compare(const RunOptions& o, const core::Scenario& base) {
 
 int cmd_run(const RunOptions& o) {
   const core::Scenario s = io::load_scenario(o.scenario, o.overrides);
+  for (const std::string& name : o.compare) parse_policy(name, "--compare");  // before asking
   require_consent(core::estimate_work(s),
                   o.compare.empty() ? 1.0 : static_cast<double>(o.compare.size()), o.yes);
   if (!o.compare.empty()) return run_compare(o, s);

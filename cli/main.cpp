@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
       run_cmd
           ->add_option("--realtime", run.realtime.speed,
                        "Pace dispatch to the wall clock at this speed factor (1 = real time)")
-          ->check(platoon::cli::kFinitePositive);
+          ->check(platoon::cli::finite_number(0, 1e6, true, "(0, 1e6]"));
   // docs/realtime.md: what the OS refuses (no privilege) is a warning, and the run goes on.
   run_cmd
       ->add_option("--rt-priority", run.realtime.priority,
@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
       ->add_option("--spin-us", run.realtime.spin_us,
                    "With --realtime: sleep until this many microseconds before each deadline, "
                    "then spin")
-      ->check(CLI::Range(0.0, 10000.0))
+      ->check(platoon::cli::finite_number(0, 10000, false, "[0, 10000] us"))
       ->needs(realtime);
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print only the output directory");
   run_cmd->add_flag("--yes,-y", run.yes,
@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("--vehicles", verify.vehicles,
                          "Vehicle-count range for --random, A..B (default 2..12)");
   verify_cmd->add_option("--seed", verify.seed, "Seed of the random cases")
-      ->check(platoon::cli::kWholeNumber);
+      ->check(platoon::cli::whole_number(UINT64_MAX, "[0, 2^64 - 1]"));
   verify_cmd->add_option("--duration", verify.duration,
                          "Simulated seconds per random case (default 10)");
   verify_cmd
@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
       ->add_option("--omegas", verify.omegas,
                    "The sweep's frequencies [rad/s] (default 0.1 0.2 0.5 1 2 5); implies "
                    "--frequency-sweep")
-      ->check(CLI::PositiveNumber)
+      ->check(platoon::cli::finite_number(0, 1e3, true, "(0, 1000] rad/s"))
       ->delimiter(',');
 
   platoon::cli::SweepOptions sweep;
@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
   sweep_cmd
       ->add_option("--case", sweep.case_index,
                    "Run case K alone and print its results line (writes nothing)")
-      ->check(platoon::cli::kWholeNumber);
+      ->check(platoon::cli::whole_number(INT64_MAX, "[0, 2^63 - 1]"));
   sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress display");
 
   try {

@@ -28,6 +28,15 @@ using nlohmann::json;
 
 namespace {
 
+// A verify run's cost beyond the run: C5 takes the eigenvalues of the dense N×N H, about
+// 3.5e-8 s × N³ on the reference machine (Eigen's EigenSolver on dense 200-800 matrices,
+// 2026-12-17): 35 s at N = 1000, about 10 h at 10,000. The other claims are linear in the run.
+core::WorkEstimate with_claims(core::WorkEstimate w, std::size_t vehicles) {
+  const double n = static_cast<double>(vehicles);
+  w.seconds += 3.5e-8 * n * n * n;
+  return w;
+}
+
 std::string who(int vehicle) {
   return vehicle ? fmt::format("AV{}", vehicle) : "all";
 }
@@ -143,7 +152,6 @@ int verify_random(const VerifyOptions& o) {
     // fit, or the sweep would run out of memory part-way.
     const core::Scenario largest =
         proofs::random_case(proofs::draw_case(o.seed, hi, hi, o.duration));
-    require_consent(core::estimate_work(largest), o.random, o.yes, sweep::clamp_jobs(o.jobs));
     const double bytes = proofs::recording_bytes(largest) * sweep::clamp_jobs(o.jobs);
     if (bytes > proofs::kMaxRecordingBytes)
       throw core::InputError(
@@ -153,6 +161,11 @@ int verify_random(const VerifyOptions& o) {
                                     sweep::clamp_jobs(o.jobs), hi, o.duration, bytes / (1 << 30)));
   }
   if (!o.policy.empty()) parse_policy(o.policy);  // bad input fails before any work
+  require_consent(
+      with_claims(
+          core::estimate_work(proofs::random_case(proofs::draw_case(o.seed, hi, hi, o.duration))),
+          static_cast<std::size_t>(hi)),
+      o.random, o.yes, sweep::clamp_jobs(o.jobs));
   // A thin alias of a sweep (docs/sweeps.md): the same generator, engine and outputs. The spec
   // it stands for is written to the output folder as sweep.yaml, so `platoon sweep
   // DIR/sweep.yaml --out DIR --resume` continues it and `--case K` reproduces case K.
@@ -206,7 +219,7 @@ int cmd_verify(const VerifyOptions& o) {
   // The run, C3-trend's 6 more, C7-frequency's one per frequency (6 by default); each of
   // C7-frequency's may be longer than the base run (whole periods of the slowest frequency):
   // counted as the base run's cost.
-  require_consent(core::estimate_work(s),
+  require_consent(with_claims(core::estimate_work(s), s.vehicles.size()),
                   1.0 + (o.trend ? 6.0 : 0.0) +
                       (o.frequency_sweep || !o.omegas.empty()
                            ? static_cast<double>(o.omegas.empty() ? 6 : o.omegas.size())

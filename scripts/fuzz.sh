@@ -4,7 +4,7 @@
 # ASan + UBSan; the `fuzz` preset), each target for a bounded time from the seed corpus in
 # fuzz/corpus plus every earlier finding in fuzz/regressions (docs/robustness.md "Fuzzing").
 #   scripts/fuzz.sh [seconds per target, default 60] [target ...]
-# A crash, hang (> 10 s) or leak fails the run; the input is saved under build/fuzz/artifacts/
+# A crash, hang (> 10 s; 60 s in runs over 5 min) or leak fails the run; the input is saved under build/fuzz/artifacts/
 # and should become a regression: copy it into fuzz/regressions/<target>/ (tests/fuzz replays it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,6 +17,11 @@ case "$seconds" in '' | *[!0-9]*)
   exit 2 ;;
 esac
 
+# One input may take 10 s; a long run (over 5 min a target), which shares the machine with
+# builds at nice 19, gets 60 s: its "timeouts" were inputs that got no CPU (each replayed in
+# under 0.3 s).
+timeout=10
+(( seconds > 300 )) && timeout=60
 cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1
@@ -30,7 +35,7 @@ for t in "${targets[@]}"; do
   log=build/fuzz/$t.log
   echo "fuzz.sh: $t for $seconds s (log $log)"
   status=0
-  "$bin" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
+  "$bin" -max_total_time="$seconds" -max_len=8192 -timeout="$timeout" -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$artifacts" \
     "$work" "fuzz/corpus/$t" "fuzz/regressions/$t" > "$log" 2>&1 || status=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

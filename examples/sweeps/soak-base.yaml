@@ -1,5 +1,6 @@
-# The soak's base (docs/verification.md "Soak"): `linear` with a fault of every kind on vehicles
-# 1 and 2, which every random platoon of the soak has; soak.yaml draws their windows and sizes.
+# The soak's base (docs/verification.md "Soak (issue 28)"): `linear` with a fault of every kind
+# but link outages (a random digraph need not have the link) on vehicles 1 and 2, which every
+# random platoon of the soak has; soak.yaml draws some of their windows and sizes.
 base: linear
 duration: 10
 metrics: {t_settle: 5}

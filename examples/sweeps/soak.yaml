@@ -1,6 +1,6 @@
-# The 10,000-case soak of docs/verification.md "Soak" (issue 28): random platoons of 2-12
-# vehicles on random admissible digraphs, every trigger policy, channel losses and every fault
-# kind drawn, 10 s each. scripts/soak.sh runs it on 2 MPI ranks, interrupted and resumed twice,
+# The 10,000-case soak of docs/verification.md "Soak (issue 28)": random platoons of 2-12
+# vehicles on random admissible digraphs, every trigger policy, channel losses and faults
+# drawn, 10 s each. scripts/soak.sh runs it on 2 MPI ranks, interrupted and resumed twice,
 # against an uninterrupted run.
 name: soak
 base: soak-base.yaml

@@ -35,7 +35,13 @@ std::string override_text(const std::string& key, const py::handle& value) {
       py::isinstance<py::dict>(value)) {
     too_many(static_cast<long>(py::len(value)));
     try {
-      return without_nul(py::module_::import("json").attr("dumps")(value).cast<std::string>(), key);
+      // json writes a NUL inside a string as \u0000, which YAML reads back as a NUL.
+      const std::string text = py::module_::import("json").attr("dumps")(value).cast<std::string>();
+      if (text.find("\\u0000") != std::string::npos)
+        throw core::InputError(key,
+                               "contains a NUL character; names, key paths and values "
+                               "cannot");
+      return text;
     } catch (const py::error_already_set& e) {  // a value json cannot write (NaN is fine)
       throw core::InputError(key, std::string("cannot write it as YAML: ") + e.what());
     }

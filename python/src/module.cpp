@@ -101,7 +101,13 @@ T typed(const py::handle& value, const std::string& field, const char* expected)
     }
     return static_cast<T>(v);
   } else {
-    return py::float_(py::reinterpret_borrow<py::object>(value)).cast<T>();
+    PyObject* f = PyNumber_Float(value.ptr());  // 10**400 overflows a double
+    if (f == nullptr) {
+      PyErr_Clear();
+      throw core::InputError(field, std::string("expected ") + expected + ", got " +
+                                        py::repr(value).cast<std::string>() + " (out of range)");
+    }
+    return static_cast<T>(py::reinterpret_steal<py::float_>(f).cast<double>());
   }
 }
 

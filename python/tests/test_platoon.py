@@ -175,7 +175,10 @@ def test_numpy_and_hostile_python_values_are_input_errors():
             (lambda: platoon.Scenario.from_yaml("name: a\0b"), "text"),
             (lambda: platoon.sweep({"cases": 1}, jobs=10**30), "jobs"),  # was RuntimeError
             (lambda: platoon.sweep({"cases": 1}, jobs=0), "jobs"),
-            (lambda: platoon.run(short(1), realtime={"speed": 1, "cpu": 10**30}), "realtime.cpu")]:
+            (lambda: platoon.run(short(1), realtime={"speed": 1, "cpu": 10**30}), "realtime.cpu"),
+            (lambda: platoon.run(short(1), realtime=10**400), "realtime"),
+            (lambda: s.set("faults.sensor_dropouts", [{"vehicle": "a\0b"}]),
+             "faults.sensor_dropouts")]:
         with pytest.raises(platoon.InputError) as e:
             call()
         assert e.value.field == field, (field, str(e.value))

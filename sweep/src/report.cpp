@@ -10,10 +10,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "platoon/core/error.hpp"
 #include "platoon/io/output.hpp"
@@ -113,35 +115,66 @@ struct Inputs {
 
 // summary.json and results.jsonl, every field the report uses checked (nlohmann's type errors
 // become InputError naming the file and line).
+// A count: a whole number within int's range (get<int> of 1e30 would be undefined).
+void expect_count(const json& j, const char* key) {
+  const json& v = j.at(key);
+  if (!v.is_number_integer() || v.get<std::int64_t>() < 0 ||
+      v.get<std::int64_t>() > std::numeric_limits<int>::max())
+    throw core::InputError("--report",
+                           std::string("'") + key + "' must be a whole number, got " + v.dump());
+}
+// A claim id goes into gnuplot's script and the HTML: only what registered ids are made of.
+void expect_claim_id(const std::string& id) {
+  const bool ok = !id.empty() && id.size() <= 40 &&
+                  id.find_first_not_of(
+                      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                      "0123456789_.+-") == std::string::npos;
+  if (!ok) throw std::domain_error("not a claim id: " + json(id).dump());
+}
+// The checks of `check`, their errors naming `where`.
+template <class F>
+void at_place(const std::string& where, F&& check) {
+  try {
+    check();
+  } catch (const json::exception& e) {
+    throw core::InputError("--report", where + ": " + e.what());
+  } catch (const std::domain_error& e) {
+    throw core::InputError("--report", where + ": " + e.what());
+  }
+}
+
 Inputs read_inputs(const fs::path& dir) {
   Inputs in;
   const std::string summary_file = (dir / "summary.json").string();
-  try {
-    in.summary = parse_json(io::read_file(dir / "summary.json"), summary_file);
-    (void)in.summary.at("cases").get<std::size_t>();
-    for (const char* key : {"failing_cases", "diverged", "invalid"})
-      (void)in.summary.at(key).get<int>();
+  in.summary = parse_json(io::read_file(dir / "summary.json"), summary_file);
+  at_place(summary_file, [&] {
+    for (const char* key : {"cases", "failing_cases", "diverged", "invalid"})
+      expect_count(in.summary, key);
     for (const auto& [id, c] : in.summary.at("claims").items()) {
-      (void)c.at("cases").get<int>(), (void)c.at("passed").get<int>();
+      expect_claim_id(id);
+      expect_count(c, "cases");
+      expect_count(c, "passed");
       (void)c.at("pass_rate").get<double>();
       const json& w = c.at("worst");
-      (void)w.at("index").get<std::uint64_t>(), (void)w.at("what").get<std::string>();
+      if (!w.at("index").is_number_unsigned())
+        throw std::domain_error("worst.index must be a case index");
+      (void)w.at("what").get<std::string>();
     }
     for (const char* key : {"triggering_ratio_percent", "min_inter_event_time"})
       if (in.summary.contains(key) && !in.summary[key].is_null())
         for (const char* q : {"min", "p05", "median", "p95", "max"})
           (void)in.summary[key].at(q).get<double>();
-  } catch (const json::exception& e) {
-    throw core::InputError("--report", summary_file + ": " + e.what());
-  }
+  });
   const std::string results_file = (dir / "results.jsonl").string();
   std::istringstream lines(io::read_file(dir / "results.jsonl"));
   std::size_t number = 0;
   for (std::string text; std::getline(lines, text);) {
     const std::string where = results_file + " line " + std::to_string(++number);
-    try {
-      const json l = parse_json(text, where);
+    const json l = parse_json(text, where);
+    at_place(where, [&] {
       Point p;
+      if (!l.at("index").is_number_unsigned())
+        throw std::domain_error("index must be a case index");
       p.index = l.at("index").get<std::uint64_t>();
       p.n = param(l, "vehicles");
       if (l.contains("triggering_ratio_percent")) {
@@ -158,14 +191,22 @@ Inputs read_inputs(const fs::path& dir) {
       if (l.contains("min_inter_event_time") && l["min_inter_event_time"].is_number())
         p.interval = l["min_inter_event_time"].get<double>();
       if (l.contains("claims"))
-        for (const auto& [id, c] : l["claims"].items())
+        for (const auto& [id, c] : l["claims"].items()) {
+          expect_claim_id(id);
+          expect_count(c, "asserted");
           if (c.at("asserted").get<int>() > 0) p.pass[id] = c.at("pass").get<bool>();
+        }
       in.pts.push_back(std::move(p));
-    } catch (const json::exception& e) {
-      throw core::InputError("--report", where + ": " + e.what());
-    }
+    });
   }
   return in;
+}
+
+// `text` as one word of sh, whatever it holds ('…', each ' as '\'').
+std::string shell_quoted(const std::string& text) {
+  std::string q = "'";
+  for (const char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
 }
 
 }  // namespace
@@ -263,7 +304,8 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
            "'Pareto-optimal'\n");
     io::write_file_atomic(dir / "report.gp", gp);
     written.push_back("report.gp");
-    const std::string cmd = "cd '" + dir.string() + "' && gnuplot report.gp 2> report.gp.log";
+    const std::string cmd =
+        "cd " + shell_quoted(dir.string()) + " && gnuplot report.gp 2> report.gp.log";
     if (std::system(cmd.c_str()) != 0)
       throw std::runtime_error("gnuplot failed on the report's figures: " +
                                io::read_file(dir / "report.gp.log"));
@@ -277,28 +319,30 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
       "figure{margin:2em 0}</style></head><body>\n";
   h += fmt::format(
       "<h1>Sweep report: {}</h1>\n<p>{} cases: {} failing, {} diverged, {} invalid.</p>\n",
-      html_escape(dir.filename().string()), summary["cases"].get<std::size_t>(),
-      summary["failing_cases"].get<int>(), summary["diverged"].get<int>(),
-      summary["invalid"].get<int>());
+      html_escape(final_dir.filename().string()), summary.at("cases").get<std::size_t>(),
+      summary.at("failing_cases").get<int>(), summary.at("diverged").get<int>(),
+      summary.at("invalid").get<int>());
   h += "<h2>Claims</h2>\n<table><tr><th>claim</th><th>cases</th><th>passed</th><th>pass rate</th>"
        "<th>worst margin</th><th>worst case</th><th class='l'>quantity</th></tr>\n";
-  for (const auto& [id, c] : summary["claims"].items()) {
-    const json& w = c["worst"];
+  for (const auto& [id, c] : summary.at("claims").items()) {
+    const json& w = c.at("worst");
     h += fmt::format(
         "<tr><td class='l'>{}</td><td>{}</td><td>{}</td><td>{:.1f} %</td><td>{}</td>"
         "<td>{}</td><td class='l'>{}</td></tr>\n",
-        html_escape(id), c["cases"].get<int>(), c["passed"].get<int>(),
-        100.0 * c["pass_rate"].get<double>(),
-        w["margin"].is_number() ? fmt::format("{:.4g}", w["margin"].get<double>()) : "n/a",
-        w["index"].get<std::uint64_t>(), html_escape(w["what"].get<std::string>()));
+        html_escape(id), c.at("cases").get<int>(), c.at("passed").get<int>(),
+        100.0 * c.at("pass_rate").get<double>(),
+        w.contains("margin") && w.at("margin").is_number()
+            ? fmt::format("{:.4g}", w.at("margin").get<double>())
+            : "n/a",
+        w.at("index").get<std::uint64_t>(), html_escape(w.at("what").get<std::string>()));
   }
   h += "</table>\n<h2>Distributions</h2>\n<table><tr><th class='l'>quantity</th><th>min</th>"
        "<th>5 %</th><th>median</th><th>95 %</th><th>max</th></tr>\n";
   for (const auto& [key, label] :
        {std::pair{"triggering_ratio_percent", "triggering ratio [% of samples, per vehicle]"},
         std::pair{"min_inter_event_time", "min inter-event time [s, per case]"}}) {
-    const json& q = summary[key];
-    if (q.is_null()) continue;
+    if (!summary.contains(key) || summary.at(key).is_null()) continue;
+    const json& q = summary.at(key);
     h += fmt::format(
         "<tr><td class='l'>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td>"
         "<td>{:.4g}</td><td>{:.4g}</td></tr>\n",
@@ -329,12 +373,14 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
     if (std::error_code ec; fs::is_directory(final_dir / name, ec))
       throw core::InputError("--report", "'" + (final_dir / name).string() +
                                              "' is a directory; the report writes a file there");
-  for (const std::string& name : written) {
+  for (std::size_t k = 0; k < written.size(); ++k) {
     std::error_code ec;
-    fs::rename(dir / name, final_dir / name, ec);
-    if (ec)
-      throw core::InputError("--report",
-                             "cannot write '" + (final_dir / name).string() + "': " + ec.message());
+    fs::rename(dir / written[k], final_dir / written[k], ec);
+    if (ec) {  // the files already moved go too: no half report
+      for (std::size_t m = 0; m < k; ++m) fs::remove(final_dir / written[m], ec);
+      throw core::InputError(
+          "--report", "cannot write '" + (final_dir / written[k]).string() + "': " + ec.message());
+    }
   }
   return written;
 }

@@ -163,19 +163,25 @@ SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o) {
     io::write_file_atomic(spec_copy, spec.text);
   }
 
-  std::vector<json> done =
-      fs::exists(results) ? detail::read_results(results, spec) : std::vector<json>{};
-  write_lines(results, done);  // without a cut-off last line, so appends start on a fresh line
   std::vector<bool> have(spec.cases, false);
-  for (const json& l : done) have[l["index"].get<std::uint64_t>()] = true;
+  std::uint64_t done_before = 0;
+  {
+    // The kept lines are on disk again by the end of this block and not held while the cases
+    // run: the soak's resumed ranks held ~100 MB for 10^4 of them (docs/verification.md).
+    const std::vector<json> done =
+        fs::exists(results) ? detail::read_results(results, spec) : std::vector<json>{};
+    write_lines(results, done);  // without a cut-off last line: appends start on a fresh line
+    for (const json& l : done) have[l["index"].get<std::uint64_t>()] = true;
+    done_before = done.size();
+  }
   std::vector<std::uint64_t> todo;
   for (std::uint64_t k = 0; k < spec.cases; ++k)
     if (!have[k]) todo.push_back(k);
 
   SweepResult r;
   r.cases = spec.cases;
-  r.done_before = done.size();
-  detail::Progress progress(spec.cases, done.size(), o.progress);
+  r.done_before = done_before;
+  detail::Progress progress(spec.cases, done_before, o.progress);
   {
     LineFile out(results), timing(dir / "timing.jsonl");
     const detail::Record record = [&](const Outcome& oc, int worker) {

@@ -131,14 +131,22 @@ TEST(HostileInput, LateAndLaxRefusals) {
        "topology.random.extra_edge_probability: 0.2 draws N(N-1)p = 1799400 edges"},
       {"run " + (dir / "deep.yaml").string() + out_, "levels deep"},
       {"run linear --realtime nan" + short_ + out_,
-       "--realtime: must be a finite number > 0, got 'nan'"},
-      {"run linear --realtime inf" + short_ + out_, "--realtime: must be a finite number > 0"},
+       "--realtime: must be a finite number in (0, 1e6], got 'nan'"},
+      {"run linear --realtime inf" + short_ + out_,
+       "--realtime: must be a finite number in (0, 1e6]"},
       {"run linear --out ''", "--out: must be a path"},
       {"verify linear --json ''", "--json: must be a path"},
       {"verify --random 2 --seed -1" + out_, "--seed: must be a whole number in [0, 2^64 - 1]"},
       {"verify --random 2 --seed 1e3" + out_, "--seed: must be a whole number"},
+      {"run linear --realtime 1 --spin-us nan" + short_ + out_,
+       "--spin-us: must be a finite number"},
+      {"run linear --realtime 1e300" + short_ + out_,
+       "--realtime: must be a finite number in (0, 1e6]"},
+      {"verify cacc-string --omegas nan", "--omegas: must be a finite number"},
+      {"sweep x.yaml --case 18446744073709551615",
+       "--case: must be a whole number in [0, 2^63 - 1]"},
       {"sweep " + std::string(PLATOON_SOURCE_DIR) + "/examples/sweeps/throughput.yaml --case -1",
-       "--case: must be a whole number in [0, 2^64 - 1], got '-1'"},
+       "--case: must be a whole number in [0, 2^63 - 1], got '-1'"},
       {"sweep --report ''", "--report: must be a path"},
       // Item 8: admitted, but an hour's work: the estimate, and --yes to run it anyway.
       {"run linear --set duration=1e6" + out_,
@@ -147,7 +155,7 @@ TEST(HostileInput, LateAndLaxRefusals) {
        "--set integrator.h_max=1e-5 --set duration=10000" +
            out_,
        "pass --yes to run it"},
-      {"verify --random 100 --vehicles 900..1000 --duration 100" + out_, "(100 runs)"},
+      {"verify --random 100000 --vehicles 12..12 --duration 100 -j 1" + out_, "(100000 runs)"},
   };
   for (const auto& c : cases) {
     const Result r = run(c.args);

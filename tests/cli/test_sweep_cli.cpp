@@ -219,8 +219,8 @@ TEST(SweepCli, HugeSpecsAreValidatedInLinearTimeOrRefused) {
   };
   spec("ok.yaml", 90000);  // 720 kB
   Result r = run_in(dir, "sweep ok.yaml --case 1");
-  EXPECT_NE(r.code, 2) << r.err;  // accepted: the case ran (3 when a claim fails)
-  spec("big.yaml", 150000);       // 1.2 MB
+  EXPECT_TRUE(r.code == 0 || r.code == 3) << r.code << ": " << r.err;  // accepted: it ran
+  spec("big.yaml", 150000);                                            // 1.2 MB
   r = run_in(dir, "sweep big.yaml --case 1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("at most 1 MiB"), std::string::npos) << r.err;
