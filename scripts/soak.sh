@@ -5,6 +5,7 @@
 # by SIGINT twice and resumed — and the two folders' results.jsonl, summary.json and failing
 # cases compared byte for byte. The ranks' resident memory is sampled every 2 s.
 #   bash scripts/soak.sh [OUT, default out/soak] [CASES, default the spec's 10000]
+#   SOAK_REUSE_SECONDS=S bash scripts/soak.sh OUT   (keep OUT's uninterrupted run, which took S s)
 # Not part of CI (about 40 min on 2 cores): a documented command.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -39,11 +40,20 @@ sample() {
   done
 }
 
-start=$(date +%s)
-rm -rf "$out/threads" "$out/ranks" "$out/stop"
-"$single" sweep "$spec" -q -j 2 --out "$out/threads" >> "$log" 2>&1 || ok $? || exit 1
-ref=$(($(date +%s) - start))
-echo "soak: uninterrupted on 2 threads: $ref s" | tee -a "$log"
+rm -rf "$out/ranks" "$out/stop"
+if [[ -n "${SOAK_REUSE_SECONDS:-}" && -s "$out/threads/summary.json" ]]; then
+  # SOAK_REUSE_SECONDS=982: the uninterrupted run of an earlier soak in OUT is kept (it took
+  # that long), and only the interrupted one runs again.
+  case "$SOAK_REUSE_SECONDS" in *[!0-9]* | 0*) echo "soak: SOAK_REUSE_SECONDS must be a whole number >= 1" >&2; exit 2 ;; esac
+  ref=$SOAK_REUSE_SECONDS
+  echo "soak: the uninterrupted run in $out/threads is reused ($ref s)" | tee -a "$log"
+else
+  start=$(date +%s)
+  rm -rf "$out/threads"
+  "$single" sweep "$spec" -q -j 2 --out "$out/threads" >> "$log" 2>&1 || ok $? || exit 1
+  ref=$(($(date +%s) - start))
+  echo "soak: uninterrupted on 2 threads: $ref s" | tee -a "$log"
+fi
 
 : > "$out/rss.txt"
 sample >> "$out/rss.txt" &  # both it and the phase marks append
