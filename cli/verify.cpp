@@ -147,25 +147,20 @@ int verify_random(const VerifyOptions& o) {
     throw core::InputError("--random", "must be in [1, 100000]");
   if (!(o.duration >= 1.0 && o.duration <= 1000.0))
     throw core::InputError("--duration", "must be in [1, 1000] s");
-  {
-    // Every thread holds one recording at a time: the largest case times the thread count must
-    // fit, or the sweep would run out of memory part-way.
-    const core::Scenario largest =
-        proofs::random_case(proofs::draw_case(o.seed, hi, hi, o.duration));
-    const double bytes = proofs::recording_bytes(largest) * sweep::clamp_jobs(o.jobs);
-    if (bytes > proofs::kMaxRecordingBytes)
-      throw core::InputError(
-          "--vehicles", fmt::format("{} threads of {}-vehicle cases of {} s would record {:.1f} "
-                                    "GiB at once, more than 4 GiB: fewer vehicles, a shorter "
-                                    "--duration or fewer --jobs",
-                                    sweep::clamp_jobs(o.jobs), hi, o.duration, bytes / (1 << 30)));
-  }
+  // The largest case (hi vehicles) bounds both the memory and the time. Every thread holds one
+  // recording at a time: the largest case times the thread count must fit, or the sweep would
+  // run out of memory part-way.
+  const core::Scenario largest = proofs::random_case(proofs::draw_case(o.seed, hi, hi, o.duration));
+  const double bytes = proofs::recording_bytes(largest) * sweep::clamp_jobs(o.jobs);
+  if (bytes > proofs::kMaxRecordingBytes)
+    throw core::InputError(
+        "--vehicles", fmt::format("{} threads of {}-vehicle cases of {} s would record {:.1f} "
+                                  "GiB at once, more than 4 GiB: fewer vehicles, a shorter "
+                                  "--duration or fewer --jobs",
+                                  sweep::clamp_jobs(o.jobs), hi, o.duration, bytes / (1 << 30)));
   if (!o.policy.empty()) parse_policy(o.policy);  // bad input fails before any work
-  require_consent(
-      with_claims(
-          core::estimate_work(proofs::random_case(proofs::draw_case(o.seed, hi, hi, o.duration))),
-          static_cast<std::size_t>(hi)),
-      o.random, o.yes, sweep::clamp_jobs(o.jobs));
+  require_consent(with_claims(core::estimate_work(largest), static_cast<std::size_t>(hi)), o.random,
+                  o.yes, sweep::clamp_jobs(o.jobs));
   // A thin alias of a sweep (docs/sweeps.md): the same generator, engine and outputs. The spec
   // it stands for is written to the output folder as sweep.yaml, so `platoon sweep
   // DIR/sweep.yaml --out DIR --resume` continues it and `--case K` reproduces case K.

@@ -5,13 +5,8 @@
 #   bash scripts/mpi_smoke.sh        (after cmake --build --preset release and --preset mpi)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-single="$root/build/release/cli/platoon"
-mpi="$root/build/mpi/cli/platoon"
-for b in "$single" "$mpi"; do
-  [[ -x "$b" ]] || { echo "mpi_smoke: $b is missing (build the release and mpi presets)" >&2; exit 2; }
-done
-run_mpi=(mpirun --oversubscribe -n 2)
-[[ "$(id -u)" == 0 ]] && run_mpi+=(--allow-run-as-root)
+# shellcheck source=scripts/mpi_builds.sh
+source "$root/scripts/mpi_builds.sh"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 cat > "$tmp/spec.yaml" <<'YAML'

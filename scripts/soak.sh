@@ -9,11 +9,8 @@
 # Not part of CI (about 40 min on 2 cores): a documented command.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-single="$root/build/release/cli/platoon"
-mpi="$root/build/mpi/cli/platoon"
-for b in "$single" "$mpi"; do
-  [[ -x "$b" ]] || { echo "soak: $b is missing (build the release and mpi presets)" >&2; exit 2; }
-done
+# shellcheck source=scripts/mpi_builds.sh
+source "$root/scripts/mpi_builds.sh"
 out="${1:-out/soak}"
 cases="${2:-}"
 mkdir -p "$out"
@@ -24,8 +21,6 @@ if [[ -n "$cases" ]]; then
   cp "$root/examples/sweeps/soak-base.yaml" "$out/"
   spec="$out/soak.yaml"
 fi
-run_mpi=(mpirun --oversubscribe -n 2)
-[[ "$(id -u)" == 0 ]] && run_mpi+=(--allow-run-as-root)
 log="$out/soak.log"
 : > "$log"
 ok() { [[ $1 == 0 || $1 == 3 ]]; }  # 3: some case failed a claim, which is data here
