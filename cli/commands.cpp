@@ -236,10 +236,12 @@ std::string range_text(const core::Parameter& p) {
   const std::string r = fmt::format("{}{}, {}{}", p.lo_open ? "(" : "[", core::number_text(p.lo),
                                     core::number_text(p.hi), p.hi_open ? ")" : "]");
   if (p.kind == core::ParameterKind::pair) return r + " each";
+  if (p.kind == core::ParameterKind::matrix) return r + " each entry";
   if (p.kind == core::ParameterKind::integer) return r + ", whole";
   return r;
 }
 std::string default_text(const core::Parameter& p) {
+  if (p.kind == core::ParameterKind::matrix) return "none";
   if (p.kind == core::ParameterKind::pair)
     return fmt::format("[{}, {}]", core::number_text(p.default_value[0]),
                        core::number_text(p.default_value[1]));

@@ -6,5 +6,5 @@ platoon_add_library(core
           src/faults/radio_outages.cpp src/faults/sensor_dropouts.cpp src/faults/sensor_biases.cpp
           src/faults/sensor_spikes.cpp src/faults/force_pulses.cpp
           src/plant_registry.cpp src/plants/point_mass.cpp src/plants/linear_lag.cpp
-          src/controller_registry.cpp src/controllers/paper.cpp src/controllers/paper_law.cpp src/controllers/cacc.cpp
+          src/controller_registry.cpp src/controllers/paper.cpp src/controllers/paper_law.cpp src/controllers/cacc.cpp src/controllers/lti.cpp
   DEPS Eigen3::Eigen Boost::graph)

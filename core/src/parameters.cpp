@@ -90,6 +90,12 @@ const DeclaredParameter* find_parameter(std::string_view path) {
   return nullptr;
 }
 
+bool Matrix::operator==(const Matrix& o) const noexcept {
+  return rows == o.rows && cols == o.cols && entries.size() == o.entries.size() &&
+         (entries.empty() ||
+          std::memcmp(entries.data(), o.entries.data(), entries.size() * sizeof(double)) == 0);
+}
+
 double ParameterValues::number(std::string_view path) const {
   return pair(path)[0];
 }
@@ -101,17 +107,42 @@ std::array<double, 2> ParameterValues::pair(std::string_view path) const {
   return d->parameter->default_value;
 }
 
+const Matrix& ParameterValues::matrix(std::string_view path) const {
+  if (const auto it = matrices_.find(path); it != matrices_.end()) return it->second;
+  if (!find_parameter(path)) undeclared(path);
+  static const Matrix none;
+  return none;
+}
+
 void ParameterValues::set(std::string_view path, std::array<double, 2> value) {
   if (!find_parameter(path)) undeclared(path);
   values_.insert_or_assign(std::string(path), value);
+}
+
+void ParameterValues::set_matrix(std::string_view path, Matrix value) {
+  if (!find_parameter(path)) undeclared(path);
+  matrices_.insert_or_assign(std::string(path), std::move(value));
 }
 
 std::array<double, 2>& ParameterValues::slot(const DeclaredParameter& d) {
   return values_.try_emplace(d.path, d.parameter->default_value).first->second;
 }
 
+Matrix& ParameterValues::matrix_slot(const DeclaredParameter& d) {
+  return matrices_.try_emplace(d.path).first->second;
+}
+
+bool ParameterValues::is_default(const DeclaredParameter& d) const {
+  if (d.parameter->kind == ParameterKind::matrix) return matrix(d.path).empty();
+  return pair(d.path) == d.parameter->default_value;
+}
+
 bool ParameterValues::operator==(const ParameterValues& o) const {
   for (const DeclaredParameter& d : declared_parameters()) {
+    if (d.parameter->kind == ParameterKind::matrix) {
+      if (!(matrix(d.path) == o.matrix(d.path))) return false;
+      continue;
+    }
     const std::array<double, 2> a = pair(d.path), b = o.pair(d.path);
     // Bit for bit where NaN is involved too: a scenario with a NaN gain equals itself.
     if (std::memcmp(a.data(), b.data(), sizeof a) != 0 && a != b) return false;
@@ -146,9 +177,31 @@ void check_parameter_value(const std::string& path, const Parameter& p, std::arr
   }
 }
 
+void check_matrix_value(const std::string& path, const Parameter& p, const Matrix& m,
+                        std::vector<std::string>& errors) {
+  std::vector<std::string> bad;
+  for (int r = 0; r < m.rows && bad.size() < 20; ++r)
+    for (int c = 0; c < m.cols && bad.size() < 20; ++c) {
+      Parameter entry = p;
+      entry.kind = ParameterKind::number;
+      std::string f = path;  // appended piecewise (GCC 12's -Wrestrict, as above)
+      f += '[';
+      f += std::to_string(r);
+      f += "][";
+      f += std::to_string(c);
+      f += ']';
+      check_parameter_value(f, entry, {m(r, c), 0.0}, bad);
+    }
+  errors.insert(errors.end(), bad.begin(), bad.end());
+}
+
 void check_declared_parameters(const ParameterValues& values, std::vector<std::string>& errors) {
-  for (const DeclaredParameter& d : declared_parameters())
-    check_parameter_value(d.path, *d.parameter, values.pair(d.path), errors);
+  for (const DeclaredParameter& d : declared_parameters()) {
+    if (d.parameter->kind == ParameterKind::matrix)
+      check_matrix_value(d.path, *d.parameter, values.matrix(d.path), errors);
+    else
+      check_parameter_value(d.path, *d.parameter, values.pair(d.path), errors);
+  }
 }
 
 }  // namespace platoon::core

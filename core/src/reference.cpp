@@ -18,6 +18,13 @@ ReferenceAxis::ReferenceAxis(const ReferenceAxisSpec& spec) {
       continue;
     }
     const bool q = s.kind == Kind::quintic;
+    if (s.kind == Kind::ramp) {  // p = p0 + v0 τ + a τ²/2, a = (v1 − v0)/D
+      pieces_.push_back({t, t + D, p, v, s.v_end, Kind::ramp, 0.0, 0.0});
+      p += 0.5 * (v + s.v_end) * D;
+      v = s.v_end;
+      t += D;
+      continue;
+    }
     const double v1 = q ? s.v_end : v;
     pieces_.push_back({t, t + D, p, v, v1, s.kind, 0.0, 0.0});
     // Exact end position: ∫ v0 + (v1 − v0) s(τ) dt = v0 D + (v1 − v0) D ∫₀¹ s = (v0 + v1) D / 2.
@@ -41,6 +48,10 @@ ReferenceSample ReferenceAxis::at(double t) const noexcept {
             pc.amplitude * pc.omega * c};
   }
   const double D = pc.t1 - pc.t0;
+  if (pc.kind == SpeedSegment::Kind::ramp) {
+    const double a = (pc.v1 - pc.v0) / D;
+    return {pc.p0 + pc.v0 * dt + 0.5 * a * dt * dt, pc.v0 + a * dt, a};
+  }
   const double tau = dt / D;
   const double dv = pc.v1 - pc.v0;
   return {pc.p0 + pc.v0 * dt + dv * D * quintic_s_integral(tau), pc.v0 + dv * quintic_s(tau),

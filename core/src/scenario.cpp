@@ -107,8 +107,80 @@ Scenario cacc_string_scenario(int n) {
   return s;
 }
 
+namespace {
+
+// docs/model.md §14: the `lti` family's example, the CACC law of Ploeg et al. (docs/model.md
+// §13) on four frictionless point masses (p̈ = u, the drive-line lag τ = 0), written as its gain
+// matrix in the rate form, h ξ̇ = −ξ + k_p e + k_d ė + u_{i−1}, ū = ξ:
+//   AVi (i ≥ 2): e = (g − d_r) − h v_i, ė = ġ − h a_i (the range sensor; a_i = u_i), u_{i−1} from
+//     AV(i−1)'s packets;
+//   AV1: e = r − q_1, ė = ṙ − v_1, and r̈ in place of u_{i−1}, with k_p = 1, k_d = 2 and a filter
+//     of 0.05 s in place of h (the law of cacc-string's AV1, filtered);
+// the followers' k_p = 0.2 /s², k_d = 0.7 /s, h = 0.5 s (cacc-string's). The chain starts on its
+// spacing policy at 20 m/s; the leader accelerates at 1 m/s² for 5 s and brakes at 2 m/s² for 4 s
+// (two `ramp` segments).
+Scenario lti_cacc_scenario() {
+  constexpr int n = 4;
+  constexpr double k_p = 0.2, k_d = 0.7, h = 0.5, v0 = 20.0, d_r = 10.0;
+  constexpr double lead_kp = 1.0, lead_kd = 2.0, lead_h = 0.05;
+  Scenario s;
+  s.name = "lti-cacc";
+  s.duration = 30.0;
+  s.controller.family = "lti";
+  s.plant.disturbance = {0, 0.4, 0, 2.1, 0, 0.3, 0};  // none: the plant is linear
+  s.plant.k_y = 0.0;  // no lateral damping: p̈ = u on both axes (with c_r = cda = 0 below)
+  s.measurement.zeta_bar = 0.0;  // as cacc-string: the manoeuvre, not the noise, drives the errors
+  s.channel.delay = 0.02;
+  s.trigger.policy = "periodic";
+  s.trigger.T_p = 0.01;
+  s.metrics.min_distance = 5.0;
+  s.reference_x = {0.0,
+                   v0,
+                   {{SpeedSegment::Kind::hold, 5.0, 0.0},
+                    {SpeedSegment::Kind::ramp, 5.0, 25.0},
+                    {SpeedSegment::Kind::hold, 10.0, 0.0},
+                    {SpeedSegment::Kind::ramp, 4.0, 17.0}}};
+  s.reference_y = {0.0, 0.0, {}};
+  s.vehicles.resize(n);
+  const int cols = 3 * (n + 1) + 3, gap = 3 * (n + 1), xi = gap + 2;
+  Matrix K{n, cols, std::vector<double>(static_cast<std::size_t>(n * cols))};
+  const auto at = [&](int r, int c) -> double& {
+    return K.entries[static_cast<std::size_t>(r * cols + c)];
+  };
+  for (int i = 0; i < n; ++i) {
+    VehicleSpec& v = s.vehicles[static_cast<std::size_t>(i)];
+    v.c_r = 0.0;
+    v.cda = 0.0;
+    v.p0 = v.p_hat0 = {0.0 - (d_r + h * v0) * i, 0.0};  // on the spacing policy; no −0
+    v.v0 = v.v_hat0 = {v0, 0.0};
+    v.delta = {0.0 - d_r * i, 0.0};
+    const int own = 3 * (i + 1);
+    if (i == 0) {                   // a faster filter and stiffer gains on the reference
+      at(0, 0) = lead_kp / lead_h;  // r, ṙ, r̈
+      at(0, 1) = lead_kd / lead_h;
+      at(0, 2) = 1.0 / lead_h;
+      at(0, own) = -lead_kp / lead_h;
+      at(0, own + 1) = -lead_kd / lead_h;
+      at(0, xi) = -1.0 / lead_h;
+      continue;
+    }
+    at(i, gap) = k_p / h;
+    at(i, gap + 1) = k_d / h;
+    at(i, own + 1) = -k_p;       // k_p (−h v_i) / h
+    at(i, own + 2) = -k_d;       // k_d (−h a_i) / h
+    at(i, 3 * i + 2) = 1.0 / h;  // u_{i−1}
+    at(i, xi) = -1.0 / h;
+  }
+  s.parameters.set_matrix("controller.lti.K", std::move(K));
+  s.parameters.set("controller.lti.rate", 1.0);
+  s.parameters.set("controller.lti.h", h);
+  return s;
+}
+
+}  // namespace
+
 std::vector<std::string> builtin_scenario_names() {
-  return {"linear", "linear-queue", "cacc-string"};
+  return {"linear", "linear-queue", "cacc-string", "lti-cacc"};
 }
 
 namespace {
@@ -134,6 +206,7 @@ Scenario builtin_scenario(const std::string& name) {
   if (name == "linear") return linear_scenario();
   if (name == "linear-queue") return linear_queue_scenario();
   if (name == "cacc-string") return cacc_string_scenario(8);
+  if (name == "lti-cacc") return lti_cacc_scenario();
   if (const int n = cacc_string_size(name); n >= 0) {  // the same chain with N vehicles
     if (n < 2 || n > 1000)
       throw InputError("scenario",
@@ -142,7 +215,7 @@ Scenario builtin_scenario(const std::string& name) {
   }
   throw InputError("scenario", "unknown built-in scenario '" + name +
                                    "' (built-ins: linear, linear-queue, cacc-string, "
-                                   "cacc-string-N for N in [2, 1000])");
+                                   "cacc-string-N for N in [2, 1000], lti-cacc)");
 }
 
 namespace {
@@ -200,12 +273,12 @@ void check_reference(Checker& c, const std::string& f, const ReferenceAxisSpec& 
     const std::string g = f + ".segments[" + std::to_string(k) + "]";
     c.positive(g + ".duration", r.segments[k].duration, 1e7, "s");
     const SpeedSegment& sg = r.segments[k];
-    if (sg.kind == SpeedSegment::Kind::quintic)
+    if (sg.kind == SpeedSegment::Kind::quintic || sg.kind == SpeedSegment::Kind::ramp)
       c.finite(g + ".v_end", sg.v_end, 200, "m/s");
     else if (sg.v_end != 0.0)  // it would be ignored, and lost from scenario.yaml
       c.errors.push_back(g + ".v_end: a " + std::string(to_string(sg.kind)) +
                          " segment does not ramp to a speed; v_end is only for kind: quintic "
-                         "(got " +
+                         "or ramp (got " +
                          num(sg.v_end) + ")");
     if (sg.kind == SpeedSegment::Kind::sine) {
       c.finite(g + ".amplitude", sg.amplitude, 200, "m/s");

@@ -56,6 +56,8 @@ struct Reader {
         throw InputError(path, "expected a list of 2 numbers [x, y], got " + shown(n));
       convert(n[0], path + "[0]", out[0]);
       convert(n[1], path + "[1]", out[1]);
+    } else if constexpr (std::is_same_v<T, core::Matrix>) {
+      convert_matrix(n, path, out);
     } else if constexpr (std::is_same_v<T, std::string>) {
       if (!n.IsScalar()) throw InputError(path, "expected a string, got " + shown(n));
       out = n.Scalar();
@@ -77,6 +79,41 @@ struct Reader {
         throw InputError(path, "expected a number, got " + shown(n));
       out = v;
     }
+  }
+
+  // A list of rows, each a list of numbers of one length: [[0, 1], [-2, 3]]; a single row may
+  // be written [[1, -4]]. An empty list is the empty matrix (not given).
+  static void convert_matrix(const YAML::Node& n, const std::string& path, core::Matrix& out) {
+    const std::string form =
+        "expected a matrix: a list of rows, each a list of numbers, such "
+        "as [[0, 1], [-2, 3]], got ";
+    if (!n.IsSequence()) throw InputError(path, form + shown(n));
+    core::Matrix m;
+    m.rows = static_cast<int>(std::min<std::size_t>(n.size(), core::Matrix::kMaxRows + 1));
+    if (m.rows > core::Matrix::kMaxRows)
+      throw InputError(path, "has more than " + std::to_string(core::Matrix::kMaxRows) + " rows");
+    for (int r = 0; r < m.rows; ++r) {
+      const YAML::Node row = n[static_cast<std::size_t>(r)];
+      const std::string at = path + "[" + std::to_string(r) + "]";
+      if (!row.IsSequence())
+        throw InputError(at, "expected a row: a list of numbers, got " + shown(row));
+      if (row.size() > core::Matrix::kMaxCols)
+        throw InputError(at,
+                         "has more than " + std::to_string(core::Matrix::kMaxCols) + " entries");
+      if (r == 0) {
+        if (row.size() == 0) throw InputError(at, "expected a row of at least one number, got []");
+        m.cols = static_cast<int>(row.size());
+      } else if (static_cast<int>(row.size()) != m.cols) {
+        throw InputError(at, "has " + std::to_string(row.size()) + " entries, row 0 has " +
+                                 std::to_string(m.cols) + " (every row of a matrix has as many)");
+      }
+      for (int c = 0; c < m.cols; ++c) {
+        double v = 0;
+        convert(row[static_cast<std::size_t>(c)], at + "[" + std::to_string(c) + "]", v);
+        m.entries.push_back(v);
+      }
+    }
+    out = std::move(m);
   }
 
   YAML::Node lookup(const char* key, bool required) {

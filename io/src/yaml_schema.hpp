@@ -66,12 +66,18 @@ void visit_parameters(V& v, core::Scenario& s, std::string_view section) {
   } else {
     const auto& all = core::declared_parameters();
     const auto one = [&](const core::DeclaredParameter& d) {
-      visit_value(v, *d.parameter, s.parameters.slot(d), /*required=*/false);
+      if (d.parameter->kind != core::ParameterKind::matrix) {
+        visit_value(v, *d.parameter, s.parameters.slot(d), /*required=*/false);
+        return;
+      }
+      core::Matrix& m = s.parameters.matrix_slot(d);
+      const std::string key(d.parameter->key);
+      if (!V::writing || !m.empty()) v.optional(key.c_str(), m, core::Matrix{});
     };
     const auto written = [&](const core::ParameterBlock* b) {
       if (!V::writing || block_in_use(s, b)) return true;
       for (const core::DeclaredParameter& d : all)
-        if (d.block == b && !(s.parameters.pair(d.path) == d.parameter->default_value)) return true;
+        if (d.block == b && !s.parameters.is_default(d)) return true;
       return false;
     };
     for (const core::DeclaredParameter& d : all)
@@ -97,7 +103,8 @@ void visit_reference(V& v, core::ReferenceAxisSpec& r) {
   v.list("segments", r.segments, [&](core::SpeedSegment& s) {
     v.field("kind", s.kind);
     v.field("duration", s.duration);
-    if (s.kind == core::SpeedSegment::Kind::quintic || V::writing == false)
+    if (s.kind == core::SpeedSegment::Kind::quintic || s.kind == core::SpeedSegment::Kind::ramp ||
+        V::writing == false)
       v.optional("v_end", s.v_end, s.v_end);
     if (s.kind == core::SpeedSegment::Kind::sine || V::writing == false) {
       v.optional("amplitude", s.amplitude, s.amplitude);

@@ -34,6 +34,15 @@ struct Writer {
       seq.push_back(shortest(value[0]));
       seq.push_back(shortest(value[1]));
       top()[key] = seq;
+    } else if constexpr (std::is_same_v<T, core::Matrix>) {
+      YAML::Node rows(YAML::NodeType::Sequence);
+      for (int r = 0; r < value.rows; ++r) {
+        YAML::Node row(YAML::NodeType::Sequence);
+        row.SetStyle(YAML::EmitterStyle::Flow);
+        for (int c = 0; c < value.cols; ++c) row.push_back(shortest(value(r, c)));
+        rows.push_back(row);
+      }
+      top()[key] = rows;
     } else if constexpr (std::is_floating_point_v<T>) {
       top()[key] = shortest(value);
     } else {

@@ -345,3 +345,21 @@ def test_progress_callback_and_its_errors():
         platoon.run(short(1), progress=3)
     vs = platoon.verify(short(3), progress=lambda t, d: seen.append(t))
     assert len(vs) > 0
+
+
+def test_an_lti_gain_matrix_is_set_as_a_list_of_rows():
+    # controller.lti.K (docs/model.md §14) from Python: a list of rows in, the run uses it, and a
+    # wrong shape is an InputError naming the matrix and the shape it must have.
+    s = platoon.scenario("lti-cacc")
+    K = s.to_dict()["controller"]["lti"]["K"]
+    assert len(K) == 4 and all(len(row) == 18 for row in K)
+    faster = [row[:] for row in K]
+    for i, row in enumerate(faster):  # AVi's own position and speed gains, doubled
+        row[3 * (i + 1)] *= 2.0
+        row[3 * (i + 1) + 1] *= 2.0
+    t = s.with_({"controller.lti.K": faster})
+    assert t.to_dict()["controller"]["lti"]["K"] == faster
+    a, b = platoon.run(s.with_(duration=2.0)), platoon.run(t.with_(duration=2.0))
+    assert a.fingerprint != b.fingerprint
+    with pytest.raises(platoon.InputError, match=r"controller.lti.K: must be 4 x 18"):
+        s.set("controller.lti.K", [[1.0, 2.0]])

@@ -74,3 +74,22 @@ TEST(Reference, SineSegmentIsConsistentAndContinuous) {
   EXPECT_NEAR(r.at(end + 1.0).v, 20.0 + std::sin(2.0), 1e-12);
   EXPECT_NEAR(r.at(end + 1e-9).p, r.at(end - 1e-9).p, 1e-7);
 }
+
+// A `ramp` segment is a constant acceleration (v_end − v0)/duration: lti-cacc's leader holds
+// 20 m/s for 5 s (100 m), ramps to 25 m/s over 5 s at 1 m/s² (112.5 m), holds 10 s (250 m),
+// then brakes to 17 m/s over 4 s at −2 m/s² (84 m).
+TEST(Reference, RampSegmentIsAConstantAcceleration) {
+  const Scenario s = builtin_scenario("lti-cacc");
+  const ReferenceTrajectory r(s.reference_x, s.reference_y);
+  const ReferenceSample mid = r.at(7.0, 0);
+  EXPECT_NEAR(mid.p, 100.0 + 20.0 * 2.0 + 0.5 * 1.0 * 4.0, 1e-12);
+  EXPECT_NEAR(mid.v, 22.0, 1e-12);
+  EXPECT_DOUBLE_EQ(mid.a, 1.0);
+  EXPECT_NEAR(r.at(10.0, 0).p, 212.5, 1e-12);
+  EXPECT_NEAR(r.at(20.0, 0).p, 462.5, 1e-12);
+  EXPECT_DOUBLE_EQ(r.at(22.0, 0).a, -2.0);
+  EXPECT_NEAR(r.at(24.0, 0).p, 546.5, 1e-11);
+  EXPECT_NEAR(r.at(24.0, 0).v, 17.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.at(26.0, 0).a, 0.0);  // the speed holds after the last segment
+  EXPECT_NEAR(r.at(26.0, 0).p, 546.5 + 34.0, 1e-11);
+}

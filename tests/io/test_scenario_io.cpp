@@ -244,13 +244,67 @@ TEST(ScenarioIo, StructSetterEqualsTheTreeRouteOnEveryLeaf) {
 // Every parameter a registered plug-in declares (core/parameters.hpp) is read, written, set by
 // `--set` (on the tree and the sweep's struct route alike) and range-checked by name, with no
 // entry here: a plug-in registered later is tested by being registered.
+namespace {
+
+// A matrix as `--set` writes it: [[a, b], [c, d]], every entry to 17 digits.
+std::string matrix_text(const core::Matrix& m) {
+  std::ostringstream o;
+  o.precision(17);
+  o << '[';
+  for (int r = 0; r < m.rows; ++r) {
+    o << (r ? ", [" : "[");
+    for (int c = 0; c < m.cols; ++c) o << (c ? ", " : "") << m(r, c);
+    o << ']';
+  }
+  o << ']';
+  return o.str();
+}
+
+// A declared matrix: one entry the base scenario's matrix has nonzero moved by an ulp is read,
+// written and set; an entry beyond the range is refused naming the entry [r][c].
+void check_matrix_parameter(const core::DeclaredParameter& d, const core::Scenario& base) {
+  core::Matrix m = base.parameters.matrix(d.path);
+  ASSERT_FALSE(m.empty()) << d.path << ": the base scenario should give it";
+  std::size_t k = 0;
+  while (m.entries[k] == 0.0) ++k;
+  m.entries[k] = std::nextafter(m.entries[k], 0.0);
+  const std::string set = d.path + "=" + matrix_text(m);
+  const core::Scenario s = io::with_overrides(base, {set});
+  EXPECT_EQ(s.parameters.matrix(d.path), m) << set;
+  EXPECT_EQ(io::parse_scenario(io::to_yaml_string(s), "round trip"), s) << set;
+  EXPECT_EQ(s, io::parse_scenario(io::to_yaml_string(base), "t", {set})) << set;
+  const int row = static_cast<int>(k) / m.cols, col = static_cast<int>(k) % m.cols;
+  for (const double value : {d.parameter->hi + 1.0 + std::fabs(d.parameter->hi),
+                             d.parameter->lo - 1.0 - std::fabs(d.parameter->lo)}) {
+    m.entries[k] = value;
+    const std::string bad = d.path + "=" + matrix_text(m);
+    const std::string entry =
+        d.path + "[" + std::to_string(row) + "][" + std::to_string(col) + "]: must be in";
+    try {
+      (void)io::with_overrides(base, {bad});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(entry), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+
 TEST(ScenarioIo, EveryDeclaredParameterIsReadWrittenSetAndRangeChecked) {
   for (const core::DeclaredParameter& d : core::declared_parameters()) {
     const core::Parameter& p = *d.parameter;
-    // The family or plant that declares it, so the scenario uses it (cacc, linear-lag).
+    // The family or plant that declares it, so the scenario uses it (cacc, linear-lag, lti).
     const bool cacc = d.owners.find("cacc") != std::string::npos ||
                       d.owners.find("linear-lag") != std::string::npos;
-    const core::Scenario base = cacc ? core::cacc_string_scenario(4) : core::linear_scenario();
+    const bool lti = d.owners.find("lti") != std::string::npos;
+    const core::Scenario base = lti    ? core::builtin_scenario("lti-cacc")
+                                : cacc ? core::cacc_string_scenario(4)
+                                       : core::linear_scenario();
+    if (p.kind == core::ParameterKind::matrix) {
+      check_matrix_parameter(d, base);
+      continue;
+    }
     const auto text = [&](double v) {
       std::ostringstream o;
       o.precision(17);
@@ -402,4 +456,32 @@ TEST(ScenarioIo, OutputBoundsRoundTripAndAreValidated) {
   EXPECT_NE(errors_of("metrics.bounds=[{name: b, terms: [{signal: gapp, vehicle: 1}], lo: 0}]")
                 .find("did you mean 'gap'?"),
             std::string::npos);
+}
+
+// A matrix parameter (controller.lti.K) read from a file or `--set`: each malformed form is
+// refused naming the row or the entry, and a matrix round-trips through scenario.yaml.
+TEST(ScenarioIo, AMatrixParameterIsReadByRowAndEntry) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"controller.lti.K=3", "controller.lti.K: expected a matrix: a list of rows"},
+      {"controller.lti.K=[1, 2]", "controller.lti.K[0]: expected a row: a list of numbers"},
+      {"controller.lti.K=[[1, 2], [3]]", "controller.lti.K[1]: has 1 entries, row 0 has 2"},
+      {"controller.lti.K=[[1, x]]", "controller.lti.K[0][1]: expected a number, got 'x'"},
+      {"controller.lti.K=[[]]", "controller.lti.K[0]: expected a row of at least one number"},
+      {"controller.lti.K=[[1, 2]]", "controller.lti.K: must be 4 x 18 for 4 vehicles"},
+  };
+  const core::Scenario base = core::builtin_scenario("lti-cacc");
+  for (const auto& [set, message] : cases) {
+    try {
+      (void)io::with_overrides(base, {set});
+      ADD_FAILURE() << set << " was accepted";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << set << ": " << e.what();
+    }
+  }
+  const std::string yaml = io::to_yaml_string(base);
+  EXPECT_NE(yaml.find("  lti:\n    K:\n      - [20, 40, 20, -20, -40, 0,"), std::string::npos)
+      << yaml;
+  EXPECT_EQ(io::parse_scenario(yaml, "lti-cacc.yaml"), base);
+  // A scenario that does not use lti leaves K out, and reads back without it.
+  EXPECT_EQ(io::to_yaml_string(core::linear_scenario()).find("lti:"), std::string::npos);
 }

@@ -5,7 +5,7 @@
 
 #include "platoon/core/controller_family.hpp"
 
-#define PLATOON_BUILTIN_CONTROLLERS(X) X(paper) X(cacc) X(acc)
+#define PLATOON_BUILTIN_CONTROLLERS(X) X(paper) X(cacc) X(acc) X(lti)
 
 namespace platoon::core {
 #define PLATOON_DECLARE_CONTROLLER(n) std::unique_ptr<ControllerFamily> make_##n##_controller();

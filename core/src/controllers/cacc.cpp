@@ -12,6 +12,7 @@
 // ė_1 = ṙ_x − v_1. The lateral axis keeps the lane: ū_y = k_p,y e_y + k_d,y ė_y + r̈_y with
 // e_y = r_y + δ_y − p̃_y, ė_y = ṙ_y − v_y.
 #include "builtin.hpp"
+#include "filtered_law.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -147,13 +148,7 @@ class Cacc final : public ControllerFamily {
 
   void initial_state(const PlatoonModel& pm, const Scenario& s, int index, const HeldInputs&,
                      double* x) const override {
-    const VehicleModel& m = pm.vehicles[static_cast<std::size_t>(index)];
-    const VehicleSpec& vs = s.vehicles[static_cast<std::size_t>(index)];
-    const int stride = m.axis_stride();
-    for (int a = 0; a < kAxes; ++a) {
-      plant_of(m).initial_state(vs.p0[a], vs.v0[a], x + a * stride);
-      x[a * stride + stride - 1] = 0.0;  // ξ(0) = 0: a start at constant speed is at rest
-    }
+    initial_plant_and_filter(pm, s, index, x);  // ξ(0) = 0: a start at constant speed is at rest
   }
 
   void rhs(const VehicleModel& m, const ReferenceTrajectory&, const HeldInputs& in,
@@ -203,14 +198,7 @@ class Cacc final : public ControllerFamily {
   void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref,
                           const HeldInputs& in, double t, const double* x, const AxisTerms terms[2],
                           double h, double u_dot[2]) const noexcept override {
-    StateVector dx, y;
-    TimeTermsCache tt;
-    rhs(m, ref, in, tt, t, x, dx.data());
-    const int n = m.state_size();
-    for (int j = 0; j < n; ++j) y[j] = x[j] + h * dx[j];
-    AxisTerms next[2];
-    control(m, ref, in, t + h, y.data(), next);
-    for (int a = 0; a < kAxes; ++a) u_dot[a] = (next[a].u_bar - terms[a].u_bar) / h;
+    euler_control_derivative(*this, m, ref, in, t, x, terms, h, u_dot);
   }
 
  private:

@@ -22,7 +22,27 @@
 
 namespace platoon::core {
 
-enum class ParameterKind : std::uint8_t { number, integer, pair };
+// matrix: a list of rows of numbers ([[0, 1], [-2, 3]]), whose size the plug-in checks
+// (validation_errors); lo, hi bound every entry, and the default is the empty matrix.
+enum class ParameterKind : std::uint8_t { number, integer, pair, matrix };
+
+// A matrix parameter's value (plant.lti.A): rows × cols entries, row by row; 0 × 0 when the
+// scenario does not give it.
+struct Matrix {
+  // What a scenario may give: more is refused by name when read (the largest built-in use is
+  // an lti gain matrix, N × 3(N + 1) for an N-vehicle platoon).
+  static constexpr int kMaxRows = 256, kMaxCols = 1024;
+  int rows = 0, cols = 0;
+  std::vector<double> entries;  // rows × cols, row-major
+
+  bool empty() const noexcept { return rows == 0; }
+  double operator()(int r, int c) const noexcept {
+    return entries[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
+                   static_cast<std::size_t>(c)];
+  }
+  // Bit for bit, so that a matrix holding a NaN equals itself (as ParameterValues compares).
+  bool operator==(const Matrix& o) const noexcept;
+};
 
 struct Parameter {
   std::string_view key;  // within its block: "k_p", "K1"
@@ -68,15 +88,22 @@ class ParameterValues {
   // @throws std::logic_error for a path no plug-in declares: a programming error.
   double number(std::string_view path) const;
   std::array<double, 2> pair(std::string_view path) const;
-  void set(std::string_view path, double value) { set(path, {value, 0.0}); }
+  // A declared matrix (empty when not set). @throws std::logic_error as number().
+  const Matrix& matrix(std::string_view path) const;
+  void set(std::string_view path, double value) { set(path, std::array<double, 2>{value, 0.0}); }
   void set(std::string_view path, std::array<double, 2> value);
+  void set_matrix(std::string_view path, Matrix value);
   // The stored value of a declared parameter, its default inserted first: what the schema's
   // visitors read into and write from (io/src/yaml_schema.hpp).
   std::array<double, 2>& slot(const DeclaredParameter& d);
+  Matrix& matrix_slot(const DeclaredParameter& d);
+  // Whether `d` reads as its declared default (a matrix: empty).
+  bool is_default(const DeclaredParameter& d) const;
   bool operator==(const ParameterValues& o) const;
 
  private:
   std::map<std::string, std::array<double, 2>, std::less<>> values_;
+  std::map<std::string, Matrix, std::less<>> matrices_;
 };
 
 // "must be in (0, 1000]" and the like: the range check of every declared parameter, each
@@ -85,5 +112,8 @@ void check_declared_parameters(const ParameterValues& values, std::vector<std::s
 // The same check of one value (a fault entry's field, core/fault_model.hpp) at `path`.
 void check_parameter_value(const std::string& path, const Parameter& p, std::array<double, 2> v,
                            std::vector<std::string>& errors);
+// Every entry of a matrix: "path[r][c]: must be ..., got v" (the first 20 bad entries).
+void check_matrix_value(const std::string& path, const Parameter& p, const Matrix& m,
+                        std::vector<std::string>& errors);
 
 }  // namespace platoon::core

@@ -10,11 +10,12 @@ namespace platoon::core {
 
 struct SpeedSegment {
   // hold: constant speed; quintic: an S-curve ramp to v_end; sine: v0 + amplitude·sin(omega·τ)
-  // (a leader perturbation for string stability, docs/model.md §2).
-  enum class Kind { hold, quintic, sine };
+  // (a leader perturbation for string stability, docs/model.md §2); ramp: the speed linear to
+  // v_end, a constant acceleration (v_end − v0)/duration (ARCH-COMP Platoon's leader input).
+  enum class Kind { hold, quintic, sine, ramp };
   Kind kind = Kind::hold;
   double duration = 0.0;   // s
-  double v_end = 0.0;      // m/s; the speed at the end of a quintic ramp (quintic only)
+  double v_end = 0.0;      // m/s; the speed at the end of the segment (quintic and ramp only)
   double amplitude = 0.0;  // m/s (sine only)
   double omega = 0.0;      // rad/s (sine only)
   bool operator==(const SpeedSegment&) const = default;
@@ -24,7 +25,8 @@ struct EnumNames<SpeedSegment::Kind> {
   static constexpr std::pair<SpeedSegment::Kind, std::string_view> values[] = {
       {SpeedSegment::Kind::hold, "hold"},
       {SpeedSegment::Kind::quintic, "quintic"},
-      {SpeedSegment::Kind::sine, "sine"}};
+      {SpeedSegment::Kind::sine, "sine"},
+      {SpeedSegment::Kind::ramp, "ramp"}};
 };
 
 // One axis: initial position and speed, then segments; after the last segment the speed holds.

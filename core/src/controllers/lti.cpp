@@ -1,0 +1,320 @@
+// `lti`: a linear law written as a gain matrix in the scenario, no C++ (docs/model.md §14).
+// Vehicle i computes, on each axis, the linear combination L_i = K[i−1] · y_i of what it senses
+// and what it receives:
+//   y_i = [ r, ṙ, r̈                      the reference (gains only where AVi is pinned, b_i = 1)
+//         | q_1, v_1, a_1 | … | q_N, v_N, a_N    one block per vehicle AVs:
+//                for s = i its own: q_i = p̃_i − δ_i (the ZOH measurement), v_i, and a_i its
+//                  acceleration state (a plant with one, linear-lag) or else its applied u_i;
+//                for s ≠ i the newest packet from AVs (gains only where AVi receives AVs's
+//                  packets): p̂_s − δ_s, v̂_s predicted to t with its input held, and u_s;
+//         | g − d_r, ġ, ξ_i ]                 the range sensor's gap to AV(i−1) less the
+//                                              standstill offset d_r = δ_{i−1} − δ_i, and its
+//                                              rate (x axis, i ≥ 2), and the law's own state;
+// and applies ū_i = L_i (controller.lti.rate 0), or integrates it, ξ̇_i = L_i, ū_i = ξ_i (rate 1:
+// a dynamic law such as ARCH-COMP Platoon's ȧ_i = K x, or a CACC's filter). A packet older than
+// controller.lti.timeout drops out (its gains count as 0): how a disconnected mode is written.
+// The lateral axis runs the same law (without the gap columns), or none (controller.lti.lateral 0:
+// ū_y = 0). controller.lti.h is the time headway of the spacing policy the metrics measure the
+// spacing error with (p_{i−1} − p_i − d_r − h v_i, as for the CACC); K must contain it too. Every
+// trigger policy, the channel and the faults apply as to any family: the actuator holds ū(t_k)
+// between the vehicle's events.
+#include "builtin.hpp"
+#include "filtered_law.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "platoon/core/platoon.hpp"
+
+namespace platoon::core {
+
+namespace {
+
+// At most this many in-neighbours of one vehicle may carry nonzero gains: the law's constants
+// must fit a vehicle's FamilyConstants (256 bytes).
+constexpr int kMaxLinkedSources = 6;
+
+// The columns of a row of K for an N-vehicle platoon.
+constexpr int columns_for(int n) noexcept {
+  return 3 * (n + 1) + 3;
+}
+
+// One vehicle's row of K, compacted to the sources it may read (VehicleModel::constants).
+struct LtiGains {
+  double reference[3] = {0, 0, 0};
+  double own[3] = {0, 0, 0};
+  double gap[2] = {0, 0};
+  double xi = 0;
+  double neighbour[kMaxLinkedSources][3] = {};
+  double d_r = 0;      // δ_{i−1,x} − δ_{i,x}
+  double timeout = 0;  // s
+  double h = 0;        // the time headway the metrics subtract (controller.lti.h)
+  std::int16_t slot[kMaxLinkedSources] = {};  // index into VehicleModel::in
+  std::int8_t linked = 0;                     // entries of neighbour[] and slot[] in use
+  std::int8_t acceleration = -1;              // the plant's acceleration slot, or −1
+  bool rate = false, lateral = true;
+};
+static_assert(sizeof(LtiGains) <= FamilyConstants::kCapacity);
+const LtiGains& gains_of(const VehicleModel& m) noexcept {
+  return m.constants.get<LtiGains>();
+}
+
+using K = ParameterKind;
+constexpr Parameter kParameters[] = {
+    {"K",
+     K::matrix,
+     {0.0},
+     -1e6,
+     1e6,
+     false,
+     false,
+     "",
+     "gains: a row per vehicle over r, r', r''; q, v, a of AV1 .. AVN; gap, gap rate, xi "
+     "(docs/model.md §14)"},
+    {"rate", K::integer, {0.0}, 0, 1, false, false, "", "1: the law gives u' (u = xi); 0: u"},
+    {"timeout",
+     K::number,
+     {1e9},
+     0,
+     1e9,
+     true,
+     false,
+     "s",
+     "a packet older than this drops out of the law (its gains count as 0)"},
+    {"lateral", K::integer, {1.0}, 0, 1, false, false, "", "1: the same law laterally; 0: none"},
+    {"h",
+     K::number,
+     {0.0},
+     0,
+     100,
+     false,
+     false,
+     "s",
+     "the time headway of the spacing policy the metrics use (write it into K as well)"},
+};
+constexpr ParameterBlock kBlocks[] = {{"controller", "lti", kParameters}};
+
+// What column c of a row reads, for messages: "the reference's r'", "AV2's v", "the gap rate".
+std::string column_meaning(int c, int n) {
+  static constexpr const char* kRef[] = {"r", "r'", "r''"};
+  static constexpr const char* kVehicle[] = {"q", "v", "a"};
+  static constexpr const char* kTail[] = {"gap", "gap rate", "xi"};
+  if (c < 3) return std::string("the reference's ") + kRef[c];
+  if (c < 3 * (n + 1)) return "AV" + std::to_string(c / 3) + "'s " + kVehicle[c % 3];
+  return std::string("its own ") + kTail[c - 3 * (n + 1)];
+}
+
+std::string entry_path(int r, int c) {
+  std::string p = "controller.lti.K[";  // appended piecewise: GCC 12's -Wrestrict
+  p += std::to_string(r);
+  p += "][";
+  p += std::to_string(c);
+  p += ']';
+  return p;
+}
+
+class Lti final : public ControllerFamily {
+ public:
+  std::string_view name() const noexcept override { return "lti"; }
+  std::string_view summary() const noexcept override {
+    return "a linear law from the scenario: u = K y (or u' = K y) over the reference, own and "
+           "received states, the gap sensor (controller.lti.K)";
+  }
+  std::string_view example_scenario() const noexcept override { return "lti-cacc"; }
+  std::span<const ParameterBlock> parameter_blocks() const noexcept override { return kBlocks; }
+  std::string plant_mismatch(const PlantModel&) const override { return ""; }
+
+  std::vector<std::string> validation_errors(const Scenario& s,
+                                             const Topology* topology) const override {
+    std::vector<std::string> errors;
+    const Matrix& k = s.parameters.matrix("controller.lti.K");
+    const int n = static_cast<int>(s.vehicles.size());
+    const int cols = columns_for(n);
+    const std::string layout =
+        " (a row per vehicle; columns r, r', r'', then q, v, a of each of "
+        "AV1 .. AV" +
+        std::to_string(n) + ", then gap, gap rate, xi: docs/model.md §14)";
+    if (k.empty()) {
+      errors.push_back("controller.lti.K: controller.family lti needs its gain matrix, " +
+                       std::to_string(n) + " x " + std::to_string(cols) + layout);
+      return errors;
+    }
+    if (k.rows != n || k.cols != cols) {
+      errors.push_back("controller.lti.K: must be " + std::to_string(n) + " x " +
+                       std::to_string(cols) + " for " + std::to_string(n) + " vehicles" + layout +
+                       ", got " + std::to_string(k.rows) + " x " + std::to_string(k.cols));
+      return errors;
+    }
+    const bool rate = s.parameters.number("controller.lti.rate") == 1.0;
+    for (int r = 0; r < n && errors.size() < 20; ++r) {
+      const int id = r + 1;
+      int linked = 0;
+      for (int source = 1; source <= n; ++source) {
+        if (source == id) continue;
+        bool any = false;
+        for (int e = 0; e < 3; ++e) any = any || k(r, 3 * source + e) != 0.0;
+        if (!any) continue;
+        ++linked;
+        if (topology && !receives(*topology, id, source)) {
+          int c = 3 * source;
+          while (k(r, c) == 0.0) ++c;
+          errors.push_back(entry_path(r, c) + ": AV" + std::to_string(id) + "'s gain on " +
+                           column_meaning(c, n) + ", but AV" + std::to_string(id) +
+                           " does not receive AV" + std::to_string(source) +
+                           "'s packets (topology): must be 0, got " + number_text(k(r, c)));
+        }
+      }
+      if (linked > kMaxLinkedSources)
+        errors.push_back("controller.lti.K[" + std::to_string(r) + "]: AV" + std::to_string(id) +
+                         " has gains on " + std::to_string(linked) + " other vehicles; at most " +
+                         std::to_string(kMaxLinkedSources) + " are supported");
+      for (int c = 0; c < 3; ++c)
+        if (k(r, c) != 0.0 && topology && !topology->pinned(id)) {
+          errors.push_back(entry_path(r, c) + ": AV" + std::to_string(id) + "'s gain on " +
+                           column_meaning(c, n) + ", but AV" + std::to_string(id) +
+                           " is not pinned to the reference (topology): must be 0, got " +
+                           number_text(k(r, c)));
+          break;
+        }
+      for (int c = 3 * (n + 1); c < 3 * (n + 1) + 2; ++c)
+        if (k(r, c) != 0.0 && id == 1) {
+          errors.push_back(entry_path(r, c) + ": AV1 has no predecessor whose gap it senses: " +
+                           "must be 0, got " + number_text(k(r, c)));
+          break;
+        }
+      if (k(r, cols - 1) != 0.0 && !rate)
+        errors.push_back(entry_path(r, cols - 1) +
+                         ": a gain on the law's own state xi needs controller.lti.rate 1 (with "
+                         "rate 0 the law has no state): must be 0, got " +
+                         number_text(k(r, cols - 1)));
+    }
+    return errors;
+  }
+
+  void configure(const Scenario& s, VehicleModel& m) const override {
+    const Matrix& k = s.parameters.matrix("controller.lti.K");
+    const int n = static_cast<int>(s.vehicles.size());
+    const int r = m.id - 1;
+    LtiGains g;
+    for (int e = 0; e < 3; ++e) {
+      g.reference[e] = k(r, e);
+      g.own[e] = k(r, 3 * m.id + e);
+    }
+    g.gap[0] = k(r, 3 * (n + 1));
+    g.gap[1] = k(r, 3 * (n + 1) + 1);
+    g.xi = k(r, 3 * (n + 1) + 2);
+    for (std::size_t l = 0; l < m.in.size(); ++l) {
+      const int source = m.in[l].j;
+      double row[3];
+      bool any = false;
+      for (int e = 0; e < 3; ++e) any = (row[e] = k(r, 3 * source + e)) != 0.0 || any;
+      if (!any) continue;  // validation has bounded the count of the others
+      for (int e = 0; e < 3; ++e) g.neighbour[g.linked][e] = row[e];
+      g.slot[g.linked++] = static_cast<std::int16_t>(l);
+    }
+    g.d_r = m.id > 1 ? s.vehicles[static_cast<std::size_t>(m.id - 2)].delta[0] - m.delta[0] : 0.0;
+    g.timeout = s.parameters.number("controller.lti.timeout");
+    g.h = s.parameters.number("controller.lti.h");
+    g.acceleration = static_cast<std::int8_t>(plant_of(m).acceleration_slot());
+    g.rate = s.parameters.number("controller.lti.rate") == 1.0;
+    g.lateral = s.parameters.number("controller.lti.lateral") == 1.0;
+    m.constants.emplace(g);
+  }
+
+  int axis_stride(const VehicleModel& m) const noexcept override {
+    return plant_of(m).size() + 1;  // the plant's entries, then ξ
+  }
+  EntryName entry_name(const VehicleModel&, int) const noexcept override { return {"xi"}; }
+  bool senses_gap() const noexcept override { return true; }
+  // The spacing error of metrics, C3 and C7 subtracts h v_i (ControllerFamily::headway); the law
+  // itself is K's alone.
+  double headway(const VehicleModel& m) const noexcept override { return gains_of(m).h; }
+
+  void initial_state(const PlatoonModel& pm, const Scenario& s, int index, const HeldInputs&,
+                     double* x) const override {
+    initial_plant_and_filter(pm, s, index, x);  // ξ(0) = 0
+  }
+
+  void rhs(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+           TimeTermsCache& tt, double t, const double* x, double* dx) const noexcept override {
+    tt.update_disturbance(m.plant, t);
+    const PlantModel& plant = plant_of(m);
+    const LtiGains& g = gains_of(m);
+    const int stride = m.axis_stride();
+    for (int a = 0; a < kAxes; ++a) {
+      plant.rhs(m.plant, a, x + a * stride, in.u[a], tt.disturbance(a), dx + a * stride);
+      dx[a * stride + stride - 1] = g.rate && active(g, a) ? law(m, ref, in, t, x, a) : 0.0;
+    }
+  }
+
+  void control(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+               double t, const double* x, AxisTerms terms[2]) const noexcept override {
+    const LtiGains& g = gains_of(m);
+    const int stride = m.axis_stride();
+    for (int a = 0; a < kAxes; ++a) {
+      AxisTerms& at = terms[a];
+      at = AxisTerms{};
+      const ReferenceSample r = ref.at(t, a);
+      // Logged errors: to the formation point r + δ_i (trajectories.csv z1, z2).
+      at.d = {r.p + m.delta[a], r.v};
+      at.z1 = at.d.q - in.p_meas[a];
+      at.z2 = r.v - x[a * stride + slot::v];
+      if (!active(g, a)) continue;
+      at.u_bar = g.rate ? x[a * stride + stride - 1] : law(m, ref, in, t, x, a);
+    }
+  }
+
+  // Rate form: u̇̂ = ξ̇ = L exactly. Static form: by a difference of ū along one explicit Euler
+  // step of the vehicle's state, the held values fixed (as the CACC's, docs/model.md §9).
+  void control_derivative(const VehicleModel& m, const ReferenceTrajectory& ref,
+                          const HeldInputs& in, double t, const double* x, const AxisTerms terms[2],
+                          double h, double u_dot[2]) const noexcept override {
+    const LtiGains& g = gains_of(m);
+    if (g.rate) {
+      for (int a = 0; a < kAxes; ++a) u_dot[a] = active(g, a) ? law(m, ref, in, t, x, a) : 0.0;
+      return;
+    }
+    euler_control_derivative(*this, m, ref, in, t, x, terms, h, u_dot);
+  }
+
+ private:
+  static bool receives(const Topology& topology, int id, int source) {
+    for (int j : topology.in_neighbours(id))
+      if (j == source) return true;
+    return false;
+  }
+  static bool active(const LtiGains& g, int axis) noexcept { return axis == 0 || g.lateral; }
+
+  // L = K[i−1] · y on one axis (the header's y).
+  static double law(const VehicleModel& m, const ReferenceTrajectory& ref, const HeldInputs& in,
+                    double t, const double* x, int a) noexcept {
+    const LtiGains& g = gains_of(m);
+    const int stride = m.axis_stride();
+    const double* xa = x + a * stride;
+    const ReferenceSample r = ref.at(t, a);
+    double l = g.reference[0] * r.p + g.reference[1] * r.v + g.reference[2] * r.a;
+    const double own_a = g.acceleration >= 0 ? xa[g.acceleration] : in.u[a];
+    l += g.own[0] * (in.p_meas[a] - m.delta[a]) + g.own[1] * xa[slot::v] + g.own[2] * own_a;
+    if (a == 0) l += g.gap[0] * (in.gap - g.d_r) + g.gap[1] * in.gap_rate;
+    l += g.xi * xa[stride - 1];
+    for (int k = 0; k < g.linked; ++k) {
+      const std::size_t s = static_cast<std::size_t>(g.slot[k]);
+      const Packet& pk = in.neighbours[s];
+      if (t - pk.t_s > g.timeout) continue;  // the link is down: its gains drop out
+      double p, v;
+      predict_neighbour(pk, a, t, p, v);
+      l += g.neighbour[k][0] * (p - m.in[s].delta[a]) + g.neighbour[k][1] * v +
+           g.neighbour[k][2] * pk.u[a];
+    }
+    return l;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ControllerFamily> make_lti_controller() {
+  return std::make_unique<Lti>();
+}
+
+}  // namespace platoon::core
