@@ -114,15 +114,13 @@ namespace {
 // matrix in the rate form, h ξ̇ = −ξ + k_p e + k_d ė + u_{i−1}, ū = ξ:
 //   AVi (i ≥ 2): e = (g − d_r) − h v_i, ė = ġ − h a_i (the range sensor; a_i = u_i), u_{i−1} from
 //     AV(i−1)'s packets;
-//   AV1: e = r − q_1, ė = ṙ − v_1, and r̈ in place of u_{i−1}, with k_p = 1, k_d = 2 and a filter
-//     of 0.05 s in place of h (the law of cacc-string's AV1, filtered);
+//   AV1, static (controller.lti.rates): ū_1 = k_p (r − q_1) + k_d (ṙ − v_1) + r̈, as cacc's;
 // the followers' k_p = 0.2 /s², k_d = 0.7 /s, h = 0.5 s (cacc-string's). The chain starts on its
 // spacing policy at 20 m/s; the leader accelerates at 1 m/s² for 5 s and brakes at 2 m/s² for 4 s
 // (two `ramp` segments).
 Scenario lti_cacc_scenario() {
   constexpr int n = 4;
   constexpr double k_p = 0.2, k_d = 0.7, h = 0.5, v0 = 20.0, d_r = 10.0;
-  constexpr double lead_kp = 1.0, lead_kd = 2.0, lead_h = 0.05;
   Scenario s;
   s.name = "lti-cacc";
   s.duration = 30.0;
@@ -155,13 +153,12 @@ Scenario lti_cacc_scenario() {
     v.v0 = v.v_hat0 = {v0, 0.0};
     v.delta = {0.0 - d_r * i, 0.0};
     const int own = 3 * (i + 1);
-    if (i == 0) {                   // a faster filter and stiffer gains on the reference
-      at(0, 0) = lead_kp / lead_h;  // r, ṙ, r̈
-      at(0, 1) = lead_kd / lead_h;
-      at(0, 2) = 1.0 / lead_h;
-      at(0, own) = -lead_kp / lead_h;
-      at(0, own + 1) = -lead_kd / lead_h;
-      at(0, xi) = -1.0 / lead_h;
+    if (i == 0) {  // the static law of cacc-string's AV1: k_p (r − q_1) + k_d (ṙ − v_1) + r̈
+      at(0, 0) = k_p;
+      at(0, 1) = k_d;
+      at(0, 2) = 1.0;
+      at(0, own) = -k_p;
+      at(0, own + 1) = -k_d;
       continue;
     }
     at(i, gap) = k_p / h;
@@ -172,7 +169,7 @@ Scenario lti_cacc_scenario() {
     at(i, xi) = -1.0 / h;
   }
   s.parameters.set_matrix("controller.lti.K", std::move(K));
-  s.parameters.set("controller.lti.rate", 1.0);
+  s.parameters.set_matrix("controller.lti.rates", Matrix{1, n, {0.0, 1.0, 1.0, 1.0}});
   s.parameters.set("controller.lti.h", h);
   return s;
 }

@@ -38,6 +38,7 @@ core::Scenario one_vehicle(double k_p, double k_d, double c, bool rate) {
   core::Matrix K{1, 9, {k_p, k_d, 0, -k_p, -k_d, 0, 0, 0, c}};
   s.parameters.set_matrix("controller.lti.K", K);
   s.parameters.set("controller.lti.rate", rate ? 1.0 : 0.0);
+  s.parameters.set_matrix("controller.lti.rates", core::Matrix{});  // lti-cacc's, for 4 vehicles
   return s;
 }
 
@@ -141,6 +142,7 @@ TEST(Lti, ValidationNamesTheEntryOfK) {
     K.entries[static_cast<std::size_t>(r * K.cols + c)] = value;
     s.parameters.set_matrix("controller.lti.K", K);
     s.parameters.set("controller.lti.rate", rate);
+    s.parameters.set_matrix("controller.lti.rates", core::Matrix{});  // `rate` for every row
     std::string all;
     for (const std::string& e : core::validation_errors(s)) all += e + "\n";
     return all;
@@ -156,9 +158,19 @@ TEST(Lti, ValidationNamesTheEntryOfK) {
             std::string::npos);
   EXPECT_NE(errors_with(2, 17, 0.5, 0.0)
                 .find("controller.lti.K[2][17]: a gain on the law's own "
-                      "state xi needs controller.lti.rate 1"),
+                      "state xi needs the rate form"),
             std::string::npos);
   EXPECT_EQ(errors_with(2, 17, 0.5), "");
+  {
+    core::Scenario s = core::builtin_scenario("lti-cacc");
+    s.parameters.set_matrix("controller.lti.rates", core::Matrix{1, 3, {0.0, 1.0, 1.0}});
+    EXPECT_NE(core::validation_errors(s).at(0).find(
+                  "controller.lti.rates: must be one row of 4 entries (0 or 1 per vehicle)"),
+              std::string::npos);
+    s.parameters.set_matrix("controller.lti.rates", core::Matrix{1, 4, {0.0, 1.0, 0.5, 1.0}});
+    EXPECT_NE(core::validation_errors(s).at(0).find("controller.lti.rates[0][2]: must be 0 or 1"),
+              std::string::npos);
+  }
   EXPECT_NE(errors_with(2, 4, NAN).find("controller.lti.K[2][4]: must be a finite number"),
             std::string::npos);
 

@@ -10,7 +10,8 @@
 //         | g − d_r, ġ, ξ_i ]                 the range sensor's gap to AV(i−1) less the
 //                                              standstill offset d_r = δ_{i−1} − δ_i, and its
 //                                              rate (x axis, i ≥ 2), and the law's own state;
-// and applies ū_i = L_i (controller.lti.rate 0), or integrates it, ξ̇_i = L_i, ū_i = ξ_i (rate 1:
+// and applies ū_i = L_i (controller.lti.rate 0), or integrates it, ξ̇_i = L_i, ū_i = ξ_i (rate 1,
+// or per vehicle controller.lti.rates:
 // a dynamic law such as ARCH-COMP Platoon's ȧ_i = K x, or a CACC's filter). A packet older than
 // controller.lti.timeout drops out (its gains count as 0): how a disconnected mode is written.
 // The lateral axis runs the same law (without the gap columns), or none (controller.lti.lateral 0:
@@ -73,6 +74,15 @@ constexpr Parameter kParameters[] = {
      "gains: a row per vehicle over r, r', r''; q, v, a of AV1 .. AVN; gap, gap rate, xi "
      "(docs/model.md §14)"},
     {"rate", K::integer, {0.0}, 0, 1, false, false, "", "1: the law gives u' (u = xi); 0: u"},
+    {"rates",
+     K::matrix,
+     {0.0},
+     0,
+     1,
+     false,
+     false,
+     "",
+     "per vehicle, in place of rate: one row [r_1, .., r_N] of 0 and 1"},
     {"timeout",
      K::number,
      {1e9},
@@ -146,9 +156,20 @@ class Lti final : public ControllerFamily {
                        ", got " + std::to_string(k.rows) + " x " + std::to_string(k.cols));
       return errors;
     }
-    const bool rate = s.parameters.number("controller.lti.rate") == 1.0;
+    const Matrix& rates = s.parameters.matrix("controller.lti.rates");
+    if (!rates.empty() && (rates.rows != 1 || rates.cols != n)) {
+      errors.push_back("controller.lti.rates: must be one row of " + std::to_string(n) +
+                       " entries (0 or 1 per vehicle), got " + std::to_string(rates.rows) + " x " +
+                       std::to_string(rates.cols));
+      return errors;
+    }
+    for (int c = 0; c < rates.cols; ++c)
+      if (rates(0, c) != 0.0 && rates(0, c) != 1.0)
+        errors.push_back("controller.lti.rates[0][" + std::to_string(c) +
+                         "]: must be 0 or 1, got " + number_text(rates(0, c)));
     for (int r = 0; r < n && errors.size() < 20; ++r) {
       const int id = r + 1;
+      const bool rate = rate_of(s, r);
       int linked = 0;
       for (int source = 1; source <= n; ++source) {
         if (source == id) continue;
@@ -185,8 +206,9 @@ class Lti final : public ControllerFamily {
         }
       if (k(r, cols - 1) != 0.0 && !rate)
         errors.push_back(entry_path(r, cols - 1) +
-                         ": a gain on the law's own state xi needs controller.lti.rate 1 (with "
-                         "rate 0 the law has no state): must be 0, got " +
+                         ": a gain on the law's own state xi needs the rate form "
+                         "(controller.lti.rate or rates 1; the static law has no state): must be "
+                         "0, got " +
                          number_text(k(r, cols - 1)));
     }
     return errors;
@@ -217,7 +239,7 @@ class Lti final : public ControllerFamily {
     g.timeout = s.parameters.number("controller.lti.timeout");
     g.h = s.parameters.number("controller.lti.h");
     g.acceleration = static_cast<std::int8_t>(plant_of(m).acceleration_slot());
-    g.rate = s.parameters.number("controller.lti.rate") == 1.0;
+    g.rate = rate_of(s, r);
     g.lateral = s.parameters.number("controller.lti.lateral") == 1.0;
     m.constants.emplace(g);
   }
@@ -279,6 +301,12 @@ class Lti final : public ControllerFamily {
   }
 
  private:
+  // Vehicle index r's form: controller.lti.rates[0][r] when given, else controller.lti.rate.
+  static bool rate_of(const Scenario& s, int r) {
+    const Matrix& rates = s.parameters.matrix("controller.lti.rates");
+    if (!rates.empty() && r < rates.cols) return rates(0, r) == 1.0;
+    return s.parameters.number("controller.lti.rate") == 1.0;
+  }
   static bool receives(const Topology& topology, int id, int source) {
     for (int j : topology.in_neighbours(id))
       if (j == source) return true;
