@@ -15,7 +15,7 @@ platoon_add_test(test_rt_executor
 
 platoon_add_test(test_io
   SOURCES io/test_scenario_io.cpp io/test_fingerprints.cpp io/test_noise_free.cpp io/test_output.cpp
-          io/test_fault_conformance.cpp
+          io/test_fault_conformance.cpp io/test_arch_platoon.cpp
   LIBS platoon::io LABELS io)
 target_compile_definitions(test_io PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                            PLATOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
@@ -50,6 +50,10 @@ if(Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_script_outputs.py
             $<TARGET_FILE:platoon> ${CMAKE_CURRENT_BINARY_DIR}/scripts-default-out)
   set_tests_properties(scripts_leave_docs_alone PROPERTIES LABELS scripts TIMEOUT 120)
+  # examples/benchmarks/arch-plad01.yaml is what scripts/arch_platoon.py writes (its source).
+  add_test(NAME arch_platoon_yaml_is_the_scripts
+    COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/arch_platoon.py ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon > /dev/null && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plad01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plad01.yaml")
+  set_tests_properties(arch_platoon_yaml_is_the_scripts PROPERTIES LABELS scripts)
 endif()
 
 # The fuzz targets' seeds and every input they found, replayed (fuzz/, docs/robustness.md).

@@ -148,8 +148,8 @@ TEST(Lti, ValidationNamesTheEntryOfK) {
     return all;
   };
   EXPECT_EQ(errors_with(0, 3, -0.3), "");  // AV1's gain on its own q: valid
-  EXPECT_NE(errors_with(3, 3, 0.5).find("controller.lti.K[3][3]: AV4's gain on AV1's q, but AV4 "
-                                        "does not receive AV1's packets"),
+  EXPECT_NE(errors_with(3, 3, 0.5).find("controller.lti.K[3][3]: AV4's gain on AV1's q (relative), "
+                                        "but AV4 does not receive AV1's packets"),
             std::string::npos);
   EXPECT_NE(errors_with(1, 0, 0.5).find("controller.lti.K[1][0]: AV2's gain on the reference's "
                                         "r, but AV2 is not pinned"),

@@ -6,7 +6,9 @@
 //                for s = i its own: q_i = p̃_i − δ_i (the ZOH measurement), v_i, and a_i its
 //                  acceleration state (a plant with one, linear-lag) or else its applied u_i;
 //                for s ≠ i the newest packet from AVs (gains only where AVi receives AVs's
-//                  packets): p̂_s − δ_s, v̂_s predicted to t with its input held, and u_s;
+//                  packets), relative to its own: (p̂_s − δ_s) − q_i and v̂_s − v_i, predicted
+//                  to t with its input held, and u_s (relative, so that a link that drops out
+//                  takes the whole of its terms with it);
 //         | g − d_r, ġ, ξ_i ]                 the range sensor's gap to AV(i−1) less the
 //                                              standstill offset d_r = δ_{i−1} − δ_i, and its
 //                                              rate (x axis, i ≥ 2), and the law's own state;
@@ -111,7 +113,9 @@ std::string column_meaning(int c, int n) {
   static constexpr const char* kVehicle[] = {"q", "v", "a"};
   static constexpr const char* kTail[] = {"gap", "gap rate", "xi"};
   if (c < 3) return std::string("the reference's ") + kRef[c];
-  if (c < 3 * (n + 1)) return "AV" + std::to_string(c / 3) + "'s " + kVehicle[c % 3];
+  if (c < 3 * (n + 1))
+    return "AV" + std::to_string(c / 3) + "'s " + kVehicle[c % 3] +
+           (c % 3 < 2 ? " (relative)" : "");
   return std::string("its own ") + kTail[c - 3 * (n + 1)];
 }
 
@@ -323,7 +327,8 @@ class Lti final : public ControllerFamily {
     const ReferenceSample r = ref.at(t, a);
     double l = g.reference[0] * r.p + g.reference[1] * r.v + g.reference[2] * r.a;
     const double own_a = g.acceleration >= 0 ? xa[g.acceleration] : in.u[a];
-    l += g.own[0] * (in.p_meas[a] - m.delta[a]) + g.own[1] * xa[slot::v] + g.own[2] * own_a;
+    const double q = in.p_meas[a] - m.delta[a];
+    l += g.own[0] * q + g.own[1] * xa[slot::v] + g.own[2] * own_a;
     if (a == 0) l += g.gap[0] * (in.gap - g.d_r) + g.gap[1] * in.gap_rate;
     l += g.xi * xa[stride - 1];
     for (int k = 0; k < g.linked; ++k) {
@@ -332,8 +337,8 @@ class Lti final : public ControllerFamily {
       if (t - pk.t_s > g.timeout) continue;  // the link is down: its gains drop out
       double p, v;
       predict_neighbour(pk, a, t, p, v);
-      l += g.neighbour[k][0] * (p - m.in[s].delta[a]) + g.neighbour[k][1] * v +
-           g.neighbour[k][2] * pk.u[a];
+      l += g.neighbour[k][0] * ((p - m.in[s].delta[a]) - q) +
+           g.neighbour[k][1] * (v - xa[slot::v]) + g.neighbour[k][2] * pk.u[a];
     }
     return l;
   }

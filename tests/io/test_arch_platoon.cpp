@@ -1,0 +1,141 @@
+// ARCH-COMP's Platoon benchmark as the lti family runs it (examples/benchmarks/arch-plad01.yaml,
+// written by scripts/arch_platoon.py; docs/benchmarks-external.md) against the benchmark's own
+// definition: its 9-state matrices A_c, A_n (typed here from the benchmark, not from the
+// script), integrated exactly (a matrix exponential per step) with the same leader input and
+// switching. The networked variant holds every value for a period; with T_p = T = 1 ms it must
+// agree with the continuous benchmark to O(1 ms) of the motion.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "platoon/io/scenario_io.hpp"
+#include "platoon/rt_executor/executor.hpp"
+
+using namespace platoon;
+
+namespace {
+
+using Matrix9 = Eigen::Matrix<double, 9, 9>;
+using Vector9 = Eigen::Matrix<double, 9, 1>;
+
+// The benchmark's connected and disconnected modes (docs/benchmarks-external.md).
+Matrix9 benchmark_matrix(bool connected) {
+  Matrix9 A = Matrix9::Zero();
+  A(0, 1) = 1;
+  A(1, 2) = -1;
+  A(3, 4) = 1;
+  A(4, 2) = 1, A(4, 5) = -1;
+  A(6, 7) = 1;
+  A(7, 5) = 1, A(7, 8) = -1;
+  const double r3[] = {1.6050, 4.8680, -3.5754, -0.8198, 0.4270, -0.0450, -0.1942, 0.3626, -0.0946};
+  const double r6[] = {0.8718, 3.8140, -0.0754, 1.1936, 3.6258, -3.2396, -0.5950, 0.1294, -0.0796};
+  const double r9[] = {0.7132, 3.5730, -0.0964, 0.8472, 3.2568, -0.0876, 1.2726, 3.0720, -3.1356};
+  for (int c = 0; c < 9; ++c) {
+    A(2, c) = connected || c < 3 ? r3[c] : 0.0;
+    A(5, c) = connected || (c >= 3 && c < 6) ? r6[c] : 0.0;
+    A(8, c) = r9[c];
+  }
+  return A;
+}
+
+// The leader's acceleration u(t) of arch-plad01.yaml: 0 on [0, 1), −9 on [1, 3), +1 on [3, 11).
+double leader_input(double t) {
+  if (t < 1.0) return 0.0;
+  if (t < 3.0) return -9.0;
+  if (t < 11.0) return 1.0;
+  return 0.0;
+}
+
+bool connected_at(double t) {  // PLAD01
+  return t < 5.0 || (t >= 10.0 && t < 15.0);
+}
+
+// e_1, e_2, e_3 every 0.1 s of the run.
+struct Spacing final : rt::Sink {
+  std::vector<std::array<double, 3>> e;
+  bool wants_samples() const override { return true; }
+  void on_sample(const rt::RunView& v) override {
+    const long k = std::lround(v.t * 1e4);
+    if (k % 1000 != 0) return;
+    std::array<double, 3> row{};
+    for (int j = 0; j < 3; ++j) {
+      const auto q = [&](int i) {  // p − δ on x: slot p of the first axis block
+        return v.vehicles[static_cast<std::size_t>(i)].x[core::slot::p] -
+               v.model.vehicles[static_cast<std::size_t>(i)].delta[0];
+      };
+      row[static_cast<std::size_t>(j)] = q(j) - q(j + 1);
+    }
+    e.push_back(row);
+  }
+};
+
+// The largest difference |e_j(variant) − e_j(benchmark)| every 0.1 s with every period at P, and
+// the largest |e_j| of the benchmark.
+std::pair<double, double> difference_at(double P) {
+  const std::string p = std::to_string(P);
+  const core::Scenario s =
+      io::load_scenario(std::string(PLATOON_SOURCE_DIR) + "/examples/benchmarks/arch-plad01.yaml",
+                        {"trigger.T_p=" + p, "measurement.T=" + p, "integrator.h_max=" + p,
+                         "controller.lti.timeout=" + std::to_string(1.5 * P)});
+  rt::Executor ex(s);
+  Spacing sink;
+  const rt::RunResult r = ex.run(sink);
+  EXPECT_FALSE(r.divergence.has_value());
+  EXPECT_EQ(sink.e.size(), 200u);  // t = 0, 0.1, …, 19.9
+  if (sink.e.size() != 200u) return {NAN, NAN};
+
+  // The benchmark: ẋ = A x + e_2 u, x(0) = 0, each 1 ms step exact (u and the mode are constant
+  // within a step: they switch on the 1 ms grid).
+  const double dt = 1e-3;
+  Vector9 x = Vector9::Zero();
+  const auto step = [&](bool connected) {
+    Eigen::Matrix<double, 10, 10> M = Eigen::Matrix<double, 10, 10>::Zero();
+    M.topLeftCorner<9, 9>() = benchmark_matrix(connected);
+    M(1, 9) = 1.0;  // B u, the input as a tenth state held constant
+    return Eigen::Matrix<double, 10, 10>((M * dt).exp());
+  };
+  const Eigen::Matrix<double, 10, 10> step_c = step(true), step_n = step(false);
+  double worst = 0, largest = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double t = k * dt;
+    if (k % 100 == 0) {
+      const auto& e = sink.e[static_cast<std::size_t>(k / 100)];
+      for (int j = 0; j < 3; ++j) {
+        worst = std::max(worst, std::fabs(e[static_cast<std::size_t>(j)] - x(3 * j)));
+        largest = std::max(largest, std::fabs(x(3 * j)));
+      }
+    }
+    Eigen::Matrix<double, 10, 1> z;
+    z << x, leader_input(t);
+    x = ((connected_at(t) ? step_c : step_n) * z).head<9>();
+  }
+  return {worst, largest};
+}
+
+}  // namespace
+
+// The variant differs from the benchmark by its holds: accelerations held for T_p, the gap
+// sampled every T, packets every T_p (predicted exactly: a held input on a double integrator)
+// and each switch of mode late by up to the timeout, 1.5 T_p. Each is first order in the period:
+// halving it must halve the difference, which a wrong gain in K would not do (it leaves a
+// difference that does not vanish). Measured: 8.1 mm at 1 ms, half that at 0.5 ms, with errors
+// of 10.5 m.
+TEST(ArchPlatoon, TheNetworkedVariantConvergesToTheBenchmarksOwnSolution) {
+  const auto [at_1ms, largest] = difference_at(1e-3);
+  const auto [at_half, largest_half] = difference_at(5e-4);
+  EXPECT_GT(largest, 5.0);  // the manoeuvre does move the platoon
+  EXPECT_EQ(largest, largest_half);
+  EXPECT_LT(at_1ms, 1e-3 * largest);
+  const double ratio = at_1ms / at_half;
+  EXPECT_GT(ratio, 1.6) << at_1ms << " m at 1 ms, " << at_half << " m at 0.5 ms";
+  EXPECT_LT(ratio, 2.5) << at_1ms << " m at 1 ms, " << at_half << " m at 0.5 ms";
+  std::printf("arch-plad01: largest |e| %.4f m; difference %.3g m at 1 ms, %.3g m at 0.5 ms\n",
+              largest, at_1ms, at_half);
+}
