@@ -56,6 +56,11 @@ void ProgressLine::operator()(double t, double duration) {
             << std::flush;
 }
 
+void print_warnings(const core::Scenario& s) {
+  for (const std::string& w : core::scenario_warnings(s))
+    std::cerr << "platoon: warning: " << w << "\n";
+}
+
 void require_consent(const core::WorkEstimate& w, double runs, bool yes, int jobs) {
   const double seconds = w.seconds * runs / std::max(1, jobs);
   if (yes || !(seconds > kConsentSeconds)) return;
@@ -119,6 +124,7 @@ int run_compare(const RunOptions& o, const core::Scenario& base) {
 
 int cmd_run(const RunOptions& o) {
   const core::Scenario s = io::load_scenario(o.scenario, o.overrides);
+  print_warnings(s);
   for (const std::string& name : o.compare) parse_policy(name, "--compare");  // before asking
   require_consent(core::estimate_work(s),
                   o.compare.empty() ? 1.0 : static_cast<double>(o.compare.size()), o.yes);

@@ -34,6 +34,10 @@ class ProgressLine {
 inline constexpr double kConsentSeconds = 600;
 void require_consent(const core::WorkEstimate& w, double runs, bool yes, int jobs = 1);
 
+// The scenario's warnings (core::scenario_warnings: valid, but likely not what was meant), each
+// on stderr as "platoon: warning: ..."; the run goes on.
+void print_warnings(const core::Scenario& s);
+
 // The exit code of a run stopped by the interrupt flag (rt::interrupt_request): 128 + the
 // signal that set it (130 for SIGINT, 143 for SIGTERM), as for a process the signal ended.
 int interrupted_exit_code() noexcept;

@@ -205,6 +205,7 @@ int cmd_verify(const VerifyOptions& o) {
   if (o.random > 0) return verify_random(o);
   core::Scenario s = io::load_scenario(o.scenario, o.overrides);
   if (!o.policy.empty()) s.trigger.policy = parse_policy(o.policy);
+  print_warnings(s);
   ProgressLine progress(s.name + " verify", o.quiet);
   rt::ExecutorOptions opts;
   opts.progress = std::ref(progress);

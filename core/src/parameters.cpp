@@ -91,9 +91,11 @@ const DeclaredParameter* find_parameter(std::string_view path) {
 }
 
 bool Matrix::operator==(const Matrix& o) const noexcept {
-  return rows == o.rows && cols == o.cols && entries.size() == o.entries.size() &&
-         (entries.empty() ||
-          std::memcmp(entries.data(), o.entries.data(), entries.size() * sizeof(double)) == 0);
+  if (rows != o.rows || cols != o.cols || entries.size() != o.entries.size()) return false;
+  for (std::size_t k = 0; k < entries.size(); ++k)  // as the pairs: bit for bit, or equal (−0 = 0)
+    if (std::memcmp(&entries[k], &o.entries[k], sizeof(double)) != 0 && entries[k] != o.entries[k])
+      return false;
+  return true;
 }
 
 double ParameterValues::number(std::string_view path) const {
@@ -121,6 +123,14 @@ void ParameterValues::set(std::string_view path, std::array<double, 2> value) {
 
 void ParameterValues::set_matrix(std::string_view path, Matrix value) {
   if (!find_parameter(path)) undeclared(path);
+  // Every reader indexes entries by rows × cols: a matrix whose sizes disagree is a programming
+  // error, caught here rather than read past its end.
+  if (value.rows < 0 || value.cols < 0 || (value.rows == 0) != (value.cols == 0) ||
+      value.entries.size() !=
+          static_cast<std::size_t>(value.rows) * static_cast<std::size_t>(value.cols))
+    throw std::logic_error("parameter " + std::string(path) + ": a matrix of " +
+                           std::to_string(value.rows) + " x " + std::to_string(value.cols) +
+                           " needs as many entries, got " + std::to_string(value.entries.size()));
   matrices_.insert_or_assign(std::string(path), std::move(value));
 }
 

@@ -176,6 +176,10 @@ Scenario lti_cacc_scenario() {
 
 }  // namespace
 
+std::vector<std::string> scenario_warnings(const Scenario& s) {
+  return controller_family(s.controller.family).warnings(s);
+}
+
 std::vector<std::string> builtin_scenario_names() {
   return {"linear", "linear-queue", "cacc-string", "lti-cacc"};
 }

@@ -228,6 +228,7 @@ void Executor::handle_sample(const Event& e, Sink&) {
     for (int a = 0; a < core::kAxes; ++a)
       noise[a] = core::measurement_noise(noise_prefix_[i][a], k, model_.zeta_bar);
     for (int a = 0; a < core::kAxes; ++a) v.held.p_meas[a] = sensed_position(i, a, t) + noise[a];
+    v.held.t_meas = t;
     if (faulted)
       for (int a = 0; a < core::kAxes; ++a) v.held.p_meas[a] += offset[a];
     if (senses_gap_ && i > 0) {  // the range sensor, with the x measurement's errors (§13)

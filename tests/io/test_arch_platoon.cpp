@@ -125,7 +125,7 @@ std::pair<double, double> difference_at(double P) {
 // sampled every T, packets every T_p (predicted exactly: a held input on a double integrator)
 // and each switch of mode late by up to the timeout, 1.5 T_p. Each is first order in the period:
 // halving it must halve the difference, which a wrong gain in K would not do (it leaves a
-// difference that does not vanish). Measured: 8.1 mm at 1 ms, half that at 0.5 ms, with errors
+// difference that does not vanish). Measured: 3.89 mm at 1 ms, 1.94 mm at 0.5 ms, with errors
 // of 10.5 m.
 TEST(ArchPlatoon, TheNetworkedVariantConvergesToTheBenchmarksOwnSolution) {
   const auto [at_1ms, largest] = difference_at(1e-3);
@@ -138,4 +138,14 @@ TEST(ArchPlatoon, TheNetworkedVariantConvergesToTheBenchmarksOwnSolution) {
   EXPECT_LT(ratio, 2.5) << at_1ms << " m at 1 ms, " << at_half << " m at 0.5 ms";
   std::printf("arch-plad01: largest |e| %.4f m; difference %.3g m at 1 ms, %.3g m at 0.5 ms\n",
               largest, at_1ms, at_half);
+}
+
+// The benchmark's leader is open loop (its acceleration is the input): the closed-loop check
+// warns about the eigenvalues at 0 it leaves, and so about nothing else.
+TEST(ArchPlatoon, TheOpenLoopLeaderIsWarnedAbout) {
+  const core::Scenario s =
+      io::load_scenario(std::string(PLATOON_SOURCE_DIR) + "/examples/benchmarks/arch-plad01.yaml");
+  const std::vector<std::string> w = core::scenario_warnings(s);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("is not Hurwitz"), std::string::npos) << w[0];
 }

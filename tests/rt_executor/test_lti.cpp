@@ -134,6 +134,38 @@ TEST(Lti, APacketOlderThanTheTimeoutDropsOutOfTheLaw) {
   EXPECT_EQ(law_at(true, 0.6), law_at(false, 0.6));
 }
 
+// A neighbour's position and speed terms are relative to the reader's own, and drop out whole
+// with the link: past the timeout the law equals the one without those gains, exactly.
+TEST(Lti, ARelativeTermDropsOutWholeWithItsLink) {
+  const auto law_at = [](double gain, double t) {
+    core::Scenario s = core::builtin_scenario("lti-cacc");
+    s.parameters.set("controller.lti.timeout", 0.5);
+    core::Matrix K = s.parameters.matrix("controller.lti.K");
+    K.entries[static_cast<std::size_t>(1 * K.cols + 3)] = gain;      // AV2 on AV1's q
+    K.entries[static_cast<std::size_t>(1 * K.cols + 4)] = 2 * gain;  // and on its v
+    s.parameters.set_matrix("controller.lti.K", K);
+    const core::PlatoonModel pm = core::build_platoon(s);
+    const core::VehicleModel& m = pm.vehicles[1];
+    core::HeldInputs held = core::initial_held(pm, s, 1);
+    held.neighbours.at(0).v_hat[0] += 0.75;  // AV1 faster than AV2 by 0.75 m/s in its packet
+    const core::StateVector x = core::initial_state(pm, s, 1, held);
+    core::AxisTerms terms[2];
+    m.controller->control(m, pm.reference, held, t, x.data(), terms);
+    double u_dot[2];
+    m.controller->control_derivative(m, pm.reference, held, t, x.data(), terms, 1e-4, u_dot);
+    return u_dot[0];
+  };
+  // Before the timeout: the relative position at the sample instant (t_meas = 0, where the
+  // packet's extra speed has not moved AV1 yet): (p̂_1 − δ_1) − (p̃_2 − δ_2) = 0 − (−20 + 10) =
+  // 10 m (AV2 starts on its spacing policy, h v0 behind its slot), and the relative speed 0.75.
+  const double with = law_at(0.5, 0.4), without = law_at(0.0, 0.4);
+  const core::Scenario s = core::builtin_scenario("lti-cacc");
+  const double q_rel = (s.vehicles[0].p0[0] - s.vehicles[0].delta[0]) -
+                       (s.vehicles[1].p0[0] - s.vehicles[1].delta[0]);
+  EXPECT_NEAR(with - without, 0.5 * q_rel + 2 * 0.5 * 0.75, 1e-12);
+  EXPECT_EQ(law_at(0.5, 0.6), law_at(0.0, 0.6));
+}
+
 // Each misuse of K is refused with the entry's path and the reason.
 TEST(Lti, ValidationNamesTheEntryOfK) {
   const auto errors_with = [](int r, int c, double value, double rate = 1.0) {
@@ -173,6 +205,22 @@ TEST(Lti, ValidationNamesTheEntryOfK) {
   }
   EXPECT_NE(errors_with(2, 4, NAN).find("controller.lti.K[2][4]: must be a finite number"),
             std::string::npos);
+  {
+    core::Scenario s = core::builtin_scenario("lti-cacc");
+    s.observer.innovation = core::Innovation::predecessor;
+    EXPECT_NE(core::validation_errors(s).at(0).find(
+                  "observer.innovation: controller.family lti reads its own sampled position"),
+              std::string::npos);
+    s = core::builtin_scenario("lti-cacc");
+    s.parameters.set("controller.lti.timeout", 0.02);  // = lti-cacc's channel.delay
+    EXPECT_NE(core::validation_errors(s).at(0).find(
+                  "controller.lti.timeout: must exceed channel.delay = 0.02 s"),
+              std::string::npos);
+    s.parameters.set("controller.lti.timeout", 0.021);
+    EXPECT_TRUE(core::validation_errors(s).empty());
+    EXPECT_THROW(s.parameters.set_matrix("controller.lti.K", core::Matrix{4, 18, {}}),
+                 std::logic_error);
+  }
 
   core::Scenario s = core::builtin_scenario("lti-cacc");
   s.parameters.set_matrix("controller.lti.K", core::Matrix{1, 2, {1.0, 2.0}});
@@ -186,4 +234,23 @@ TEST(Lti, ValidationNamesTheEntryOfK) {
   EXPECT_NE(all.find("controller.lti.K: controller.family lti needs its gain matrix, 4 x 18"),
             std::string::npos)
       << all;
+}
+
+// The closed-loop check (docs/model.md §14): lti-cacc's loop is Hurwitz and gets no warning; the
+// same K with a follower's gap gain negated is not, and the warning names the eigenvalue.
+TEST(Lti, AClosedLoopThatIsNotHurwitzIsWarnedAbout) {
+  core::Scenario s = core::builtin_scenario("lti-cacc");
+  EXPECT_TRUE(core::scenario_warnings(s).empty());
+  core::Matrix K = s.parameters.matrix("controller.lti.K");
+  K.entries[static_cast<std::size_t>(2 * K.cols + 15)] *= -1.0;  // AV3's gain on its gap
+  s.parameters.set_matrix("controller.lti.K", K);
+  const std::vector<std::string> w = core::scenario_warnings(s);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("controller.lti.K: the closed loop with every link up, no hold and no "
+                      "delay (x axis, the plant linearised at the start) is not Hurwitz: "
+                      "eigenvalue "),
+            std::string::npos)
+      << w[0];
+  // A family other than lti has none of its own.
+  EXPECT_TRUE(core::scenario_warnings(core::linear_scenario()).empty());
 }

@@ -6,9 +6,9 @@
 //                for s = i its own: q_i = p̃_i − δ_i (the ZOH measurement), v_i, and a_i its
 //                  acceleration state (a plant with one, linear-lag) or else its applied u_i;
 //                for s ≠ i the newest packet from AVs (gains only where AVi receives AVs's
-//                  packets), relative to its own: (p̂_s − δ_s) − q_i and v̂_s − v_i, predicted
-//                  to t with its input held, and u_s (relative, so that a link that drops out
-//                  takes the whole of its terms with it);
+//                  packets), relative to its own: (p̂_s − δ_s) − q_i at the instant of q_i's
+//                  sample and v̂_s − v_i at t, predicted with its input held, and u_s (relative,
+//                  so that a link that drops out takes the whole of its terms with it);
 //         | g − d_r, ġ, ξ_i ]                 the range sensor's gap to AV(i−1) less the
 //                                              standstill offset d_r = δ_{i−1} − δ_i, and its
 //                                              rate (x axis, i ≥ 2), and the law's own state;
@@ -24,7 +24,10 @@
 #include "builtin.hpp"
 #include "filtered_law.hpp"
 
+#include <Eigen/Dense>
+
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <string>
 
@@ -37,6 +40,9 @@ namespace {
 // At most this many in-neighbours of one vehicle may carry nonzero gains: the law's constants
 // must fit a vehicle's FamilyConstants (256 bytes).
 constexpr int kMaxLinkedSources = 6;
+// The closed-loop check (Lti::warnings) solves a dense eigenproblem of about 4N states: up to
+// this many vehicles (256 states, well under a second).
+constexpr int kMaxCheckedVehicles = 64;
 
 // The columns of a row of K for an N-vehicle platoon.
 constexpr int columns_for(int n) noexcept {
@@ -160,6 +166,22 @@ class Lti final : public ControllerFamily {
                        ", got " + std::to_string(k.rows) + " x " + std::to_string(k.cols));
       return errors;
     }
+    if (s.observer.innovation != Innovation::own)
+      errors.push_back(
+          "observer.innovation: controller.family lti reads its own sampled position as q_i, so "
+          "it must be own, got " +
+          std::string(to_string(s.observer.innovation)));
+    const double timeout = s.parameters.number("controller.lti.timeout");
+    bool any_link_gain = false;
+    for (int r = 0; r < n; ++r)
+      for (int c = 3; c < 3 * (n + 1); ++c)
+        any_link_gain = any_link_gain || (k(r, c) != 0.0 && c / 3 != r + 1);
+    if (any_link_gain && std::isfinite(s.channel.delay) && timeout <= s.channel.delay)
+      errors.push_back(
+          "controller.lti.timeout: must exceed channel.delay = " + number_text(s.channel.delay) +
+          " s (every packet would arrive older than the timeout, and no link would "
+          "ever count), got " +
+          number_text(timeout));
     const Matrix& rates = s.parameters.matrix("controller.lti.rates");
     if (!rates.empty() && (rates.rows != 1 || rates.cols != n)) {
       errors.push_back("controller.lti.rates: must be one row of " + std::to_string(n) +
@@ -216,6 +238,119 @@ class Lti final : public ControllerFamily {
                          number_text(k(r, cols - 1)));
     }
     return errors;
+  }
+
+  // The x axis's closed loop with every link up, no hold and no delay, the plant linearised at
+  // each vehicle's start (its Jacobian by central differences, exact for a linear plant): a
+  // warning when an eigenvalue has a real part ≥ −1e-9 (a drifting or diverging formation).
+  std::vector<std::string> warnings(const Scenario& s) const override {
+    const int n = static_cast<int>(s.vehicles.size());
+    if (n > kMaxCheckedVehicles) return {};
+    const PlatoonModel pm = build_platoon(s);
+    const PlantModel& plant = plant_of(pm.vehicles.front());
+    const int np = plant.size();
+    // The states: each vehicle's plant entries, then ξ where the vehicle is in the rate form.
+    std::vector<int> first(static_cast<std::size_t>(n) + 1, 0);
+    for (int i = 0; i < n; ++i)
+      first[static_cast<std::size_t>(i) + 1] =
+          first[static_cast<std::size_t>(i)] + np +
+          (gains_of(pm.vehicles[static_cast<std::size_t>(i)]).rate ? 1 : 0);
+    const int states = first.back();
+    const auto at = [&](int i, int k) { return first[static_cast<std::size_t>(i)] + k; };
+    // L = Cx X + Cu u on the x axis (the reference's terms are inputs: left out).
+    Eigen::MatrixXd Cx = Eigen::MatrixXd::Zero(n, states), Cu = Eigen::MatrixXd::Zero(n, n);
+    Eigen::MatrixXd Jx = Eigen::MatrixXd::Zero(states, states),
+                    Ju = Eigen::MatrixXd::Zero(states, n);
+    for (int i = 0; i < n; ++i) {
+      const VehicleModel& m = pm.vehicles[static_cast<std::size_t>(i)];
+      const LtiGains& g = gains_of(m);
+      const auto rel = [&](int j, int k, double c) {  // c (x_j[k] − x_i[k])
+        Cx(i, at(j, k)) += c;
+        Cx(i, at(i, k)) -= c;
+      };
+      Cx(i, at(i, slot::p)) += g.own[0];
+      Cx(i, at(i, slot::v)) += g.own[1];
+      if (g.acceleration >= 0)
+        Cx(i, at(i, g.acceleration)) += g.own[2];
+      else
+        Cu(i, i) += g.own[2];
+      if (i > 0) {
+        rel(i - 1, slot::p, g.gap[0]);
+        rel(i - 1, slot::v, g.gap[1]);
+      }
+      if (g.rate) Cx(i, at(i, np)) += g.xi;
+      for (int k = 0; k < g.linked; ++k) {
+        const int j = m.in[static_cast<std::size_t>(g.slot[k])].j - 1;
+        rel(j, slot::p, g.neighbour[k][0]);
+        rel(j, slot::v, g.neighbour[k][1]);
+        Cu(i, j) += g.neighbour[k][2];
+      }
+      // The plant's Jacobian at the start, u = 0.
+      StateVector x0;
+      const HeldInputs held = ::platoon::core::initial_held(pm, s, i);
+      x0 = ::platoon::core::initial_state(pm, s, i, held);
+      for (int c = 0; c <= np; ++c) {  // c = np: the input
+        double plus[kMaxAxisStride], minus[kMaxAxisStride], xp[kMaxAxisStride], xm[kMaxAxisStride];
+        for (int k = 0; k < np; ++k) xp[k] = xm[k] = x0[static_cast<std::size_t>(k)];
+        const double h = 1e-6 * (c < np ? std::max(1.0, std::fabs(xp[c])) : 1.0);
+        double up = 0.0, um = 0.0;
+        if (c < np) {
+          xp[c] += h;
+          xm[c] -= h;
+        } else {
+          up = h, um = -h;
+        }
+        plant.rhs(m.plant, 0, xp, up, 0.0, plus);
+        plant.rhs(m.plant, 0, xm, um, 0.0, minus);
+        for (int k = 0; k < np; ++k) {
+          const double d = (plus[k] - minus[k]) / (2 * h);
+          if (c < np)
+            Jx(at(i, k), at(i, c)) = d;
+          else
+            Ju(at(i, k), i) = d;
+        }
+      }
+    }
+    // u = Px X + Pu u: ξ_i in the rate form, L_i in the static form.
+    Eigen::MatrixXd Px = Cx, Pu = Cu;
+    for (int i = 0; i < n; ++i)
+      if (gains_of(pm.vehicles[static_cast<std::size_t>(i)]).rate) {
+        Px.row(i).setZero();
+        Px(i, at(i, np)) = 1.0;
+        Pu.row(i).setZero();
+      }
+    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+    const Eigen::FullPivLU<Eigen::MatrixXd> loop(I - Pu);
+    if (!loop.isInvertible())
+      return {
+          "controller.lti.K: the static rows' inputs depend on each other without a solution "
+          "(I - K_u is singular over the a and u columns): the law is an algebraic loop"};
+    const Eigen::MatrixXd U = loop.solve(Px);  // u = U X
+    Eigen::MatrixXd A = Jx + Ju * U;
+    for (int i = 0; i < n; ++i)
+      if (gains_of(pm.vehicles[static_cast<std::size_t>(i)]).rate)
+        A.row(at(i, np)) = Cx.row(i) + Cu.row(i) * U;  // ξ̇ = L
+    const Eigen::EigenSolver<Eigen::MatrixXd> eig(A);
+    if (eig.info() != Eigen::Success) return {};
+    int worst = 0;
+    for (int k = 1; k < states; ++k)
+      if (eig.eigenvalues()[k].real() > eig.eigenvalues()[worst].real()) worst = k;
+    const std::complex<double> lambda = eig.eigenvalues()[worst];
+    if (lambda.real() < -1e-9) return {};
+    const Eigen::VectorXcd v = eig.eigenvectors().col(worst);
+    int big = 0;
+    for (int k = 1; k < states; ++k)
+      if (std::abs(v[k]) > std::abs(v[big])) big = k;
+    int vehicle = 0;
+    while (first[static_cast<std::size_t>(vehicle) + 1] <= big) ++vehicle;
+    const int entry = big - first[static_cast<std::size_t>(vehicle)];
+    const std::string what = entry < np ? std::string(plant.entry_name(entry)) : std::string("xi");
+    return {
+        "controller.lti.K: the closed loop with every link up, no hold and no delay (x axis, "
+        "the plant linearised at the start) is not Hurwitz: eigenvalue " +
+        number_text(lambda.real()) + (lambda.imag() >= 0 ? " + " : " - ") +
+        number_text(std::fabs(lambda.imag())) + "i, mostly AV" + std::to_string(vehicle + 1) +
+        "'s " + what + ": the formation drifts or diverges along it (docs/model.md §14)"};
   }
 
   void configure(const Scenario& s, VehicleModel& m) const override {
@@ -335,8 +470,12 @@ class Lti final : public ControllerFamily {
       const std::size_t s = static_cast<std::size_t>(g.slot[k]);
       const Packet& pk = in.neighbours[s];
       if (t - pk.t_s > g.timeout) continue;  // the link is down: its gains drop out
-      double p, v;
-      predict_neighbour(pk, a, t, p, v);
+      // The relative position at the own sample's instant, which q_i is from (predicted to t, a
+      // moving platoon's relative position would be off by v_i (t − t_meas)); the relative speed
+      // at t, as the own speed is.
+      double p, v, p_now;
+      predict_neighbour(pk, a, in.t_meas, p, v);
+      predict_neighbour(pk, a, t, p_now, v);
       l += g.neighbour[k][0] * ((p - m.in[s].delta[a]) - q) +
            g.neighbour[k][1] * (v - xa[slot::v]) + g.neighbour[k][2] * pk.u[a];
     }

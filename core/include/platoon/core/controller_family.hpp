@@ -73,6 +73,10 @@ class ControllerFamily {
   virtual std::vector<std::string> validation_errors(const Scenario&, const Topology*) const {
     return {};
   }
+  // What is valid but likely not what the user meant (an lti law whose closed loop is not
+  // Hurwitz), each "field: ...": the commands print them on stderr and run anyway. Called only
+  // on a valid scenario (scenario_warnings, scenario.hpp).
+  virtual std::vector<std::string> warnings(const Scenario&) const { return {}; }
   // Writes the family's constants into m.constants from the scenario (after the common fields,
   // the plant and the links are set).
   virtual void configure(const Scenario&, VehicleModel&) const {}
@@ -121,7 +125,7 @@ class ControllerFamily {
                                   double u_dot[2]) const noexcept = 0;
 };
 
-// The registry; the built-ins (paper, cacc, acc) are in it from the start.
+// The registry; the built-ins (paper, cacc, acc, lti) are in it from the start.
 Registry<ControllerFamily>& controller_families();
 
 // @throws InputError("controller.family", ...) naming the known ones.

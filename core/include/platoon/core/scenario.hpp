@@ -175,6 +175,9 @@ std::vector<std::string> builtin_scenario_names();
 bool is_builtin_scenario(const std::string& name);
 // Throws InputError naming the known names when `name` is not one.
 Scenario builtin_scenario(const std::string& name);
+// The scenario's controller family's warnings (ControllerFamily::warnings) for a valid scenario:
+// what the commands print on stderr before they run it.
+std::vector<std::string> scenario_warnings(const Scenario& s);
 
 // Every out-of-range value, each with its field path and allowed range; empty when valid.
 // The topology is built on the way (a random one of 10,000 vehicles costs O(N²) draws);

@@ -134,6 +134,7 @@ struct Packet {
 // the newest packet of each in-neighbour (parallel to VehicleModel::in).
 struct HeldInputs {
   double p_meas[2] = {0, 0};
+  double t_meas = 0;  // s: the sample instant p_meas is from (a withheld sample keeps the older)
   // A range sensor's ZOH sample of the gap p_{i−1,x} − p_{i,x} (with the x measurement's noise
   // and faults) and of the closing speed v_{i−1,x} − v_{i,x}, for families that sense it
   // (ControllerFamily::senses_gap; docs/model.md §13).
