@@ -391,6 +391,8 @@ PYBIND11_MODULE(_platoon, m) {
       .def_property_readonly("controller",
                              [](const core::Scenario& s) { return s.controller.family; })
       .def_property_readonly("plant", [](const core::Scenario& s) { return s.plant.kind; })
+      // What the CLI prints as "platoon: warning: ..." (core::scenario_warnings).
+      .def("warnings", [](const core::Scenario& s) { return core::scenario_warnings(s); })
       .def("__repr__", [](const core::Scenario& s) {
         return fmt::format("<platoon.Scenario '{}': {} vehicles, {} s, controller {}, policy {}>",
                            s.name, s.vehicles.size(), s.duration, s.controller.family,

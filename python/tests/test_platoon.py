@@ -363,3 +363,9 @@ def test_an_lti_gain_matrix_is_set_as_a_list_of_rows():
     assert a.fingerprint != b.fingerprint
     with pytest.raises(platoon.InputError, match=r"controller.lti.K: must be 4 x 18"):
         s.set("controller.lti.K", [[1.0, 2.0]])
+    # The closed-loop check, as the CLI prints it: none for lti-cacc, one for a negated gap gain.
+    assert s.warnings() == []
+    unstable = [row[:] for row in K]
+    unstable[2][15] *= -1.0
+    (w,) = s.with_({"controller.lti.K": unstable}).warnings()
+    assert "is not Hurwitz" in w
