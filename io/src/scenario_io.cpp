@@ -134,6 +134,10 @@ core::Scenario finish(YAML::Node merged, const std::vector<std::string>& overrid
 
 }  // namespace
 
+void check_key_path(const std::string& path) {
+  (void)split_key_path(path);
+}
+
 core::Scenario with_overrides(const core::Scenario& s, const std::vector<std::string>& overrides) {
   // Fields outside lists are set on a copy of the struct (yaml_setter.hpp); the first
   // assignment it cannot place sends them all through the YAML tree, which gives the errors.

@@ -187,6 +187,13 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
   // naming vary.<key>. One copy of the spec serves every probe, and a value listed twice is
   // drawn once: linear in the values (a set of 10^5 values takes seconds, polling the
   // interrupt request).
+  // Malformed keys first, before any case is built: the largest case may take seconds (a
+  // 469-vehicle random topology at p = 0.89 is 2 s, found by fuzz_sweep_spec).
+  for (const Dimension& d : s.vary) try {
+      io::check_key_path(d.key);
+    } catch (const InputError& e) {
+      throw InputError("vary." + d.key, e.what());
+    }
   SweepSpec one = s;
   one.grid = false;
   for (std::size_t k = 0; k < s.vary.size(); ++k) {

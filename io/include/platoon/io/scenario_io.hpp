@@ -14,6 +14,11 @@ namespace platoon::io {
 core::Scenario load_scenario(const std::string& name_or_path,
                              const std::vector<std::string>& overrides = {});
 
+// Whether `path` is a well-formed key path (`a.b[2].c`), as --set and a sweep's vary: keys need
+// it, without a scenario: a sweep spec checks its keys so before building any case.
+// @throws InputError("--set", ...) naming what is malformed.
+void check_key_path(const std::string& path);
+
 // `s` with `key.path=value` overrides applied in order (as `--set`), then validated; the same
 // as parsing to_yaml_string(s) with them, without the YAML text (a sweep builds every case so:
 // the text round trip was 92 % of a short case's cost).
