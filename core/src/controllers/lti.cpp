@@ -286,9 +286,8 @@ class Lti final : public ControllerFamily {
         Cu(i, j) += g.neighbour[k][2];
       }
       // The plant's Jacobian at the start, u = 0.
-      StateVector x0;
       const HeldInputs held = ::platoon::core::initial_held(pm, s, i);
-      x0 = ::platoon::core::initial_state(pm, s, i, held);
+      const StateVector x0 = ::platoon::core::initial_state(pm, s, i, held);
       for (int c = 0; c <= np; ++c) {  // c = np: the input
         double plus[kMaxAxisStride], minus[kMaxAxisStride], xp[kMaxAxisStride], xm[kMaxAxisStride];
         for (int k = 0; k < np; ++k) xp[k] = xm[k] = x0[static_cast<std::size_t>(k)];
@@ -473,9 +472,9 @@ class Lti final : public ControllerFamily {
       // The relative position at the own sample's instant, which q_i is from (predicted to t, a
       // moving platoon's relative position would be off by v_i (t − t_meas)); the relative speed
       // at t, as the own speed is.
-      double p, v, p_now;
+      double p, v, p_at_t;  // p at t_meas; v at t (p_at_t is not used)
       predict_neighbour(pk, a, in.t_meas, p, v);
-      predict_neighbour(pk, a, t, p_now, v);
+      predict_neighbour(pk, a, t, p_at_t, v);
       l += g.neighbour[k][0] * ((p - m.in[s].delta[a]) - q) +
            g.neighbour[k][1] * (v - xa[slot::v]) + g.neighbour[k][2] * pk.u[a];
     }
