@@ -1,5 +1,6 @@
 #include "platoon/core/reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace platoon::core {
@@ -36,9 +37,17 @@ ReferenceAxis::ReferenceAxis(const ReferenceAxisSpec& spec) {
 }
 
 ReferenceSample ReferenceAxis::at(double t) const noexcept {
-  // Few pieces (a scenario has a handful): a linear scan from the back is cheapest.
+  // The last piece that starts at or before t (the first when none does). A handful of pieces
+  // (a scenario's own): a linear scan from the back is cheapest; many (a falsifier's profile of
+  // 40 or more): a binary search. Both find the same piece.
   std::size_t k = pieces_.size() - 1;
-  while (k > 0 && t < pieces_[k].t0) --k;
+  if (pieces_.size() <= 8) {
+    while (k > 0 && t < pieces_[k].t0) --k;
+  } else {
+    const auto after = std::upper_bound(pieces_.begin(), pieces_.end(), t,
+                                        [](double x, const Piece& p) { return x < p.t0; });
+    k = after == pieces_.begin() ? 0 : static_cast<std::size_t>(after - pieces_.begin()) - 1;
+  }
   const Piece& pc = pieces_[k];
   const double dt = t - pc.t0;
   if (pc.kind == SpeedSegment::Kind::hold) return {pc.p0 + pc.v0 * dt, pc.v0, 0.0};

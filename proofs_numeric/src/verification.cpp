@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "platoon/core/error.hpp"
 
@@ -13,9 +14,12 @@ double recording_bytes(const core::Scenario& s) {
          static_cast<double>(sizeof(rt::SampleRow));
 }
 
-Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
-                       const std::vector<std::string>& also, const std::vector<double>& omegas) {
-  for (const auto& id : also) claim(id);  // an unknown id fails before the run
+namespace {
+
+// The run and the claims `wanted` selects among those that apply to the scenario.
+Report verify_selected(const core::Scenario& s, const rt::ExecutorOptions& opts,
+                       const std::function<bool(const Claim&)>& wanted,
+                       const std::vector<double>& omegas) {
   if (recording_bytes(s) > kMaxRecordingBytes)
     throw core::InputError(
         "duration", fmt::format("verify records every sample instant: {:.1f} GiB for {} vehicles "
@@ -35,8 +39,7 @@ Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
     // Nothing after the divergence exists to check: every claim fails, saying why.
     const rt::Divergence& d = *rep.result.divergence;
     for (const Claim* c : claims().all()) {
-      if (!c->by_default() && std::find(also.begin(), also.end(), c->name()) == also.end())
-        continue;
+      if (!wanted(*c)) continue;
       if (!c->applies_to(*ex.model().family) || !c->applies_to_scenario(s)) continue;
       Verdict v = make_verdict(c->name(), "not checked: the run diverged", d.vehicle, d.t,
                                Sense::at_least, s.duration);
@@ -53,13 +56,32 @@ Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
       core::Topology::build(s.topology, static_cast<int>(s.vehicles.size()));
   const RunRecord rr{s, ex.model(), topology, rec.recording(), metrics.metrics(), omegas};
   for (const Claim* c : claims().all()) {
-    if (!c->by_default() && std::find(also.begin(), also.end(), c->name()) == also.end()) continue;
+    if (!wanted(*c)) continue;
     if (!c->applies_to(*ex.model().family) || !c->applies_to_scenario(s)) continue;
     ClaimOutcome o{c, c->check(rr)};
     rep.verdicts.insert(rep.verdicts.end(), o.result.verdicts.begin(), o.result.verdicts.end());
     rep.claims.push_back(std::move(o));
   }
   return rep;
+}
+
+bool listed(const std::vector<std::string>& ids, std::string_view id) {
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
+}  // namespace
+
+Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
+                       const std::vector<std::string>& also, const std::vector<double>& omegas) {
+  for (const auto& id : also) claim(id);  // an unknown id fails before the run
+  return verify_selected(
+      s, opts, [&](const Claim& c) { return c.by_default() || listed(also, c.name()); }, omegas);
+}
+
+Report verify_claims(const core::Scenario& s, const std::vector<std::string>& only,
+                     const rt::ExecutorOptions& opts) {
+  for (const auto& id : only) claim(id);
+  return verify_selected(s, opts, [&](const Claim& c) { return listed(only, c.name()); }, {});
 }
 
 }  // namespace platoon::proofs

@@ -4,14 +4,18 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <utility>
 
 namespace platoon::sweep::detail {
 
-Progress::Progress(std::uint64_t total, std::uint64_t done_before, bool enabled)
+Progress::Progress(std::uint64_t total, std::uint64_t done_before, bool enabled,
+                   std::string command, std::string unit)
     : total_(total),
       done_(done_before),
       enabled_(enabled),
       tty_(isatty(STDERR_FILENO) == 1),
+      command_(std::move(command)),
+      unit_(std::move(unit)),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
@@ -42,8 +46,8 @@ void Progress::draw(bool final) {
   std::string fails;
   for (const auto& [c, n] : failures_) fails += fmt::format(" {} {}", c, n);
   if (fails.empty()) fails = " none";
-  const std::string text = fmt::format("{}/{} cases, {:.1f}/s, ETA {:.0f} s, failed:{}", done_,
-                                       total_, rate, eta, fails);
+  const std::string text = fmt::format("{}/{} {}, {:.1f}/s, ETA {:.0f} s, failed:{}", done_, total_,
+                                       unit_, rate, eta, fails);
   if (tty_) {
     constexpr int width = 30;
     const int filled = total_ ? static_cast<int>(width * done_ / total_) : width;
@@ -52,7 +56,7 @@ void Progress::draw(bool final) {
                  std::string(static_cast<std::size_t>(width - filled), '.').c_str(), text.c_str(),
                  final ? "\n" : "");
   } else {
-    std::fprintf(stderr, "[platoon] sweep: %s\n", text.c_str());
+    std::fprintf(stderr, "[platoon] %s: %s\n", command_.c_str(), text.c_str());
   }
   std::fflush(stderr);
 }

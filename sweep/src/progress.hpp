@@ -12,7 +12,9 @@ namespace platoon::sweep::detail {
 
 class Progress {
  public:
-  Progress(std::uint64_t total, std::uint64_t done_before, bool enabled);
+  // `command` and `unit` name what is counted in the plain lines ("sweep", "cases").
+  Progress(std::uint64_t total, std::uint64_t done_before, bool enabled,
+           std::string command = "sweep", std::string unit = "cases");
   // One more case done; `failed_claims` lists the claims it failed.
   void case_done(const std::map<std::string, int>& failed_claims);
   void finish();
@@ -21,6 +23,7 @@ class Progress {
   void draw(bool final);
   std::uint64_t total_, done_, session_done_ = 0;
   bool enabled_, tty_;
+  std::string command_, unit_;
   std::map<std::string, int> failures_;
   std::chrono::steady_clock::time_point start_, last_;
   std::mutex mutex_;

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "execution.hpp"
+#include "out_folder.hpp"
 #include "platoon/core/error.hpp"
 #include "platoon/io/output.hpp"
 #include "platoon/io/scenario_io.hpp"
@@ -32,37 +33,6 @@ using core::InputError;
 using nlohmann::json;
 
 namespace {
-
-// An append-only file written one whole line per write(2) (O_APPEND: a line is never
-// interleaved with another, and a kill leaves at most the last one cut short).
-class LineFile {
- public:
-  explicit LineFile(const fs::path& p)
-      : fd_(::open(p.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644)) {
-    if (fd_ < 0)
-      throw std::runtime_error("cannot open " + p.string() + ": " + std::strerror(errno));
-  }
-  ~LineFile() { ::close(fd_); }
-  LineFile(const LineFile&) = delete;
-  LineFile& operator=(const LineFile&) = delete;
-  void append(std::string line) {
-    line += '\n';
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const char* p = line.data();
-    std::size_t left = line.size();
-    while (left > 0) {
-      const ssize_t n = ::write(fd_, p, left);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) throw std::runtime_error(std::string("write failed: ") + std::strerror(errno));
-      p += n;
-      left -= static_cast<std::size_t>(n);
-    }
-  }
-
- private:
-  int fd_;
-  std::mutex mutex_;
-};
 
 void write_lines(const fs::path& p, const std::vector<json>& lines) {
   std::string text;
@@ -82,6 +52,21 @@ std::map<std::string, int> failed_claims(const json& line) {
 }  // namespace
 
 namespace detail {
+
+void check_fresh_folder(const fs::path& dir, const std::vector<fs::path>& markers,
+                        const std::string& what) {
+  std::error_code ec;
+  for (const fs::path& m : markers)
+    if (fs::exists(m, ec))
+      throw InputError("--out", "'" + dir.string() + "' holds " + what +
+                                    " already: --resume continues it, or choose another --out");
+  if (!fs::exists(dir, ec)) return;
+  bool empty = fs::is_directory(dir, ec);
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename() != ".lock") empty = false;
+  if (ec || !empty)  // unreadable: not known to be empty
+    throw InputError("--out", "'" + dir.string() + "' exists and is not an empty folder");
+}
 
 Outcome outcome_of(const SweepSpec& spec, std::uint64_t k) {
   try {
@@ -127,20 +112,7 @@ SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o) {
   const fs::path dir = o.out;
   const fs::path results = dir / "results.jsonl", spec_copy = dir / "sweep.yaml";
   std::error_code ec;
-  // Empty but for the lock file another sweep left (it stays: removing it would race).
-  const auto empty = [&] {
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.path().filename() != ".lock") return false;
-    return !ec;  // unreadable: not known to be empty
-  };
-  const auto fresh = [&] {
-    if (fs::exists(spec_copy, ec) || fs::exists(results, ec))
-      throw InputError("--out", "'" + dir.string() +
-                                    "' holds a sweep already: --resume continues it, or choose "
-                                    "another --out");
-    if (!fs::is_directory(dir, ec) || !empty())
-      throw InputError("--out", "'" + dir.string() + "' exists and is not an empty folder");
-  };
+  const auto fresh = [&] { detail::check_fresh_folder(dir, {spec_copy, results}, "a sweep"); };
   if (o.resume) {
     if (!fs::exists(spec_copy, ec))
       throw InputError("--resume",
@@ -183,7 +155,7 @@ SweepResult run_sweep(const SweepSpec& spec, const RunOptions& o) {
   r.done_before = done_before;
   detail::Progress progress(spec.cases, done_before, o.progress);
   {
-    LineFile out(results), timing(dir / "timing.jsonl");
+    detail::LineFile out(results), timing(dir / "timing.jsonl");
     const detail::Record record = [&](const Outcome& oc, int worker) {
       out.append(line_text(oc.line));
       timing.append(

@@ -17,41 +17,16 @@
 #include "platoon/io/yaml_document.hpp"
 #include "platoon/proofs_numeric/claim.hpp"
 #include "platoon/sweep/case.hpp"
+#include "spec_fields.hpp"
 
 namespace platoon::sweep {
 
 namespace {
 
 using core::InputError;
-
-// Refuses keys of `node` that are not in `known`, with the closest one suggested.
-void only_known(const YAML::Node& node, const std::string& where,
-                const std::vector<std::string_view>& known) {
-  for (auto it = node.begin(); it != node.end(); ++it) {
-    const std::string k = it->first.Scalar();
-    if (std::find(known.begin(), known.end(), k) != known.end()) continue;
-    const std::string best = core::closest_name(k, known);
-    throw InputError(where.empty() ? k : where + "." + k,
-                     "unknown field" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
-                         "; known fields here: " + core::join_names(known));
-  }
-}
-
-template <class T>
-T scalar(const YAML::Node& n, const std::string& field, const char* what) {
-  try {
-    if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
-    throw InputError(field, std::string("expected ") + what);
-  }
-}
-
-double finite(const YAML::Node& n, const std::string& field) {
-  const double v = scalar<double>(n, field, "a number");
-  if (!std::isfinite(v)) throw InputError(field, "must be a finite number");
-  return v;
-}
+using detail::finite;
+using detail::only_known;
+using detail::scalar;
 
 Dimension dimension(const std::string& key, const YAML::Node& n) {
   const std::string f = "vary." + key;
@@ -92,28 +67,9 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
              {"name", "base", "seed", "cases", "grid", "vehicles", "vary", "claims", "mode"});
   SweepSpec s;
   s.text = text;
-  if (doc["name"]) s.name = scalar<std::string>(doc["name"], "name", "a name");
-  // `.` and `..` would name the current folder or its parent: the default out/<name> would put
-  // the sweep's files there.
-  if (s.name.empty() || s.name.size() > 80 || s.name == "." || s.name == ".." ||
-      s.name.find_first_not_of(
-          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._+-") !=
-          std::string::npos)
-    throw InputError("name",
-                     "must be 1 to 80 of A-Z a-z 0-9 . _ + -, not '.' or '..' (it names the "
-                     "cases' files and the default output folder), got '" +
-                         s.name + "'");
+  if (doc["name"]) s.name = detail::spec_name(doc["name"]);
   if (doc["base"]) s.base = scalar<std::string>(doc["base"], "base", "a scenario name or file");
-  {
-    std::string base = s.base;
-    if (!core::is_builtin_scenario(base) && !std::filesystem::path(base).is_absolute())
-      base = (std::filesystem::path(folder) / base).string();
-    try {
-      s.base_scenario = io::load_scenario(base);
-    } catch (const InputError& e) {
-      throw InputError("base", e.what());
-    }
-  }
+  s.base_scenario = detail::load_base(s.base, folder);
   if (doc["seed"]) s.seed = scalar<std::uint64_t>(doc["seed"], "seed", "a whole number >= 0");
   if (doc["grid"]) s.grid = scalar<bool>(doc["grid"], "grid", "true or false");
   if (const YAML::Node v = doc["vehicles"]) {
@@ -219,16 +175,34 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
 }
 
 SweepSpec load_spec(const std::string& path) {
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  return parse_spec(detail::read_spec_file(path), path, folder.empty() ? "." : folder);
+}
+
+namespace detail {
+
+std::string read_spec_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError("spec", "'" + path + "' is not a readable file");
-  // As for a scenario file: a huge spec is refused before it is read.
   constexpr std::uintmax_t kMaxSpecBytes = 1 << 20;
   if (const std::uintmax_t size = std::filesystem::file_size(path, ec); !ec && size > kMaxSpecBytes)
-    throw InputError("spec", "'" + path + "' has " + std::to_string(size) +
-                                 " bytes; a sweep spec has at most 1 MiB");
-  const std::string folder = std::filesystem::path(path).parent_path().string();
-  return parse_spec(io::read_file(path), path, folder.empty() ? "." : folder);
+    throw InputError(
+        "spec", "'" + path + "' has " + std::to_string(size) + " bytes; a spec has at most 1 MiB");
+  return io::read_file(path);
 }
+
+core::Scenario load_base(const std::string& base, const std::string& folder) {
+  std::string path = base;
+  if (!core::is_builtin_scenario(path) && !std::filesystem::path(path).is_absolute())
+    path = (std::filesystem::path(folder) / path).string();
+  try {
+    return io::load_scenario(path);
+  } catch (const InputError& e) {
+    throw InputError("base", e.what());
+  }
+}
+
+}  // namespace detail
 
 }  // namespace platoon::sweep

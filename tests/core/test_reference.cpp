@@ -93,3 +93,26 @@ TEST(Reference, RampSegmentIsAConstantAcceleration) {
   EXPECT_DOUBLE_EQ(r.at(26.0, 0).a, 0.0);  // the speed holds after the last segment
   EXPECT_NEAR(r.at(26.0, 0).p, 546.5 + 34.0, 1e-11);
 }
+
+// Many pieces (a falsifier's profile) are found by a binary search, a handful by a scan: both
+// must pick the piece that starts at or before t. 40 ramps of 0.5 s alternating +1 and −1 m/s²
+// from 10 m/s: at every instant, piece starts included, r̈ is the piece's and ṙ the sum so far.
+TEST(Reference, AProfileOfManyPiecesIsReadPieceByPiece) {
+  ReferenceAxisSpec spec;
+  spec.v0 = 10.0;
+  double v = spec.v0;
+  for (int k = 0; k < 40; ++k) {
+    v += (k % 2 == 0 ? 1.0 : -1.0) * 0.5;
+    spec.segments.push_back({SpeedSegment::Kind::ramp, 0.5, v});
+  }
+  const ReferenceAxis r(spec);
+  for (int m = 0; m <= 4000; ++m) {
+    const double t = m * 0.005;
+    const int k = std::min(static_cast<int>(m / 100), 40);  // the piece that holds t
+    const double a = k == 40 ? 0.0 : (k % 2 == 0 ? 1.0 : -1.0);
+    const double dt = t - 0.5 * k;
+    ASSERT_DOUBLE_EQ(r.at(t).a, a) << "t = " << t;
+    ASSERT_NEAR(r.at(t).v, 10.0 + (k % 2 == 0 ? 0.0 : 0.5) + a * dt, 1e-12) << "t = " << t;
+  }
+  EXPECT_DOUBLE_EQ(r.at(-1.0).a, 1.0);  // before the first piece: the first
+}

@@ -39,4 +39,10 @@ Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts 
                        const std::vector<std::string>& also = {},
                        const std::vector<double>& omegas = {});
 
+// Runs the scenario and checks exactly the claims named in `only`, by default or not (the
+// falsifier's objective: one claim per run, no time spent on the others).
+// @throws InputError for a bad scenario or an unknown claim id.
+Report verify_claims(const core::Scenario& s, const std::vector<std::string>& only,
+                     const rt::ExecutorOptions& opts = {});
+
 }  // namespace platoon::proofs
