@@ -46,6 +46,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(rt_executor)
@@ -83,7 +84,7 @@ install(DIRECTORY core/include/ rt_executor/include/ proofs_numeric/include/ io/
                   sweep/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(PLATOON_CLI_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/platoon/cli)
-install(FILES cli/main.cpp cli/commands.cpp cli/verify.cpp cli/sweep.cpp cli/faults.cpp cli/commands.hpp
+install(FILES cli/main.cpp cli/commands.cpp cli/verify.cpp cli/sweep.cpp cli/falsify.cpp cli/faults.cpp cli/commands.hpp
               cli/run_support.hpp cli/validators.hpp
         DESTINATION ${PLATOON_CLI_INSTALL_DIR})
 install(FILES cmake/platoonCli.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/platoon)

@@ -1,6 +1,8 @@
 add_executable(platoon_bench bench_main.cpp bench_controller.cpp bench_queue.cpp bench_queue_rivals.cpp
-               bench_scenario.cpp alloc_counter.cpp)
-target_link_libraries(platoon_bench PRIVATE platoon::rt_executor platoon::io benchmark::benchmark)
+               bench_scenario.cpp bench_falsify.cpp alloc_counter.cpp)
+target_link_libraries(platoon_bench PRIVATE platoon::rt_executor platoon::io platoon::sweep
+                                            benchmark::benchmark)
+target_compile_definitions(platoon_bench PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 platoon_warnings(platoon_bench)
 if(PLATOON_BUILD_TESTS)
   # Smoke run: every benchmark once with a tiny minimum time (the scaling cases run one

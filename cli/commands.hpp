@@ -49,8 +49,17 @@ struct SweepOptions {
   bool quiet = false;
 };
 
+struct FalsifyOptions {
+  std::string spec;
+  std::string out;  // default out/<spec name>
+  int jobs = 1;
+  bool resume = false;
+  bool quiet = false;
+};
+
 int cmd_run(const RunOptions& o);
 int cmd_sweep(const SweepOptions& o);
+int cmd_falsify(const FalsifyOptions& o);
 int cmd_show_config(const ShowOptions& o);
 int cmd_scenarios();
 // Every parameter the registered families and plants declare (core/parameters.hpp); markdown:

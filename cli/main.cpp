@@ -232,6 +232,26 @@ int main(int argc, char** argv) {
       ->check(platoon::cli::whole_number(INT64_MAX, "[0, 2^63 - 1]"));
   sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress display");
 
+  platoon::cli::FalsifyOptions falsify;
+  auto* falsify_cmd = app.add_subcommand(
+      "falsify",
+      "Search the inputs a spec leaves free (the leader's acceleration, outage times, ...) for "
+      "the one that minimises a claim's margin; resumable (docs/falsify.md)");
+  falsify_cmd->add_option("spec", falsify.spec, "Falsification spec YAML (docs/falsify.md)")
+      ->required();
+  falsify_cmd->add_option("--out,-o", falsify.out, "Output directory (default out/<spec name>)")
+      ->check(platoon::cli::kNonEmptyPath);
+  falsify.jobs = sweep.jobs;
+  falsify_cmd
+      ->add_option("--jobs,-j", falsify.jobs,
+                   "Threads (default: all cores; the search and its answer do not depend on it)")
+      ->check(CLI::Range(1, platoon::sweep::kMaxJobs))
+      ->capture_default_str();
+  falsify_cmd->add_flag("--resume", falsify.resume,
+                        "Continue an interrupted falsification in --out: evaluations in "
+                        "history.jsonl are not run again");
+  falsify_cmd->add_flag("--quiet,-q", falsify.quiet, "No progress display");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -253,6 +273,7 @@ int main(int argc, char** argv) {
     if (*plot_cmd) return platoon::cli::cmd_plot(plot_dir);
     if (*verify_cmd) return platoon::cli::cmd_verify(verify);
     if (*sweep_cmd) return platoon::cli::cmd_sweep(sweep);
+    if (*falsify_cmd) return platoon::cli::cmd_falsify(falsify);
   } catch (const platoon::rt::Interrupted& e) {
     std::cerr << "\nplatoon: stopped by " << (e.signal() == SIGINT ? "SIGINT" : "SIGTERM")
               << ": the run was abandoned and its temporary output folder removed; nothing was "

@@ -57,7 +57,8 @@ def gain_matrix():
 
 
 def number(x):
-    return repr(round(x, 12)).rstrip("0").rstrip(".") if x != 0 else "0"
+    text = repr(round(float(x), 12))  # a float's repr: the trailing zeros are after its point
+    return text.rstrip("0").rstrip(".") if x != 0 else "0"
 
 
 def scenario(name, outages, comment):
@@ -114,6 +115,14 @@ def main():
                     "[5, 10), connected [10, 15), disconnected [15, 20]")
     (out / "arch-plad01.yaml").write_text(text)
     print(f"wrote {out / 'arch-plad01.yaml'}")
+    # PLAN01: connected until one loss at an unknown t_b in [10, 20], back within 20 s. The file
+    # fixes t_b = 10 and no return; examples/falsify/plan01-bnd30.yaml searches t_b and the
+    # loss's length with the leader's input.
+    text = scenario("arch-plan01", [(10, ".inf")],
+                    "ARCH-COMP Platoon PLAN01, the networked variant: connected until one loss at "
+                    "t_b (here 10 s; the falsifier searches it in [10, 20]), disconnected after")
+    (out / "arch-plan01.yaml").write_text(text)
+    print(f"wrote {out / 'arch-plan01.yaml'}")
 
 
 if __name__ == "__main__":

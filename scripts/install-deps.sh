@@ -17,6 +17,7 @@ packages=(
   nlohmann-json3-dev       # summary.json, verify.json
   libfmt-dev               # formatting
   gnuplot-nox              # plots (optional at run time)
+  libnlopt-cxx-dev         # the falsifier's local searches (platoon falsify, docs/falsify.md)
   clang-14 libclang-rt-14-dev  # fuzz/: libFuzzer targets (scripts/fuzz.sh)
   python3                  # scripts/robustness.py (the fault matrix)
   libopenmpi-dev openmpi-bin  # the optional MPI sweep build (-DPLATOON_MPI=ON, scripts/mpi_smoke.sh)

@@ -28,6 +28,7 @@ target_include_directories(test_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
 
 platoon_add_test(test_cli
   SOURCES cli/test_cli.cpp cli/test_hostile_input.cpp cli/test_sweep_cli.cpp
+          cli/test_falsify_cli.cpp
   LIBS platoon::io nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(test_cli PRIVATE PLATOON_BINARY="$<TARGET_FILE:platoon>" PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli platoon)
@@ -35,8 +36,10 @@ add_dependencies(test_cli platoon)
 add_subdirectory(proofs_numeric)
 
 platoon_add_test(test_sweep
-  SOURCES sweep/test_sweep.cpp
+  SOURCES sweep/test_sweep.cpp sweep/test_falsify.cpp
   LIBS platoon::sweep LABELS sweep)
+target_compile_definitions(test_sweep PRIVATE PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
 
 # scripts/robustness.py (the fault matrix of docs/robustness.md) works end to end: two cells.
 find_package(Python3 COMPONENTS Interpreter)
@@ -52,7 +55,7 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(scripts_leave_docs_alone PROPERTIES LABELS scripts TIMEOUT 120)
   # examples/benchmarks/arch-plad01.yaml is what scripts/arch_platoon.py writes (its source).
   add_test(NAME arch_platoon_yaml_is_the_scripts
-    COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/arch_platoon.py ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon > /dev/null && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plad01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plad01.yaml")
+    COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/arch_platoon.py ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon > /dev/null && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plad01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plad01.yaml && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plan01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plan01.yaml")
   set_tests_properties(arch_platoon_yaml_is_the_scripts PROPERTIES LABELS scripts)
 endif()
 

@@ -7,6 +7,7 @@
 #include "platoon/core/error.hpp"
 #include "platoon/io/scenario_io.hpp"
 #include "platoon/sweep/case.hpp"
+#include "platoon/sweep/falsify.hpp"
 #include "platoon/sweep/spec.hpp"
 #include "resume.hpp"  // sweep/src: what --resume trusts
 
@@ -67,6 +68,19 @@ std::string check_sweep_spec(std::string_view text) {
         sweep::parse_spec(std::string(text), "fuzz.yaml", "/nonexistent-platoon-fuzz");
     sweep::make_case(spec, 0);
     sweep::make_case(spec, spec.cases - 1);
+  });
+}
+
+std::string check_falsify_spec(std::string_view text) {
+  return check_reading([&] {
+    const sweep::FalsifySpec spec =
+        sweep::parse_falsify_spec(std::string(text), "fuzz.yaml", "/nonexistent-platoon-fuzz");
+    std::vector<double> x(spec.dimension());
+    for (std::size_t d = 0; d < x.size(); ++d) x[d] = spec.upper(d);
+    try {  // a corner the probes did not build: valid, or refused by name
+      sweep::falsify_scenario(spec, x);
+    } catch (const core::InputError&) {
+    }
   });
 }
 

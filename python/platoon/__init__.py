@@ -46,6 +46,7 @@ __all__ = [
     "scenarios",
     "sweep",
     "sweep_to",
+    "falsify",
     "trigger_terms",
     "verify",
 ]
@@ -275,4 +276,21 @@ def sweep_to(dir: Union[str, os.PathLike], spec: SweepSpec, jobs: Optional[int] 
 
     with open(os.path.join(os.fspath(dir), "summary.json"), encoding="utf-8") as f:
         out["summary"] = json.load(f)
+    return out
+
+
+def falsify(spec: SweepSpec, dir: Union[str, os.PathLike], jobs: Optional[int] = None,
+            resume: bool = False, progress: bool = False) -> Dict[str, Any]:
+    """Searches the inputs a falsification spec leaves free for the one that minimises its
+    claim's margin, exactly as ``platoon falsify SPEC --out DIR`` (docs/falsify.md): history.jsonl,
+    history.csv, worst.yaml, result.json in ``dir``. ``spec``: a spec file, YAML text or a dict.
+    Returns the worst evaluation: margin (negative: falsified), falsified, status, what, vehicle,
+    time, x (each free coordinate's value by name), evaluations, reused, summary_text, and
+    history (history.csv's rows as dicts). The search and its answer do not depend on ``jobs``.
+    Interrupted, it raises KeyboardInterrupt and the folder resumes with ``resume=True``."""
+    out = _platoon.falsify(spec, os.fspath(dir), jobs, resume, progress)
+    import csv
+
+    with open(os.path.join(os.fspath(dir), "history.csv"), encoding="utf-8", newline="") as f:
+        out["history"] = list(csv.DictReader(f))
     return out

@@ -57,3 +57,6 @@ def sweep(spec: Union[str, os.PathLike, Mapping[str, Any]],
 def sweep_to(dir: str, spec: Union[str, os.PathLike, Mapping[str, Any]],
              jobs: Optional[int] = None, resume: bool = False,
              progress: bool = False) -> Dict[str, Any]: ...
+def falsify(spec: Union[str, os.PathLike, Mapping[str, Any]], dir: str,
+            jobs: Optional[int] = None, resume: bool = False,
+            progress: bool = False) -> Dict[str, Any]: ...

@@ -30,6 +30,7 @@
 #include "platoon/rt_executor/executor.hpp"
 #include "platoon/rt_executor/interrupt.hpp"
 #include "platoon/rt_executor/metrics.hpp"
+#include "platoon/sweep/falsify.hpp"
 #include "platoon/sweep/runner.hpp"
 #include "platoon/sweep/stream.hpp"
 
@@ -240,17 +241,24 @@ py::dict verify(const core::Scenario& base, const std::string& policy,
   return out;
 }
 
-// A spec from a file path, YAML text, or a dict (as JSON, which YAML reads).
-sweep::SweepSpec spec_of(const py::object& spec) {
+// A spec from a file path, YAML text, or a dict (as JSON, which YAML reads): a sweep's or a
+// falsification's, by `parse` (text) and `load` (a file).
+template <class Parse, class Load>
+auto any_spec(const py::object& spec, const Parse& parse, const Load& load) {
   if (py::isinstance<py::dict>(spec))
-    return sweep::parse_spec(py::module_::import("json").attr("dumps")(spec).cast<std::string>(),
-                             "<dict>");
+    return parse(py::module_::import("json").attr("dumps")(spec).cast<std::string>(), "<dict>");
   if (!py::isinstance<py::str>(spec) && !py::hasattr(spec, "__fspath__"))
     throw core::InputError("spec", "expected a file path, YAML text or a dict");
   const std::string text = python::without_nul(
       py::str(py::module_::import("os").attr("fspath")(spec)).cast<std::string>(), "spec");
-  if (text.find('\n') != std::string::npos) return sweep::parse_spec(text, "<string>");
-  return sweep::load_spec(text);
+  if (text.find('\n') != std::string::npos) return parse(text, "<string>");
+  return load(text);
+}
+
+sweep::SweepSpec spec_of(const py::object& spec) {
+  return any_spec(
+      spec, [](const std::string& t, const char* o) { return sweep::parse_spec(t, o); },
+      [](const std::string& path) { return sweep::load_spec(path); });
 }
 
 int jobs_of(const py::object& jobs) {
@@ -323,6 +331,41 @@ py::dict sweep_to(const std::string& dir, const py::object& spec_arg, const py::
   d["failed"] = r.failed;
   d["summary_text"] = r.summary_text;
   return d;
+}
+
+// platoon.falsify: the falsifier into `dir`, as `platoon falsify SPEC --out DIR`.
+py::dict falsify_to(const py::object& spec_arg, const std::string& dir, const py::object& jobs,
+                    bool resume, bool progress) {
+  const sweep::FalsifySpec spec = any_spec(
+      spec_arg, [](const std::string& t, const char* o) { return sweep::parse_falsify_spec(t, o); },
+      [](const std::string& path) { return sweep::load_falsify_spec(path); });
+  sweep::FalsifyOptions o;
+  o.out = python::without_nul(dir, "dir");
+  o.jobs = jobs_of(jobs);
+  o.resume = resume;
+  o.progress = progress;
+  const sweep::FalsifyResult r = python::off_gil([&] { return sweep::run_falsify(spec, o); });
+  if (r.interrupted) {
+    PyErr_SetString(
+        PyExc_KeyboardInterrupt,
+        ("falsification interrupted; continue it with resume=True (" + dir + ")").c_str());
+    throw py::error_already_set();
+  }
+  py::dict x;
+  for (std::size_t d = 0; d < r.worst.x.size(); ++d)
+    x[py::str(spec.coordinate_name(d))] = r.worst.x[d];
+  py::dict out;
+  out["margin"] = r.worst.margin;
+  out["falsified"] = r.worst.margin < 0;
+  out["status"] = r.worst.status;
+  out["what"] = r.worst.what;
+  out["vehicle"] = r.worst.vehicle;
+  out["time"] = r.worst.time;
+  out["x"] = x;
+  out["evaluations"] = r.evaluations;
+  out["reused"] = r.reused;
+  out["summary_text"] = r.summary_text;
+  return out;
 }
 
 template <class T>
@@ -437,5 +480,7 @@ PYBIND11_MODULE(_platoon, m) {
       },
       py::arg("spec"), py::arg("jobs") = py::none());
   m.def("sweep_to", &sweep_to, py::arg("dir"), py::arg("spec"), py::arg("jobs") = py::none(),
+        py::arg("resume") = false, py::arg("progress") = false);
+  m.def("falsify", &falsify_to, py::arg("spec"), py::arg("dir"), py::arg("jobs") = py::none(),
         py::arg("resume") = false, py::arg("progress") = false);
 }

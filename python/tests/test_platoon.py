@@ -369,3 +369,27 @@ def test_an_lti_gain_matrix_is_set_as_a_list_of_rows():
     unstable[2][15] *= -1.0
     (w,) = s.with_({"controller.lti.K": unstable}).warnings()
     assert "is not Hurwitz" in w
+
+
+def test_falsify_is_the_clis_and_its_answer_reproduces(tmp_path):
+    # PLAD01's BND30 on e_1 with lo = -1: broken by most inputs; 30 random points.
+    spec = {"name": "f", "base": str(SOURCE / "examples/benchmarks/arch-plad01.yaml"),
+            "set": ["measurement.T=0.01", "integrator.h_max=0.01", "metrics.bounds[6].lo=-1"],
+            "claim": "bounds", "target": "BND30-e1", "evaluations": 30,
+            "search": {"global": 30, "starts": 0},
+            "leader": {"pieces": 10, "lo": -9, "hi": 1}}
+    out = platoon.falsify(spec, tmp_path / "py", jobs=2)
+    assert out["falsified"] and out["margin"] < 0 and out["evaluations"] == 30
+    assert sorted(out["x"]) == sorted(f"a_x[{k}]" for k in range(10))
+    assert len(out["history"]) == 30
+    (tmp_path / "spec.json").write_text(json.dumps(spec))
+    cli = subprocess.run([BINARY, "falsify", str(tmp_path / "spec.json"), "-q", "--out",
+                          str(tmp_path / "cli"), "-j", "1"], capture_output=True, text=True)
+    assert cli.returncode == 3, cli.stderr
+    assert (tmp_path / "cli" / "history.jsonl").read_bytes() == \
+        (tmp_path / "py" / "history.jsonl").read_bytes()
+    worst = platoon.verify(platoon.scenario(str(tmp_path / "py" / "worst.yaml")))
+    margins = [v["margin"] for v in worst if v["quantity"].startswith("BND30-e1:")]
+    assert margins == [out["margin"]]
+    with pytest.raises(platoon.InputError, match="leader.pieces"):
+        platoon.falsify(dict(spec, leader={"pieces": 0, "lo": -9, "hi": 1}), tmp_path / "bad")

@@ -6,15 +6,13 @@
 // agree with the continuous benchmark to O(1 ms) of the motion.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "arch_platoon_model.hpp"
 #include "platoon/io/scenario_io.hpp"
 #include "platoon/rt_executor/executor.hpp"
 
@@ -22,28 +20,7 @@ using namespace platoon;
 
 namespace {
 
-using Matrix9 = Eigen::Matrix<double, 9, 9>;
-using Vector9 = Eigen::Matrix<double, 9, 1>;
-
-// The benchmark's connected and disconnected modes (docs/benchmarks-external.md).
-Matrix9 benchmark_matrix(bool connected) {
-  Matrix9 A = Matrix9::Zero();
-  A(0, 1) = 1;
-  A(1, 2) = -1;
-  A(3, 4) = 1;
-  A(4, 2) = 1, A(4, 5) = -1;
-  A(6, 7) = 1;
-  A(7, 5) = 1, A(7, 8) = -1;
-  const double r3[] = {1.6050, 4.8680, -3.5754, -0.8198, 0.4270, -0.0450, -0.1942, 0.3626, -0.0946};
-  const double r6[] = {0.8718, 3.8140, -0.0754, 1.1936, 3.6258, -3.2396, -0.5950, 0.1294, -0.0796};
-  const double r9[] = {0.7132, 3.5730, -0.0964, 0.8472, 3.2568, -0.0876, 1.2726, 3.0720, -3.1356};
-  for (int c = 0; c < 9; ++c) {
-    A(2, c) = connected || c < 3 ? r3[c] : 0.0;
-    A(5, c) = connected || (c >= 3 && c < 6) ? r6[c] : 0.0;
-    A(8, c) = r9[c];
-  }
-  return A;
-}
+using arch_platoon::Vector9;
 
 // The leader's acceleration u(t) of arch-plad01.yaml: 0 on [0, 1), −9 on [1, 3), +1 on [3, 11).
 double leader_input(double t) {
@@ -51,10 +28,6 @@ double leader_input(double t) {
   if (t < 3.0) return -9.0;
   if (t < 11.0) return 1.0;
   return 0.0;
-}
-
-bool connected_at(double t) {  // PLAD01
-  return t < 5.0 || (t >= 10.0 && t < 15.0);
 }
 
 // e_1, e_2, e_3 every 0.1 s of the run.
@@ -95,13 +68,7 @@ std::pair<double, double> difference_at(double P) {
   // within a step: they switch on the 1 ms grid).
   const double dt = 1e-3;
   Vector9 x = Vector9::Zero();
-  const auto step = [&](bool connected) {
-    Eigen::Matrix<double, 10, 10> M = Eigen::Matrix<double, 10, 10>::Zero();
-    M.topLeftCorner<9, 9>() = benchmark_matrix(connected);
-    M(1, 9) = 1.0;  // B u, the input as a tenth state held constant
-    return Eigen::Matrix<double, 10, 10>((M * dt).exp());
-  };
-  const Eigen::Matrix<double, 10, 10> step_c = step(true), step_n = step(false);
+  const arch_platoon::ExactStep step_c(true, dt), step_n(false, dt);
   double worst = 0, largest = 0;
   for (int k = 0; k < 20000; ++k) {
     const double t = k * dt;
@@ -112,9 +79,8 @@ std::pair<double, double> difference_at(double P) {
         largest = std::max(largest, std::fabs(x(3 * j)));
       }
     }
-    Eigen::Matrix<double, 10, 1> z;
-    z << x, leader_input(t);
-    x = ((connected_at(t) ? step_c : step_n) * z).head<9>();
+    const arch_platoon::ExactStep& st = arch_platoon::plad01_connected_at(t) ? step_c : step_n;
+    x = st.Phi * x + st.G * leader_input(t);
   }
   return {worst, largest};
 }

@@ -33,6 +33,11 @@ std::string check_set_paths(std::string_view text);
 // refused with an InputError; an accepted spec's first and last cases can be drawn.
 std::string check_sweep_spec(std::string_view text);
 
+// A falsification spec's text through `platoon falsify`'s reader and validator
+// (sweep::parse_falsify_spec, built-in bases only); an accepted spec's every-coordinate-at-its-
+// upper-end scenario is built or refused by name.
+std::string check_falsify_spec(std::string_view text);
+
 // A results.jsonl's text as `--resume` reads it (sweep's parse_results) for a fixed small spec
 // (resume_spec_text): every line accepted as its case's record, or the file refused with an
 // InputError naming the line.
