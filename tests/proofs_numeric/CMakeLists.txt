@@ -3,5 +3,6 @@ platoon_add_test(test_proofs_numeric
   LIBS platoon::proofs_numeric platoon::io rapidcheck rapidcheck_gtest LABELS proofs_numeric
   # rapidcheck: an explicit case count per property (not the library default).
   ENV "RC_PARAMS=max_success=100")
-target_compile_definitions(test_proofs_numeric PRIVATE PLATOON_BINARY="$<TARGET_FILE:platoon>")
+target_compile_definitions(test_proofs_numeric PRIVATE PLATOON_BINARY="$<TARGET_FILE:platoon>"
+                                                   PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_proofs_numeric platoon)

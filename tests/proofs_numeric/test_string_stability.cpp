@@ -5,8 +5,11 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
+#include <string>
 
 #include "platoon/core/scenario.hpp"
+#include "platoon/io/scenario_io.hpp"
 #include "platoon/proofs_numeric/string_stability.hpp"
 #include "platoon/proofs_numeric/verification.hpp"
 
@@ -172,4 +175,28 @@ TEST(StringStability, DerivedDurationsAreWholeNanoseconds) {
   const auto e = core::validation_errors(s);
   ASSERT_EQ(e.size(), 1u);
   EXPECT_NE(e[0].find("duration: must be a whole number of nanoseconds"), std::string::npos);
+}
+
+// SUMO/Plexe's CACC defaults (examples/benchmarks/plexe-cacc.yaml: cacc-string with the engine
+// lag τ = 0.5 s instead of 0.1 s): a slower drive line needs a longer headway to be string
+// stable, and Plexe's h = 0.5 s is still above that threshold, so the measured gains of the
+// verified run stay at or below 1 and agree with the closed form (C7-frequency asserts both).
+TEST(StringStability, PlexeDefaultsNeedALongerHeadwayAndHaveIt) {
+  const core::Scenario plexe =
+      io::load_scenario(std::string(PLATOON_SOURCE_DIR) + "/examples/benchmarks/plexe-cacc.yaml");
+  ASSERT_EQ(plexe.parameters.number("plant.tau"), 0.5);
+  const double h_plexe = proofs::cacc_min_headway(*proofs::cacc_loop(plexe));
+  const double h_string = proofs::cacc_min_headway(*proofs::cacc_loop(cacc(0.5)));
+  std::printf("smallest string-stable h: Plexe's defaults %.4f s, cacc-string %.4f s\n", h_plexe,
+              h_string);
+  EXPECT_GT(h_plexe, h_string);
+  EXPECT_LT(h_plexe, 0.5);
+  const proofs::Report rep = proofs::verify_scenario(plexe, {}, {"C7-frequency"});
+  bool checked = false;
+  for (const proofs::Verdict& v : rep.verdicts)
+    if (v.claim == "C7-frequency" && v.asserted) {
+      checked = true;
+      EXPECT_TRUE(v.pass) << v.what << ": " << v.detail;
+    }
+  EXPECT_TRUE(checked);
 }
