@@ -123,6 +123,14 @@ def main():
                     "t_b (here 10 s; the falsifier searches it in [10, 20]), disconnected after")
     (out / "arch-plan01.yaml").write_text(text)
     print(f"wrote {out / 'arch-plan01.yaml'}")
+    # PLAA01: arbitrary switching, written as four loss windows (every link into AV2 and AV3
+    # each) that examples/falsify/plaa01-bnd30.yaml moves freely; the file's own windows are
+    # PLAD01's two disconnected ones and two empty-looking ones past the horizon.
+    text = scenario("arch-plaa01", [(5, 10), (15, 20), (30, 31), (40, 41)],
+                    "ARCH-COMP Platoon PLAA01, the networked variant: arbitrary switching as four "
+                    "loss windows (here PLAD01's two, and two past the horizon)")
+    (out / "arch-plaa01.yaml").write_text(text)
+    print(f"wrote {out / 'arch-plaa01.yaml'}")
 
 
 if __name__ == "__main__":

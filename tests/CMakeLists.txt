@@ -55,7 +55,7 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(scripts_leave_docs_alone PROPERTIES LABELS scripts TIMEOUT 120)
   # examples/benchmarks/arch-plad01.yaml is what scripts/arch_platoon.py writes (its source).
   add_test(NAME arch_platoon_yaml_is_the_scripts
-    COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/arch_platoon.py ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon > /dev/null && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plad01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plad01.yaml && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plan01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plan01.yaml")
+    COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/arch_platoon.py ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon > /dev/null && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plad01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plad01.yaml && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plan01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plan01.yaml && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plaa01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plaa01.yaml")
   set_tests_properties(arch_platoon_yaml_is_the_scripts PROPERTIES LABELS scripts)
 endif()
 
