@@ -3,6 +3,7 @@
 // the search is complete — history.jsonl in canonical order, history.csv and its figure,
 // worst.yaml (the worst input as a scenario `platoon verify` reproduces) and result.json, last.
 #include <fmt/format.h>
+#include <nlopt.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -40,6 +41,12 @@ json number_or_null(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
+// A margin: a number, or "-inf" / "inf" (a NaN measurement, a window with no sample, a claim
+// whose measure is unbounded), which JSON has no number for.
+json margin_json(double m) {
+  return std::isfinite(m) ? json(m) : json(m < 0 ? "-inf" : "inf");
+}
+
 json to_json(const Evaluation& e) {
   return {{"start", e.start},
           {"k", e.k},
@@ -64,30 +71,28 @@ Evaluation from_json(const json& l, const FalsifySpec& spec, std::string& proble
     problem = "not a JSON object";
     return e;
   }
-  if (!l.contains("start") || !l["start"].is_number_integer()) {
-    problem = "field 'start' missing or not a whole number";
-    return e;
-  }
-  if (!l.contains("k") || !l["k"].is_number_integer()) {
-    problem = "field 'k' missing or not a whole number";
-    return e;
-  }
-  e.start = l["start"].get<int>();
-  e.k = l["k"].get<int>();
-  if (e.start < -1 || e.start >= spec.starts) {
-    problem = fmt::format("start {} is not -1 or a local search of this spec (0 to {})", e.start,
-                          spec.starts - 1);
-    return e;
-  }
+  // Whole numbers read at full width and range-checked before they are narrowed.
+  const auto whole = [&](const char* k, long long lo, long long hi, int& out) {
+    if (!l.contains(k) || !l[k].is_number_integer() ||
+        (l[k].is_number_unsigned() && l[k].get<unsigned long long>() > 1ULL << 62)) {
+      problem = fmt::format("field '{}' missing or not a whole number", k);
+      return false;
+    }
+    const long long v = l[k].get<long long>();
+    if (v < lo || v > hi) {
+      problem = fmt::format("{} {} is outside [{}, {}]", k, v, lo, hi);
+      return false;
+    }
+    out = static_cast<int>(v);
+    return true;
+  };
+  if (!whole("start", -1, spec.starts - 1, e.start)) return e;
   const int budget = e.start < 0 ? spec.global : spec.local_budget(e.start);
-  if (e.k < 0 || e.k >= budget) {
-    problem = fmt::format("k {} is outside [0, {})", e.k, budget);
-    return e;
-  }
+  if (!whole("k", 0, budget - 1, e.k)) return e;
   if (!field("x", &json::is_array) || !field("status", &json::is_string) ||
-      !field("what", &json::is_string) || !field("vehicle", &json::is_number_integer) ||
-      !field("detail", &json::is_string) || !field("margin", &json::is_primitive) ||
-      !field("time", &json::is_primitive))
+      !field("what", &json::is_string) || !field("detail", &json::is_string) ||
+      !field("margin", &json::is_primitive) || !field("time", &json::is_primitive) ||
+      !whole("vehicle", 0, 1 << 20, e.vehicle))
     return e;
   if (l["x"].size() != spec.dimension()) {
     problem =
@@ -104,10 +109,13 @@ Evaluation from_json(const json& l, const FalsifySpec& spec, std::string& proble
     e.x.push_back(v.get<double>());
   }
   e.status = l["status"].get<std::string>();
-  const bool has_margin = l["margin"].is_number() && std::isfinite(l["margin"].get<double>());
-  if (e.status == "ok" && has_margin) {
-    e.margin = l["margin"].get<double>();
-  } else if ((e.status == "diverged" || e.status == "invalid") && l["margin"].is_null()) {
+  const json& m = l["margin"];
+  const bool infinite = m.is_string() && (m == "-inf" || m == "inf");
+  if (e.status == "ok" && m.is_number() && std::isfinite(m.get<double>())) {
+    e.margin = m.get<double>();
+  } else if (e.status == "ok" && infinite) {
+    e.margin = m == "inf" ? INFINITY : -INFINITY;
+  } else if ((e.status == "diverged" && m == "-inf") || (e.status == "invalid" && m == "inf")) {
     e.margin = e.status == "diverged" ? -INFINITY : INFINITY;
   } else {
     problem = "status '" + e.status + "' with that margin is not an evaluation's record";
@@ -119,7 +127,6 @@ Evaluation from_json(const json& l, const FalsifySpec& spec, std::string& proble
   }
   e.time = l["time"].is_null() ? NAN : l["time"].get<double>();
   e.what = l["what"].get<std::string>();
-  e.vehicle = l["vehicle"].get<int>();
   e.detail = l["detail"].get<std::string>();
   return e;
 }
@@ -156,7 +163,10 @@ detail::History read_history(const fs::path& p, const FalsifySpec& spec) {
 }
 
 json identity(const FalsifySpec& spec) {
+  int major = 0, minor = 0, bugfix = 0;
+  nlopt_version(&major, &minor, &bugfix);
   return {{"platoon_version", PLATOON_VERSION},
+          {"nlopt_version", fmt::format("{}.{}.{}", major, minor, bugfix)},
           {"history_format", kHistoryFormat},
           {"base_scenario", io::to_yaml_string(spec.base_scenario)}};
 }
@@ -193,12 +203,19 @@ std::string history_csv(const std::vector<Evaluation>& all) {
 
 // history.svg: every evaluation's margin and the best so far, the global phase shaded.
 void history_figure(const fs::path& dir, const FalsifySpec& spec) {
+  // The label is made of what a claim id and a bound's name are made of: nothing of the spec's
+  // text reaches gnuplot's parser otherwise (a quote would end the string).
+  std::string label = spec.claim + (spec.target.empty() ? "" : " (" + spec.target + ")");
+  for (char& c : label)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && std::string_view(" ._+-()").find(c) ==
+                                                            std::string_view::npos)
+      c = '_';
   const std::string gp = fmt::format(
       "set terminal svg size 900,420 font 'sans,12' background '#ffffff'\n"
       "set output 'history.svg'\n"
       "set datafile separator ','\n"
       "set key top right opaque box\n"
-      "set xlabel 'evaluation'\nset ylabel 'margin of {}{}'\n"
+      "set xlabel 'evaluation'\nset ylabel 'margin of {}'\n"
       "set grid\n"
       "set yrange [*<0:0<*]\n"  // the bound, margin 0, always in view
       "set object 1 rect from graph 0, graph 0 to first {}, graph 1 behind "
@@ -209,9 +226,10 @@ void history_figure(const fs::path& dir, const FalsifySpec& spec) {
       "plot 'history.csv' using 1:4 skip 1 with points pt 7 ps 0.3 lc rgb '#6080c0' "
       "title 'evaluation (shaded: global phase)', "
       "'' using 1:5 skip 1 with lines lw 2 lc rgb '#000000' title 'smallest so far'\n",
-      spec.claim, spec.target.empty() ? "" : " (" + spec.target + ")", spec.global + 0.5);
+      label, spec.global + 0.5);
   io::write_file_atomic(dir / "history.gp", gp);
-  const std::string cmd = "cd '" + dir.string() + "' && gnuplot history.gp > history.gp.log 2>&1";
+  const std::string cmd =
+      "cd " + detail::shell_quoted(dir.string()) + " && gnuplot history.gp > history.gp.log 2>&1";
   if (std::system(cmd.c_str()) != 0)
     throw std::runtime_error("gnuplot failed on history.svg; see " +
                              (dir / "history.gp.log").string());
@@ -235,7 +253,7 @@ json result_json(const FalsifySpec& spec, const Evaluation& w, std::size_t evalu
           {"evaluations", evaluations},
           {"falsified", w.margin < 0},
           {"worst",
-           {{"margin", number_or_null(w.margin)},
+           {{"margin", margin_json(w.margin)},
             {"status", w.status},
             {"what", w.what},
             {"vehicle", w.vehicle},
@@ -284,14 +302,18 @@ FalsifyResult run_falsify(const FalsifySpec& spec, const FalsifyOptions& o) {
   const std::uint64_t budget = static_cast<std::uint64_t>(spec.evaluations);
   detail::Progress progress(budget, 0, o.progress, "falsify", "evaluations");
   std::vector<Evaluation> all;
+  std::vector<int> codes;
   try {
     detail::LineFile out(history);
-    all = detail::search(spec, known, clamp_jobs(o.jobs), [&](const Evaluation& e, bool reused) {
-      if (!reused) out.append(to_json(e).dump());
-      std::map<std::string, int> failed;
-      if (e.margin < 0) failed[spec.claim] = 1;
-      progress.case_done(failed);
-    });
+    all = detail::search(
+        spec, known, clamp_jobs(o.jobs),
+        [&](const Evaluation& e, bool reused) {
+          if (!reused) out.append(to_json(e).dump());
+          std::map<std::string, int> failed;
+          if (e.margin < 0) failed[spec.claim] = 1;
+          progress.case_done(failed);
+        },
+        &codes);
   } catch (const core::Interrupted&) {
     progress.finish();
     r.interrupted = true;
@@ -302,8 +324,15 @@ FalsifyResult run_falsify(const FalsifySpec& spec, const FalsifyOptions& o) {
   for (const Evaluation& e : all) text += to_json(e).dump() + "\n";
   io::write_file_atomic(history, text);
   io::write_file_atomic(dir / "history.csv", history_csv(all));
-  const bool figure = io::gnuplot_available();
-  if (figure) history_figure(dir, spec);
+  // The figure is best-effort: a gnuplot failure does not lose the answer.
+  std::string figure_error;
+  bool figure = io::gnuplot_available();
+  if (figure) try {
+      history_figure(dir, spec);
+    } catch (const std::runtime_error& e) {
+      figure = false;
+      figure_error = e.what();
+    }
   r.worst = detail::worst_of(all);
   r.evaluations = all.size();
   if (r.worst.status != "invalid") {
@@ -311,18 +340,34 @@ FalsifyResult run_falsify(const FalsifySpec& spec, const FalsifyOptions& o) {
     worst.name = spec.name + "-worst";
     io::write_file_atomic(dir / "worst.yaml", io::to_yaml_string(worst));
   }
-  io::write_file_atomic(dir / "result.json", result_json(spec, r.worst, all.size()).dump(2) + "\n");
+  json result = result_json(spec, r.worst, all.size());
+  result["local_searches"] = json::array();
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    std::size_t n = 0;
+    for (const Evaluation& e : all) n += e.start == static_cast<int>(i) ? 1 : 0;
+    result["local_searches"].push_back(
+        {{"start", i},
+         {"evaluations", n},
+         {"nlopt_result", nlopt_result_to_string(static_cast<nlopt_result>(codes[i]))}});
+  }
+  if (!figure_error.empty()) result["figure_error"] = figure_error;
+  io::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
   const char* method[] = {"bobyqa", "cobyla", "neldermead", "sbplx"};
   r.summary_text = fmt::format(
       "falsify {}: claim {}{}, {} evaluations ({} global, {} local searches by {}; {} from "
-      "history.jsonl)\n{}: {}\nwrote {}/result.json, history.jsonl, history.csv{}{}\n",
+      "history.jsonl)\n{}: {}\nwrote {}/result.json, history.jsonl, history.csv{}{}\n{}",
       spec.name, spec.claim, spec.target.empty() ? "" : " (" + spec.target + ")", all.size(),
       spec.global, spec.starts, method[static_cast<int>(spec.local)], r.reused,
       r.worst.margin < 0 ? "FALSIFIED" : "not falsified", verdict_text(r.worst), dir.string(),
       figure ? ", history.svg" : "",
       r.worst.status != "invalid"
           ? fmt::format(" and worst.yaml (reproduce: platoon verify {}/worst.yaml)", dir.string())
-          : "");
+          : "",
+      figure_error.empty() ? "" : "no history.svg: " + figure_error + "\n");
+  if (r.worst.status == "invalid")  // the claim never gave a verdict: nothing was checked
+    throw InputError("claim", "no evaluation was admissible (each refused by the scenario or "
+                              "without an asserted verdict of the claim; " +
+                                  dir.string() + "/history.jsonl has them): " + r.worst.detail);
   return r;
 }
 

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -45,7 +46,15 @@ Evaluation evaluate(const FalsifySpec& spec, const std::vector<double>& x) {
     std::erase_if(s.metrics.bounds, [&](const core::OutputBound& b) {
       return b.name != spec.target && spec.target.rfind(b.name + ":", 0) != 0;
     });
-  const proofs::Report rep = proofs::verify_claims(s, {spec.claim});
+  proofs::Report rep;
+  try {
+    rep = proofs::verify_claims(s, {spec.claim});
+  } catch (const core::InputError& err) {  // refused by the run (its recording's size): as above
+    e.status = "invalid";
+    e.margin = INFINITY;
+    e.detail = err.what();
+    return e;
+  }
   if (rep.result.divergence) {  // a counterexample whatever the claim
     const rt::Divergence& d = *rep.result.divergence;
     e.status = "diverged";
@@ -58,7 +67,11 @@ Evaluation evaluate(const FalsifySpec& spec, const std::vector<double>& x) {
   bool any = false;
   for (const proofs::Verdict& v : rep.verdicts) {
     if (!v.asserted || !selected(spec, v.what)) continue;
-    const double m = std::isnan(v.margin) ? -INFINITY : v.margin;  // NaN never passes
+    // The margin's sign is the verdict's: one that fails on a condition beside its bound (a
+    // reversed spacing, no sample in a window) counts as just below 0, one that passes within
+    // its tolerance as 0. NaN never passes.
+    double m = std::isnan(v.margin) ? -INFINITY : v.margin;
+    m = v.pass ? std::max(m, 0.0) : std::min(m, -std::numeric_limits<double>::denorm_min());
     if (!any || m < e.margin) {
       e.margin = m;
       e.what = v.what;
@@ -90,12 +103,19 @@ double objective(double margin) {
   return std::isfinite(margin) ? margin : margin > 0 ? kFar : -kFar;
 }
 
+// Thrown in a search when another has failed: it stops at its next evaluation.
+struct Abandoned {};
+
 class Search {
  public:
   Search(const FalsifySpec& spec, const History& known, const EvaluationRecord& record)
       : spec_(spec), known_(known), record_(record) {}
 
+  std::atomic<bool> stop{false};  // set when one task failed: the others stop too
+  std::vector<int> results;       // NLopt's return code of each local search
+
   Evaluation at(int start, int k, Point x) {
+    if (stop) throw Abandoned{};
     for (std::size_t d = 0; d < x.size(); ++d)  // a method that steps out is held to the box
       x[d] = std::clamp(x[d], spec_.lower(d), spec_.upper(d));
     if (const auto it = known_.find({start, k}); it != known_.end()) {
@@ -179,32 +199,37 @@ std::vector<Evaluation> Search::local(int start, const Point& x0) {
     hi[d] = spec_.upper(d);
     step[d] = 0.25 * (hi[d] - lo[d]);  // the first steps span a quarter of each range
   }
-  nlopt_set_lower_bounds(run.opt, lo.data());
-  nlopt_set_upper_bounds(run.opt, hi.data());
-  nlopt_set_initial_step(run.opt, step.data());
-  nlopt_set_min_objective(run.opt, local_objective, &run);
-  nlopt_set_maxeval(run.opt, spec_.local_budget(start));
-  // No tolerance stops a search early but a step below 1e-9 of the range: the budget is spent
-  // where the margin still moves.
-  nlopt_set_xtol_rel(run.opt, 1e-9);
+  // The budget is spent where the margin still moves: no tolerance but NLopt's relative step
+  // tolerance 1e-9 (xtol_rel) stops a search before its share.
+  const bool set = nlopt_set_lower_bounds(run.opt, lo.data()) > 0 &&
+                   nlopt_set_upper_bounds(run.opt, hi.data()) > 0 &&
+                   nlopt_set_initial_step(run.opt, step.data()) > 0 &&
+                   nlopt_set_min_objective(run.opt, local_objective, &run) > 0 &&
+                   nlopt_set_maxeval(run.opt, spec_.local_budget(start)) > 0 &&
+                   nlopt_set_xtol_rel(run.opt, 1e-9) > 0;
+  if (!set) {
+    nlopt_destroy(run.opt);
+    throw std::runtime_error("NLopt refused the local search's settings");
+  }
   double f = 0.0;
-  nlopt_optimize(run.opt, x.data(), &f);  // its return code: the evaluations say what happened
+  const nlopt_result code = nlopt_optimize(run.opt, x.data(), &f);
   nlopt_destroy(run.opt);
   if (run.error) std::rethrow_exception(run.error);
+  results[static_cast<std::size_t>(start)] = code;
   return std::move(run.evaluations);
 }
 
 // Runs f(0), …, f(n − 1) on `jobs` threads; the first exception stops the others and is
 // rethrown.
 template <class F>
-void on_threads(int n, int jobs, const F& f) {
+void on_threads(int n, int jobs, std::atomic<bool>& stop, const F& f) {
   std::atomic<int> next{0};
-  std::atomic<bool> stop{false};
   std::mutex error_mutex;
   std::exception_ptr error;
   auto worker = [&] {
     for (int i; !stop && (i = next++) < n;) try {
         f(i);
+      } catch (const Abandoned&) {  // another task's error, recorded there
       } catch (...) {
         const std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -221,10 +246,11 @@ void on_threads(int n, int jobs, const F& f) {
 }  // namespace
 
 std::vector<Evaluation> search(const FalsifySpec& spec, const History& known, int jobs,
-                               const EvaluationRecord& record) {
+                               const EvaluationRecord& record, std::vector<int>* nlopt_results) {
   Search s(spec, known, record);
   std::vector<Evaluation> global(static_cast<std::size_t>(spec.global));
-  on_threads(spec.global, jobs,
+  s.results.assign(static_cast<std::size_t>(spec.starts), 0);
+  on_threads(spec.global, jobs, s.stop,
              [&](int k) { global[static_cast<std::size_t>(k)] = s.at(-1, k, s.global_point(k)); });
   std::vector<int> order(global.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
@@ -232,12 +258,13 @@ std::vector<Evaluation> search(const FalsifySpec& spec, const History& known, in
     return global[static_cast<std::size_t>(a)].margin < global[static_cast<std::size_t>(b)].margin;
   });
   std::vector<std::vector<Evaluation>> locals(static_cast<std::size_t>(spec.starts));
-  on_threads(spec.starts, jobs, [&](int i) {
+  on_threads(spec.starts, jobs, s.stop, [&](int i) {
     const auto idx = static_cast<std::size_t>(i);
     locals[idx] = s.local(i, global[static_cast<std::size_t>(order[idx])].x);
   });
   std::vector<Evaluation> all = std::move(global);
   for (auto& l : locals) all.insert(all.end(), l.begin(), l.end());
+  if (nlopt_results) *nlopt_results = s.results;
   return all;
 }
 

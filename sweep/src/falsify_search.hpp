@@ -20,8 +20,11 @@ using EvaluationRecord = std::function<void(const Evaluation&, bool reused)>;
 // Every evaluation of the search, in canonical order: the global phase by k, then each local
 // search by (start, k). @throws rt::Interrupted when a stop was requested (the evaluations
 // recorded so far are kept by `record`); core::InputError("--resume") when `known` disagrees.
+// The first error of any task stops the others at their next evaluation. `nlopt_results`: each
+// local search's NLopt return code (nlopt_result), in order.
 std::vector<Evaluation> search(const FalsifySpec& spec, const History& known, int jobs,
-                               const EvaluationRecord& record);
+                               const EvaluationRecord& record,
+                               std::vector<int>* nlopt_results = nullptr);
 
 // The worst evaluation of `all` (smallest margin; the first in canonical order on a tie).
 const Evaluation& worst_of(const std::vector<Evaluation>& all);

@@ -1,5 +1,6 @@
 // A falsification spec (docs/falsify.md): read and validated like a sweep spec, every problem a
 // core::InputError naming the field; and the scenario at a point of its search space.
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -54,9 +55,9 @@ LeaderProfile leader_profile(const YAML::Node& n, const core::Scenario& base) {
   l.pieces = whole(n["pieces"], "leader.pieces", 1, 1000);
   l.lo = finite(n["lo"], "leader.lo");
   l.hi = finite(n["hi"], "leader.hi");
-  if (!(l.lo < l.hi))
-    throw InputError("leader", "needs lo < hi [m/s^2], got [" + core::number_text(l.lo) + ", " +
-                                   core::number_text(l.hi) + "]");
+  if (!(l.lo < l.hi) || !std::isfinite(l.hi - l.lo))
+    throw InputError("leader", "needs lo < hi [m/s^2] with a finite width, got [" +
+                                   core::number_text(l.lo) + ", " + core::number_text(l.hi) + "]");
   return l;
 }
 
@@ -147,14 +148,16 @@ core::Scenario falsify_scenario(const FalsifySpec& spec, const std::vector<doubl
     }
   }
   std::vector<std::string> overrides;
-  for (const FreeField& f : spec.vary) overrides.push_back(f.key + "=" + core::number_text(x[d++]));
+  // Every digit (a double's 17): the scenario run is at x exactly, as result.json reports it.
+  const auto exact = [](double v) { return fmt::format("{:.17g}", v); };
+  for (const FreeField& f : spec.vary) overrides.push_back(f.key + "=" + exact(x[d++]));
   for (const FreeOutage& o : spec.outages) {
     const double start = x[d], end = x[d] + x[d + 1];
     d += 2;
     for (const int k : o.entries) {
       const std::string e = "faults.link_outages[" + std::to_string(k) + "]";
-      overrides.push_back(e + ".start=" + core::number_text(start));
-      overrides.push_back(e + ".end=" + core::number_text(end));
+      overrides.push_back(e + ".start=" + exact(start));
+      overrides.push_back(e + ".end=" + exact(end));
     }
   }
   if (overrides.empty()) {
@@ -240,9 +243,15 @@ FalsifySpec parse_falsify_spec(const std::string& text, const std::string& origi
       if (!r.IsSequence() || r.size() != 2)
         throw InputError(f, "a free field is a range [lo, hi] (two numbers)");
       FreeField ff{key, finite(r[0], f + "[0]"), finite(r[1], f + "[1]")};
-      if (!(ff.lo < ff.hi))
-        throw InputError(f, "needs lo < hi, got [" + core::number_text(ff.lo) + ", " +
-                                core::number_text(ff.hi) + "]");
+      if (!(ff.lo < ff.hi) || !std::isfinite(ff.hi - ff.lo))
+        throw InputError(f, "needs lo < hi with a finite width, got [" +
+                                core::number_text(ff.lo) + ", " + core::number_text(ff.hi) + "]");
+      // A field the leader's profile or a free outage also writes would be set twice, one
+      // coordinate silently losing to the other.
+      const std::string axis = s.leader.axis == 0 ? "reference.x" : "reference.y";
+      if ((s.leader.enabled && key.rfind(axis, 0) == 0) ||
+          (doc["outages"] && key.rfind("faults.link_outages", 0) == 0))
+        throw InputError(f, "the leader's profile or `outages` sets this field already");
       s.vary.push_back(ff);
     }
   }
@@ -264,16 +273,24 @@ FalsifySpec parse_falsify_spec(const std::string& text, const std::string& origi
         throw InputError(f + ".entries",
                          "expected a non-empty list of indices of the base's "
                          "faults.link_outages");
-      for (std::size_t e = 0; e < n["entries"].size(); ++e)
-        o.entries.push_back(whole(n["entries"][e], f + ".entries[" + std::to_string(e) + "]", 0,
-                                  static_cast<long long>(have) - 1));
+      for (std::size_t e = 0; e < n["entries"].size(); ++e) {
+        const std::string ef = f + ".entries[" + std::to_string(e) + "]";
+        const int entry = whole(n["entries"][e], ef, 0, static_cast<long long>(have) - 1);
+        for (const FreeOutage& other : s.outages)
+          if (std::find(other.entries.begin(), other.entries.end(), entry) != other.entries.end())
+            throw InputError(ef, "faults.link_outages[" + std::to_string(entry) +
+                                     "] is moved by an earlier outage already");
+        if (std::find(o.entries.begin(), o.entries.end(), entry) != o.entries.end())
+          throw InputError(ef, "listed twice");
+        o.entries.push_back(entry);
+      }
       for (const char* r : {"start", "length"}) {
         const YAML::Node range = n[r];
         if (!range || !range.IsSequence() || range.size() != 2)
           throw InputError(f + "." + r, "expected a range [lo, hi] [s]");
         const double lo = finite(range[0], f + "." + r + "[0]"),
                      hi = finite(range[1], f + "." + r + "[1]");
-        if (!(lo < hi) || (std::string(r) == "length" && !(lo > 0)))
+        if (!(lo < hi) || !std::isfinite(hi - lo) || (std::string(r) == "length" && !(lo > 0)))
           throw InputError(
               f + "." + r,
               std::string("needs ") + (std::string(r) == "length" ? "0 < lo < hi" : "lo < hi") +
@@ -287,8 +304,15 @@ FalsifySpec parse_falsify_spec(const std::string& text, const std::string& origi
   if (s.dimension() == 0)
     throw InputError("leader", "nothing is free: give the leader's profile, vary: or outages:");
   if (s.dimension() > 1000)
-    throw InputError("vary", "the search space has " + std::to_string(s.dimension()) +
-                                 " dimensions; at most 1000");
+    throw InputError(s.leader.enabled && s.leader.pieces > 500 ? "leader.pieces" : "vary",
+                     "the search space has " + std::to_string(s.dimension()) +
+                         " dimensions; at most 1000");
+  // Every evaluation's point is kept until the history is rewritten in order at the end.
+  if (static_cast<double>(s.evaluations) * static_cast<double>(s.dimension()) > 5e7)
+    throw InputError("evaluations",
+                     "evaluations x dimensions may be at most 5*10^7 (the history holds every "
+                     "point: 400 MB), got " +
+                         std::to_string(s.evaluations) + " x " + std::to_string(s.dimension()));
   // The centre of the box, and each coordinate's two ends with the others at the centre, must
   // make valid scenarios: a misspelt key or an inadmissible range fails here, naming the
   // coordinate (a point elsewhere that the scenario refuses is an `invalid` evaluation).
@@ -303,9 +327,10 @@ FalsifySpec parse_falsify_spec(const std::string& text, const std::string& origi
   try {
     falsify_scenario(s, x);
   } catch (const InputError& e) {  // named by the free field the scenario refused, if one is
-    std::string field = s.leader.enabled ? "leader" : "vary";
+    std::string field = s.leader.enabled ? "leader" : s.vary.empty() ? "outages" : "vary";
     for (const FreeField& f : s.vary)
       if (e.field() == f.key) field = "vary." + f.key;
+    if (!s.outages.empty() && e.field().rfind("faults.link_outages", 0) == 0) field = "outages";
     throw InputError(field, std::string("at the centre of the search space: ") + e.what());
   }
   for (std::size_t d = 0; d < x.size(); ++d) {

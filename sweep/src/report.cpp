@@ -20,6 +20,7 @@
 #include "platoon/core/error.hpp"
 #include "platoon/io/output.hpp"
 #include "platoon/io/plot.hpp"
+#include "out_folder.hpp"
 
 namespace platoon::sweep {
 
@@ -203,11 +204,6 @@ Inputs read_inputs(const fs::path& dir) {
 }
 
 // `text` as one word of sh, whatever it holds ('…', each ' as '\'').
-std::string shell_quoted(const std::string& text) {
-  std::string q = "'";
-  for (const char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 }  // namespace
 
@@ -305,7 +301,7 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
     io::write_file_atomic(dir / "report.gp", gp);
     written.push_back("report.gp");
     const std::string cmd =
-        "cd " + shell_quoted(dir.string()) + " && gnuplot report.gp 2> report.gp.log";
+        "cd " + detail::shell_quoted(dir.string()) + " && gnuplot report.gp 2> report.gp.log";
     if (std::system(cmd.c_str()) != 0)
       throw std::runtime_error("gnuplot failed on the report's figures: " +
                                io::read_file(dir / "report.gp.log"));

@@ -89,8 +89,71 @@ TEST(Falsify, BadSpecsAreRefusedNamingTheField) {
   EXPECT_EQ(field_of(base + "vary: {trigger..s_sigma: [0.1, 0.3]}\n"), "vary.trigger..s_sigma");
   EXPECT_EQ(field_of(base + "vary: {trigger.s_sigma: [-5, 0.3]}\n"), "vary.trigger.s_sigma");
   EXPECT_EQ(field_of("name: ..\nbase: linear\nclaim: C6\n" + leader), "name");
+  // Free inputs that would write one field twice, ranges without a finite width, a history too
+  // large to hold.
+  EXPECT_EQ(field_of(base + leader + "vary: {reference.x.v0: [10, 12]}\n"), "vary.reference.x.v0");
+  EXPECT_EQ(field_of(base + "vary: {trigger.s_sigma: [-1e308, 1e308]}\n"),
+            "vary.trigger.s_sigma");
+  EXPECT_EQ(field_of(base + "evaluations: 10000000\nleader: {pieces: 10, lo: -1, hi: 1}\n"),
+            "evaluations");
+  const std::string plad = "name: t\nbase: " + kPlad01 + "\nclaim: bounds\n";
+  EXPECT_EQ(field_of(plad + "outages: [{entries: [0, 1], start: [10, 20], length: [1, 2]}]\n"),
+            "(accepted)");
+  EXPECT_EQ(field_of(plad + "outages: [{entries: [0, 0], start: [10, 20], length: [1, 2]}]\n"),
+            "outages[0].entries[1]");
+  EXPECT_EQ(field_of(plad + "outages: [{entries: [0], start: [10, 20], length: [1, 2]}, "
+                            "{entries: [0], start: [10, 20], length: [1, 2]}]\n"),
+            "outages[1].entries[0]");
+  EXPECT_EQ(field_of(plad + "outages: [{entries: [12], start: [10, 20], length: [1, 2]}]\n"),
+            "outages[0].entries[0]");  // PLAD01 has 12 outage entries
+  EXPECT_EQ(field_of(plad + "outages: [{entries: [0], start: [10, 20], length: [0, 2]}]\n"),
+            "outages[0].length");
+  EXPECT_EQ(field_of(plad + "outages: [{entries: [0], start: [10, 20], length: [1, 2]}]\n" +
+                     "vary: {'faults.link_outages[1].end': [11, 12]}\n"),
+            "vary.faults.link_outages[1].end");
   // A target must name one of the base's bounds (linear has none).
   EXPECT_EQ(field_of("name: t\nbase: linear\nclaim: bounds\ntarget: BND30\n" + leader), "target");
+}
+
+// Nothing of the spec's text reaches gnuplot's or the shell's parser: a target with a quote and
+// a gnuplot command, an output folder with a quote. A claim no evaluation gives a verdict of
+// (the target names none) is refused after the files are written.
+TEST(Falsify, TheSpecsTextIsNeverRunAndANeverCheckedClaimIsAnError) {
+  const fs::path planted = scratch("planted");
+  const std::string spec = "name: t\nbase: linear\nset: [duration=2, metrics.t_settle=1]\n"
+                           "claim: C6\nevaluations: 3\nsearch: {global: 3, starts: 0}\n"
+                           "leader: {pieces: 2, lo: -0.5, hi: 0.5}\ntarget: \"" +
+                           std::string("x'\\nsystem 'touch ") + planted.string() + "'\\n\"\n";
+  const fs::path dir = scratch("quote'd");
+  try {
+    falsify(spec, dir);
+    ADD_FAILURE() << "a claim with no verdict was not refused";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.field(), "claim");
+  }
+  EXPECT_TRUE(fs::exists(dir / "result.json"));
+  EXPECT_FALSE(fs::exists(planted));
+}
+
+// A history line whose whole numbers do not fit is refused, not narrowed into another line.
+TEST(Falsify, AHistoryLinesNumbersAreNotNarrowed) {
+  const std::string text = plad01_spec(1, 5, "search: {global: 5, starts: 0}\n");
+  const fs::path dir = scratch("narrow");
+  falsify(text, dir);
+  const std::string good = io::read_file(dir / "history.jsonl");
+  const std::string first = good.substr(0, good.find('\n'));
+  const std::size_t at = first.find("\"start\":-1");
+  ASSERT_NE(at, std::string::npos);
+  for (const char* big : {"4294967295", "18446744073709551615", "-4294967297"}) {
+    const std::string line = first.substr(0, at) + "\"start\":" + big + first.substr(at + 10);
+    io::write_file_atomic(dir / "history.jsonl", line + "\n");
+    try {
+      falsify(text, dir, 1, true);
+      ADD_FAILURE() << big << " was accepted";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("line 1"), std::string::npos) << e.what();
+    }
+  }
 }
 
 // The answer and the whole history are functions of the spec: one thread or two, byte for byte;

@@ -106,7 +106,8 @@ struct FalsifyResult {
   std::string summary_text;
 };
 
-// @throws core::InputError for a bad --out / --resume (naming the option).
+// @throws core::InputError for a bad --out / --resume (naming the option), and (its files
+// written) when no evaluation was admissible: the claim never gave a verdict there.
 FalsifyResult run_falsify(const FalsifySpec& spec, const FalsifyOptions& o);
 
 }  // namespace platoon::sweep
