@@ -207,8 +207,8 @@ void history_figure(const fs::path& dir, const FalsifySpec& spec) {
   // text reaches gnuplot's parser otherwise (a quote would end the string).
   std::string label = spec.claim + (spec.target.empty() ? "" : " (" + spec.target + ")");
   for (char& c : label)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && std::string_view(" ._+-()").find(c) ==
-                                                            std::string_view::npos)
+    if (!std::isalnum(static_cast<unsigned char>(c)) &&
+        std::string_view(" ._+-()").find(c) == std::string_view::npos)
       c = '_';
   const std::string gp = fmt::format(
       "set terminal svg size 900,420 font 'sans,12' background '#ffffff'\n"
@@ -354,10 +354,11 @@ FalsifyResult run_falsify(const FalsifySpec& spec, const FalsifyOptions& o) {
   io::write_file_atomic(dir / "result.json", result.dump(2) + "\n");
   const char* method[] = {"bobyqa", "cobyla", "neldermead", "sbplx"};
   r.summary_text = fmt::format(
-      "falsify {}: claim {}{}, {} evaluations ({} global, {} local searches by {}; {} from "
+      "falsify {}: claim {}{}, {} evaluations ({} global{}, {} local searches by {}; {} from "
       "history.jsonl)\n{}: {}\nwrote {}/result.json, history.jsonl, history.csv{}{}\n{}",
       spec.name, spec.claim, spec.target.empty() ? "" : " (" + spec.target + ")", all.size(),
-      spec.global, spec.starts, method[static_cast<int>(spec.local)], r.reused,
+      spec.global, spec.corners > 0 ? fmt::format(" of which {} corners", spec.corners) : "",
+      spec.starts, method[static_cast<int>(spec.local)], r.reused,
       r.worst.margin < 0 ? "FALSIFIED" : "not falsified", verdict_text(r.worst), dir.string(),
       figure ? ", history.svg" : "",
       r.worst.status != "invalid"
@@ -365,9 +366,10 @@ FalsifyResult run_falsify(const FalsifySpec& spec, const FalsifyOptions& o) {
           : "",
       figure_error.empty() ? "" : "no history.svg: " + figure_error + "\n");
   if (r.worst.status == "invalid")  // the claim never gave a verdict: nothing was checked
-    throw InputError("claim", "no evaluation was admissible (each refused by the scenario or "
-                              "without an asserted verdict of the claim; " +
-                                  dir.string() + "/history.jsonl has them): " + r.worst.detail);
+    throw InputError("claim",
+                     "no evaluation was admissible (each refused by the scenario or "
+                     "without an asserted verdict of the claim; " +
+                         dir.string() + "/history.jsonl has them): " + r.worst.detail);
   return r;
 }
 

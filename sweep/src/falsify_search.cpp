@@ -136,12 +136,17 @@ class Search {
     return e;
   }
 
+  // Point k of the global phase: the first `corners` are random corners of the box (each
+  // coordinate at its lower or upper end with probability 1/2, as Breach's global Nelder-Mead
+  // starts), the others uniform in it; both from the counter-based draw of (seed, k, d).
   Point global_point(int k) const {
     Point x(spec_.dimension());
+    const bool corner = k < spec_.corners;
     for (std::size_t d = 0; d < x.size(); ++d) {
       const double u = core::unit_uniform(
           core::counter_hash(spec_.seed, core::Stream::sweep, static_cast<std::uint64_t>(k), 2, d));
-      x[d] = spec_.lower(d) + (spec_.upper(d) - spec_.lower(d)) * u;
+      x[d] = corner ? (u < 0.5 ? spec_.lower(d) : spec_.upper(d))
+                    : spec_.lower(d) + (spec_.upper(d) - spec_.lower(d)) * u;
     }
     return x;
   }

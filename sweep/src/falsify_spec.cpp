@@ -208,9 +208,10 @@ FalsifySpec parse_falsify_spec(const std::string& text, const std::string& origi
   if (doc["evaluations"]) s.evaluations = whole(doc["evaluations"], "evaluations", 1, 10000000);
   s.global = std::max(1, s.evaluations / 10);
   if (const YAML::Node n = doc["search"]) {
-    if (!n.IsMap()) throw InputError("search", "expected {global, starts, local}");
-    only_known(n, "search", {"global", "starts", "local"});
+    if (!n.IsMap()) throw InputError("search", "expected {global, corners, starts, local}");
+    only_known(n, "search", {"global", "corners", "starts", "local"});
     if (n["global"]) s.global = whole(n["global"], "search.global", 1, s.evaluations);
+    if (n["corners"]) s.corners = whole(n["corners"], "search.corners", 0, s.global);
     if (n["starts"]) s.starts = whole(n["starts"], "search.starts", 0, 1000);
     if (n["local"]) s.local = local_method(n["local"]);
   }
@@ -244,8 +245,8 @@ FalsifySpec parse_falsify_spec(const std::string& text, const std::string& origi
         throw InputError(f, "a free field is a range [lo, hi] (two numbers)");
       FreeField ff{key, finite(r[0], f + "[0]"), finite(r[1], f + "[1]")};
       if (!(ff.lo < ff.hi) || !std::isfinite(ff.hi - ff.lo))
-        throw InputError(f, "needs lo < hi with a finite width, got [" +
-                                core::number_text(ff.lo) + ", " + core::number_text(ff.hi) + "]");
+        throw InputError(f, "needs lo < hi with a finite width, got [" + core::number_text(ff.lo) +
+                                ", " + core::number_text(ff.hi) + "]");
       // A field the leader's profile or a free outage also writes would be set twice, one
       // coordinate silently losing to the other.
       const std::string axis = s.leader.axis == 0 ? "reference.x" : "reference.y";
@@ -304,15 +305,28 @@ FalsifySpec parse_falsify_spec(const std::string& text, const std::string& origi
   if (s.dimension() == 0)
     throw InputError("leader", "nothing is free: give the leader's profile, vary: or outages:");
   if (s.dimension() > 1000)
-    throw InputError(s.leader.enabled && s.leader.pieces > 500 ? "leader.pieces" : "vary",
-                     "the search space has " + std::to_string(s.dimension()) +
-                         " dimensions; at most 1000");
+    throw InputError(
+        s.leader.enabled && s.leader.pieces > 500 ? "leader.pieces" : "vary",
+        "the search space has " + std::to_string(s.dimension()) + " dimensions; at most 1000");
   // Every evaluation's point is kept until the history is rewritten in order at the end.
   if (static_cast<double>(s.evaluations) * static_cast<double>(s.dimension()) > 5e7)
     throw InputError("evaluations",
                      "evaluations x dimensions may be at most 5*10^7 (the history holds every "
                      "point: 400 MB), got " +
                          std::to_string(s.evaluations) + " x " + std::to_string(s.dimension()));
+  // BOBYQA builds its first quadratic model from 2n + 1 points before it takes a step: a search
+  // with fewer evaluations only samples around its start (measured: 40 of 40 spent so on PLAD01).
+  if (s.local == LocalMethod::bobyqa && s.starts > 0) {
+    const long long need = 2 * static_cast<long long>(s.dimension()) + 2;
+    if (s.local_budget(s.starts - 1) < need)
+      throw InputError("evaluations",
+                       "each BOBYQA search needs at least 2n + 2 = " + std::to_string(need) +
+                           " evaluations for " + std::to_string(s.dimension()) +
+                           " free coordinates (its first model takes 2n + 1), got " +
+                           std::to_string(s.local_budget(s.starts - 1)) +
+                           ": raise evaluations, lower search.starts, or use local: cobyla "
+                           "(n + 1 to start)");
+  }
   // The centre of the box, and each coordinate's two ends with the others at the centre, must
   // make valid scenarios: a misspelt key or an inadmissible range fails here, naming the
   // coordinate (a point elsewhere that the scenario refuses is an `invalid` evaluation).

@@ -84,6 +84,15 @@ TEST(Falsify, BadSpecsAreRefusedNamingTheField) {
             "search.starts");
   EXPECT_EQ(field_of(base + leader + "evaluations: 10\nsearch: {global: 8, starts: 4}\n"),
             "evaluations");
+  // BOBYQA's first model takes 2n + 1 = 9 points for n = 4: 9 evaluations a search is refused.
+  EXPECT_EQ(field_of(base + leader + "evaluations: 11\nsearch: {global: 2, starts: 1}\n"),
+            "evaluations");
+  EXPECT_EQ(field_of(base + leader + "evaluations: 12\nsearch: {global: 2, starts: 1}\n"),
+            "(accepted)");
+  EXPECT_EQ(field_of(base + leader +
+                     "evaluations: 11\nsearch: {global: 2, starts: 1, local: "
+                     "cobyla}\n"),
+            "(accepted)");
   EXPECT_EQ(field_of(base + leader + "set: [trigger.policy=nonesuch]\n"), "set[0]");
   EXPECT_EQ(field_of(base + "vary: {trigger.s_sigma: [0.3, 0.1]}\n"), "vary.trigger.s_sigma");
   EXPECT_EQ(field_of(base + "vary: {trigger..s_sigma: [0.1, 0.3]}\n"), "vary.trigger..s_sigma");
@@ -92,8 +101,7 @@ TEST(Falsify, BadSpecsAreRefusedNamingTheField) {
   // Free inputs that would write one field twice, ranges without a finite width, a history too
   // large to hold.
   EXPECT_EQ(field_of(base + leader + "vary: {reference.x.v0: [10, 12]}\n"), "vary.reference.x.v0");
-  EXPECT_EQ(field_of(base + "vary: {trigger.s_sigma: [-1e308, 1e308]}\n"),
-            "vary.trigger.s_sigma");
+  EXPECT_EQ(field_of(base + "vary: {trigger.s_sigma: [-1e308, 1e308]}\n"), "vary.trigger.s_sigma");
   EXPECT_EQ(field_of(base + "evaluations: 10000000\nleader: {pieces: 10, lo: -1, hi: 1}\n"),
             "evaluations");
   const std::string plad = "name: t\nbase: " + kPlad01 + "\nclaim: bounds\n";
@@ -120,10 +128,11 @@ TEST(Falsify, BadSpecsAreRefusedNamingTheField) {
 // (the target names none) is refused after the files are written.
 TEST(Falsify, TheSpecsTextIsNeverRunAndANeverCheckedClaimIsAnError) {
   const fs::path planted = scratch("planted");
-  const std::string spec = "name: t\nbase: linear\nset: [duration=2, metrics.t_settle=1]\n"
-                           "claim: C6\nevaluations: 3\nsearch: {global: 3, starts: 0}\n"
-                           "leader: {pieces: 2, lo: -0.5, hi: 0.5}\ntarget: \"" +
-                           std::string("x'\\nsystem 'touch ") + planted.string() + "'\\n\"\n";
+  const std::string spec =
+      "name: t\nbase: linear\nset: [duration=2, metrics.t_settle=1]\n"
+      "claim: C6\nevaluations: 3\nsearch: {global: 3, starts: 0}\n"
+      "leader: {pieces: 2, lo: -0.5, hi: 0.5}\ntarget: \"" +
+      std::string("x'\\nsystem 'touch ") + planted.string() + "'\\n\"\n";
   const fs::path dir = scratch("quote'd");
   try {
     falsify(spec, dir);
@@ -159,7 +168,7 @@ TEST(Falsify, AHistoryLinesNumbersAreNotNarrowed) {
 // The answer and the whole history are functions of the spec: one thread or two, byte for byte;
 // and the worst input, saved as a scenario, reproduces its margin exactly.
 TEST(Falsify, TheSearchDoesNotDependOnTheThreadCountAndItsWorstInputReproduces) {
-  const std::string spec = plad01_spec(1, 60);
+  const std::string spec = plad01_spec(1, 60, "search: {global: 20, starts: 1, local: cobyla}\n");
   const fs::path a = scratch("jobs1"), b = scratch("jobs2");
   const sweep::FalsifyResult ra = falsify(spec, a, 1), rb = falsify(spec, b, 2);
   EXPECT_EQ(ra.evaluations, 60u);
@@ -180,7 +189,7 @@ TEST(Falsify, TheSearchDoesNotDependOnTheThreadCountAndItsWorstInputReproduces) 
 // Stopped by an interrupt part way (as SIGINT does), the search resumes from history.jsonl to
 // the uninterrupted answer and history, evaluating only what is missing.
 TEST(Falsify, AnInterruptedSearchResumesToTheSameAnswer) {
-  const std::string spec = plad01_spec(1, 60);
+  const std::string spec = plad01_spec(1, 60, "search: {global: 20, starts: 1, local: sbplx}\n");
   const fs::path whole = scratch("whole"), cut = scratch("cut");
   falsify(spec, whole, 2);
   std::thread stopper([&] {
@@ -250,7 +259,7 @@ TEST(Falsify, AResumedHistoryIsCheckedLineByLine) {
 
 // The checker under test: a bound PLAD01 does break (e_1 >= -20 m; the reachable minimum is
 // -26.85 m) must be reported falsified, with the input that breaks it. (With 60 evaluations it
-// is not: BOBYQA spends its first 2n + 1 = 81 on its initial model.)
+// was not: BOBYQA spent its 40 on its initial model; such a budget is refused now.)
 TEST(Falsify, ABoundTheBenchmarkBreaksIsFalsified) {
   const fs::path dir = scratch("breaks");
   const std::string spec = "name: t\nbase: " + kPlad01 +

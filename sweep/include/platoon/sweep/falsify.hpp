@@ -55,6 +55,7 @@ struct FalsifySpec {
   std::uint64_t seed = 1;
   int evaluations = 2000;  // the budget, global phase included
   int global = 0;          // the global phase's evaluations (default: a tenth of the budget)
+  int corners = 0;         // of them, random corners of the box first (the others uniform)
   int starts = 4;          // local searches, from the best points of the global phase
   LocalMethod local = LocalMethod::bobyqa;
   std::string text;  // the spec as read (resume checks it is unchanged)
