@@ -150,6 +150,17 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
     } catch (const InputError& e) {
       throw InputError("vary." + d.key, e.what());
     }
+  // And keys the scenario does not have, on the base alone: a random platoon only adds vehicles
+  // and links, it makes no field known (fuzz_sweep_spec: `tr1igger.timingpolice` behind the same
+  // 469-vehicle case took 13 s to refuse under ASan). Any other refusal needs the case itself.
+  for (const Dimension& d : s.vary) try {
+      core::throw_if_interrupted();
+      io::with_overrides(s.base_scenario,
+                         {d.key + "=" + (d.range ? core::number_text(d.lo) : d.values.front())});
+    } catch (const InputError& e) {
+      if (std::string_view(e.what()).find("unknown field") != std::string_view::npos)
+        throw InputError("vary." + d.key, e.what());
+    }
   SweepSpec one = s;
   one.grid = false;
   for (std::size_t k = 0; k < s.vary.size(); ++k) {

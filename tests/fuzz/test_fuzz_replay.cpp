@@ -120,8 +120,8 @@ TEST(FuzzReplay, HostileResumeLinesAndSpecsAreRefused) {
     EXPECT_THROW(sweep::detail::parse_results(read(dir / "resume" / name), name, spec),
                  core::InputError)
         << name;
-  for (const char* name :
-       {"dot-dot-name.yaml", "duplicate-key.yaml", "two-documents.yaml", "base-outside.yaml"})
+  for (const char* name : {"dot-dot-name.yaml", "duplicate-key.yaml", "two-documents.yaml",
+                           "base-outside.yaml", "slow-unknown-key-large-case"})
     EXPECT_THROW(sweep::parse_spec(read(dir / "sweep_spec" / name), name, "/nonexistent"),
                  core::InputError)
         << name;
