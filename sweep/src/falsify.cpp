@@ -52,7 +52,7 @@ json to_json(const Evaluation& e) {
           {"k", e.k},
           {"x", e.x},
           {"status", e.status},
-          {"margin", number_or_null(e.margin)},
+          {"margin", margin_json(e.margin)},
           {"what", e.what},
           {"vehicle", e.vehicle},
           {"time", number_or_null(e.time)},

@@ -142,6 +142,13 @@ TEST(Falsify, TheSpecsTextIsNeverRunAndANeverCheckedClaimIsAnError) {
   }
   EXPECT_TRUE(fs::exists(dir / "result.json"));
   EXPECT_FALSE(fs::exists(planted));
+  // Its history (every evaluation invalid, margin "inf") resumes: the same refusal, by `claim`.
+  try {
+    falsify(spec, dir, 1, /*resume=*/true);
+    ADD_FAILURE() << "the resumed search was not refused";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.field(), "claim") << e.what();
+  }
 }
 
 // A history line whose whole numbers do not fit is refused, not narrowed into another line.
@@ -248,6 +255,12 @@ TEST(Falsify, AResumedHistoryIsCheckedLineByLine) {
   const std::string moved = line2.substr(0, x0) + "9" + line2.substr(line2.find(',', x0));
   EXPECT_NE(resume_with(good.substr(0, second) + moved + "\n").find("line 2"), std::string::npos);
   EXPECT_NE(resume_with(good + "{\"start\":-1,\"k\":0}\n").find("line 31"), std::string::npos);
+  // An inadmissible evaluation's record (margin "inf") is one a resume reads back.
+  const std::size_t m0 = line2.find("\"margin\":") + 9;
+  const std::string invalid =
+      replaced(line2.substr(0, m0) + "\"inf\"" + line2.substr(line2.find(',', m0)),
+               "\"status\":\"ok\"", "\"status\":\"invalid\"");
+  EXPECT_EQ(resume_with(good.substr(0, second) + invalid + "\n"), "");
   // Another spec in the same folder: refused by its text.
   try {
     falsify(text + "seed: 2\n", dir, 1, true);
