@@ -245,23 +245,11 @@ std::string verdict_text(const Evaluation& w) {
 }
 
 json result_json(const FalsifySpec& spec, const Evaluation& w, std::size_t evaluations) {
-  json x = json::object();
-  for (std::size_t d = 0; d < w.x.size(); ++d) x[spec.coordinate_name(d)] = w.x[d];
-  return {{"name", spec.name},
-          {"claim", spec.claim},
-          {"target", spec.target},
-          {"evaluations", evaluations},
-          {"falsified", w.margin < 0},
-          {"worst",
-           {{"margin", margin_json(w.margin)},
-            {"status", w.status},
-            {"what", w.what},
-            {"vehicle", w.vehicle},
-            {"time", number_or_null(w.time)},
-            {"detail", w.detail},
-            {"start", w.start},
-            {"k", w.k},
-            {"x", x}}}};
+  json worst = to_json(w);  // the history's record, with x by coordinate name
+  worst["x"] = json::object();
+  for (std::size_t d = 0; d < w.x.size(); ++d) worst["x"][spec.coordinate_name(d)] = w.x[d];
+  return {{"name", spec.name},          {"claim", spec.claim},       {"target", spec.target},
+          {"evaluations", evaluations}, {"falsified", w.margin < 0}, {"worst", worst}};
 }
 
 }  // namespace
