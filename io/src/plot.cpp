@@ -4,10 +4,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "platoon/rt_executor/rows.hpp"
 
@@ -33,65 +36,202 @@ bool gnuplot_available() {
   return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
 }
 
+namespace {
+
+// Whether any vehicle or the reference moves laterally (formation.csv's r_y and p_y columns
+// change): a family without a lateral law (the CACC) leaves Fig. 2(b) empty, so it is not drawn.
+bool has_lateral_motion(const std::filesystem::path& csv, int n) {
+  std::ifstream in(csv);
+  std::string line;
+  if (!std::getline(in, line)) return false;
+  std::vector<int> columns{2};  // 0-based: r_y, then p_y of each vehicle
+  for (int i = 1; i <= n; ++i) columns.push_back(4 + 5 * (i - 1));
+  std::vector<double> first;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::size_t pos = 0;
+    for (int c = 0; pos <= line.size(); ++c) {
+      const std::size_t next = std::min(line.find(',', pos), line.size());
+      if (std::find(columns.begin(), columns.end(), c) != columns.end())
+        row.push_back(std::strtod(line.c_str() + pos, nullptr));
+      pos = next + 1;
+    }
+    if (first.empty())
+      first = row;
+    else if (row != first)
+      return true;
+  }
+  return false;
+}
+
+// What Fig. 3 marks per vehicle: its shortest interval (summary.json) and C1's bound, when the
+// folder holds a verify.json of the same run (`platoon verify --json DIR/verify.json`: the
+// same fingerprint), which is where the bound is computed.
+struct IntervalMarks {
+  double min = NAN, min_at = NAN, c1_bound = NAN;
+  std::string c1_basis;
+};
+std::vector<IntervalMarks> interval_marks(const std::filesystem::path& dir, int n) {
+  std::vector<IntervalMarks> marks(static_cast<std::size_t>(n));
+  const auto number = [](const nlohmann::json& j, const char* key) {
+    return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
+  };
+  std::string fingerprint;
+  if (std::ifstream f(dir / "summary.json"); f) {
+    const nlohmann::json sj = nlohmann::json::parse(f, nullptr, false);
+    if (sj.is_object() && sj.contains("vehicles")) {
+      fingerprint = sj.value("fingerprint", "");
+      for (std::size_t i = 0; i < marks.size() && i < sj["vehicles"].size(); ++i) {
+        marks[i].min = number(sj["vehicles"][i], "interval_min");
+        marks[i].min_at = number(sj["vehicles"][i], "interval_min_at");
+      }
+    }
+  }
+  if (std::ifstream f(dir / "verify.json"); f && !fingerprint.empty()) {
+    const nlohmann::json vj = nlohmann::json::parse(f, nullptr, false);
+    if (vj.is_object() && vj.value("fingerprint", "") == fingerprint && vj.contains("verdicts"))
+      for (const auto& v : vj["verdicts"]) {
+        if (v.value("claim", "") != "C1" || !v["vehicle"].is_string()) continue;
+        const std::string who = v["vehicle"].get<std::string>();  // "AV3"
+        const int i = who.size() > 2 ? std::atoi(who.c_str() + 2) : 0;
+        if (i < 1 || i > n) continue;
+        marks[i - 1].c1_bound = number(v, "bound");
+        const std::string detail = v.value("detail", "");  // "bound = tau_rule; ..."
+        const std::size_t eq = detail.find("bound = ");
+        if (eq != std::string::npos)
+          marks[i - 1].c1_basis = detail.substr(eq + 8, detail.find(';', eq) - eq - 8);
+      }
+  }
+  return marks;
+}
+
+// An interval in the unit that reads best on Fig. 3.
+std::string interval_text(double s) {
+  if (s < 1e-3) return fmt::format("{:.3g} µs", s * 1e6);
+  if (s < 1.0) return fmt::format("{:.3g} ms", s * 1e3);
+  return fmt::format("{:.3g} s", s);
+}
+
+}  // namespace
+
 std::vector<std::string> write_plots(const std::filesystem::path& dir, const std::string& title,
                                      int n, double min_distance) {
   // Column of vehicle i's field k (k = 0 p_x, 1 p_y, 2 e_long, 3 e_lat, 4 dist) in formation.csv.
   auto col = [](int i, int k) { return 4 + 5 * (i - 1) + k; };
+  // Ten colours that stay apart (matplotlib's tab10), cycled: gnuplot's own eight include
+  // black, the reference's colour, and two blues that read as one.
   std::string gp = "set datafile separator ','\nset grid\nset key outside right\n";
+  constexpr const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                      "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  for (int k = 0; k < 10; ++k)
+    gp += fmt::format("set linetype {} lc rgb '{}' lw 1.5\n", k + 1, kColours[k]);
+  gp += "set linetype cycle 10\n";
   std::vector<std::string> images;
-  auto figure = [&](const std::string& name, const std::string& body) {
+  auto figure = [&](const std::string& name, const std::string& body, int height = 800) {
     for (const char* ext : {"png", "svg"}) {
       gp += std::string(ext) == std::string("png")
-                ? "set terminal pngcairo size 1200,800 font ',11'\n"
-                : "set terminal svg size 1200,800 dynamic font 'sans,11'\n";
+                ? fmt::format("set terminal pngcairo size 1200,{} font ',11'\n", height)
+                : fmt::format("set terminal svg size 1200,{} dynamic font 'sans,11'\n", height);
       gp += fmt::format("set output '{}.{}'\n", name, ext);
       gp += body;
       gp += "unset multiplot\nset output\n";
       images.push_back(name + "." + ext);
     }
   };
-  std::string a = fmt::format(
-      "set multiplot layout 2,1 title \"Fig. 2(a) Longitudinal tracking - {}\"\n", title);
+  // Vehicle i is linetype i in every figure and panel (its colour does not change between
+  // them); the panels of a figure share their margins, so their time axes line up.
+  const std::string aligned = "set lmargin at screen 0.09\nset rmargin at screen 0.80\n";
+  const std::string unaligned = "unset lmargin\nunset rmargin\n";
+
+  std::string a =
+      fmt::format("set multiplot layout 2,1 title \"Fig. 2(a) Longitudinal tracking - {}\"\n{}",
+                  title, aligned);
   a += "set xlabel 'time t [s]'\nset ylabel 'position p_x [m]'\nplot 'formation.csv' every ::1 "
        "using 1:2 with lines dt 2 lc 'black' title 'reference r_x'";
   for (int i = 1; i <= n; ++i)
-    a += fmt::format(", '' every ::1 using 1:{} with lines title 'AV{}'", col(i, 0), i);
-  a += "\nset ylabel 'longitudinal error [m]'\nset yrange [-1.5:1.5]\nplot ";
+    a += fmt::format(", '' every ::1 using 1:{} with lines lt {} title 'AV{}'", col(i, 0), i, i);
+  // The error axis is symmetric about 0 and as large as the largest error of the run (a CACC's
+  // centimetres are not drawn flat on the paper's ±1.5 m).
+  a += fmt::format(
+      "\nerror_max = 0\ndo for [i = 1:{}] {{\n  stats 'formation.csv' every ::1 using "
+      "(abs(column({} + 5 * (i - 1)))) nooutput\n  if (STATS_max > error_max) {{ error_max = "
+      "STATS_max }}\n}}\nif (error_max <= 0) {{ error_max = 1e-3 }}\n"
+      "set yrange [-1.05 * error_max:1.05 * error_max]\n",
+      n, col(1, 2));
+  a += "set ylabel 'longitudinal error [m]'\nplot ";
   for (int i = 1; i <= n; ++i)
-    a += fmt::format("{}'formation.csv' every ::1 using 1:{} with lines title '{}'",
-                     i > 1 ? ", " : "", col(i, 2),
+    a += fmt::format("{}'formation.csv' every ::1 using 1:{} with lines lt {} title '{}'",
+                     i > 1 ? ", " : "", col(i, 2), i,
                      i == 1 ? "AV1 - reference" : fmt::format("AV{} spacing error", i));
-  a += "\nset autoscale y\n";
+  a += "\nset autoscale y\n" + unaligned;
   figure("fig2a_longitudinal", a);
 
-  std::string b = fmt::format("set title \"Fig. 2(b) Lateral tracking - {}\"\n", title);
-  b += "set xlabel 'time t [s]'\nset ylabel 'lateral position p_y [m]'\nplot 'formation.csv' every "
-       "::1 using 1:3 with lines dt 2 lc 'black' title 'reference lane r_y'";
-  for (int i = 1; i <= n; ++i)
-    b += fmt::format(", '' every ::1 using 1:{} with lines title 'AV{}'", col(i, 1), i);
-  b += "\nunset title\n";
-  figure("fig2b_lateral", b);
+  if (has_lateral_motion(dir / "formation.csv", n)) {
+    std::string b = fmt::format("set title \"Fig. 2(b) Lateral tracking - {}\"\n", title);
+    b += "set xlabel 'time t [s]'\nset ylabel 'lateral position p_y [m]'\nplot 'formation.csv' "
+         "every ::1 using 1:3 with lines dt 2 lc 'black' title 'reference lane r_y'";
+    for (int i = 1; i <= n; ++i)
+      b += fmt::format(", '' every ::1 using 1:{} with lines lt {} title 'AV{}'", col(i, 1), i, i);
+    b += "\nunset title\n";
+    figure("fig2b_lateral", b);
+  }
 
+  // From 0, so that the minimum distance's line is inside the frame, not on it.
   std::string c = fmt::format("set title \"Fig. 2(c) Safe distances - {}\"\n", title);
   c += fmt::format(
-      "set xlabel 'time t [s]'\nset ylabel 'distance to the vehicle ahead [m]'\nplot {} with lines "
-      "dt 2 lc 'red' title 'min distance ({} m)'",
+      "set xlabel 'time t [s]'\nset ylabel 'distance to the vehicle ahead [m]'\n"
+      "set yrange [0:*]\nset offsets 0, 0, graph 0.05, 0\nplot {} with lines "
+      "dt 2 lw 2 lc 'red' title 'min distance ({} m)'",
       min_distance, min_distance);
   for (int i = 2; i <= n; ++i)
-    c += fmt::format(", 'formation.csv' every ::1 using 1:{} with lines title 'AV{}-AV{}'",
-                     col(i, 4), i - 1, i);
-  c += "\nunset title\n";
+    c += fmt::format(", 'formation.csv' every ::1 using 1:{} with lines lt {} title 'AV{}-AV{}'",
+                     col(i, 4), i, i - 1, i);
+  c += "\nunset title\nset autoscale y\nset offsets 0, 0, 0, 0\n";
   figure("fig2c_safe_distances", c);
 
-  std::string d = fmt::format("set title \"Fig. 3 Inter-event intervals - {}\"\n", title);
-  d += "set xlabel 'time t [s]'\nset ylabel 'inter-event interval t_{k+1} - t_k [s]'\nset logscale "
-       "y\nset format y '10^{%L}'\nplot ";
-  for (int i = 1; i <= n; ++i)
-    d += fmt::format(
-        "{}'events.csv' every ::1 using 1:($2=={} ? $3 : 1/0) with points pt 7 ps 0.2 title 'AV{}'",
-        i > 1 ? ", " : "", i, i);
-  d += "\nunset logscale y\nset format y '% h'\nunset title\n";
-  figure("fig3_intervals", d);
+  // Fig. 3: one panel per vehicle (up to 8; a larger platoon shares one), each vehicle's
+  // shortest interval marked and labelled, and C1's bound where verify.json has it.
+  const std::vector<IntervalMarks> marks = interval_marks(dir, n);
+  const bool panels = n <= 8;
+  std::string d =
+      "set xlabel 'time t [s]'\nset logscale y\nset format y '10^{%L}'\n"
+      "set key outside right top Left reverse\n";
+  d += panels ? fmt::format(
+                    "set multiplot layout {},1 title \"Fig. 3 Inter-event intervals - "
+                    "{}\"\n{}set ylabel 'interval [s]'\n",
+                    n, title, "set lmargin at screen 0.09\nset rmargin at screen 0.74\n")
+              : fmt::format(
+                    "set title \"Fig. 3 Inter-event intervals - {}\"\nset ylabel "
+                    "'inter-event interval t_{{k+1}} - t_k [s]'\n",
+                    title);
+  std::string series;
+  for (int i = 1; i <= n; ++i) {
+    const IntervalMarks& m = marks[static_cast<std::size_t>(i - 1)];
+    std::string one = fmt::format(
+        "'events.csv' every ::1 using 1:($2=={} ? $3 : 1/0) with points lt {} pt 7 ps 0.3 "
+        "title 'AV{}'",
+        i, i, i);
+    if (std::isfinite(m.min) && std::isfinite(m.min_at) && m.min > 0) {
+      d += fmt::format("$min{} << EOD\n{:.9g},{:.9g}\nEOD\n", i, m.min_at, m.min);
+      one += fmt::format(
+          ", $min{} using 1:2 with points pt 6 ps 2.5 lw 2 lc 'black' title 'min {} at "
+          "{:.3g} s'",
+          i, interval_text(m.min), m.min_at);
+    }
+    if (std::isfinite(m.c1_bound) && m.c1_bound > 0)
+      one += fmt::format(
+          ", {:.9g} with lines dt 2 lw 2 lc 'red' title 'C1 bound ({}) {}' noenhanced", m.c1_bound,
+          m.c1_basis.empty() ? "policy" : m.c1_basis, interval_text(m.c1_bound));
+    if (panels)  // the time axis is labelled once, under the last panel
+      d += fmt::format("set xlabel '{}'\nplot {}\n", i == n ? "time t [s]" : "", one);
+    else
+      series += (series.empty() ? "" : ", ") + one;
+  }
+  if (!panels) d += "plot " + series + "\n";
+  d += "unset logscale y\nset format y '% h'\nunset title\nset key outside right top noreverse "
+       "Right\n" +
+       unaligned;
+  figure("fig3_intervals", d, panels ? std::max(800, 200 * n) : 800);
 
   // A paced run (docs/realtime.md): wake-up lateness per event kind from realtime.json, one
   // data block per kind in realtime_lateness.dat (bin lower edge µs, count).

@@ -7,6 +7,8 @@
 #include "platoon/core/fault_model.hpp"
 #include "platoon/io/plot.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -318,4 +320,52 @@ TEST(Cli, FirstHourMessages) {
   const Result proc = run("run --set duration=1 --out /proc/platoon-test");
   EXPECT_EQ(proc.code, 2);
   EXPECT_NE(proc.err.find("does not take new folders"), std::string::npos) << proc.err;
+}
+
+// The figures follow the data (issue 27): Fig. 2(c) starts at 0, so the minimum distance's line
+// is inside the frame; Fig. 2(a)'s error axis is as large as the run's errors; a run without
+// lateral motion (the CACC) gets no Fig. 2(b); Fig. 3 has a panel per vehicle with its minimum
+// marked, and C1's bound where a verify.json of the same run is in the folder (not another's).
+TEST(Cli, PlotsFollowTheData) {
+  if (!platoon::io::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path cacc = scratch("plots-cacc");
+  ASSERT_EQ(run("run cacc-string --set duration=20 --plot -q --out " + cacc.string()).code, 0);
+  EXPECT_FALSE(fs::exists(cacc / "fig2b_lateral.png")) << "the CACC has no lateral motion";
+  for (const char* f : {"fig2a_longitudinal.png", "fig2c_safe_distances.png", "fig3_intervals.png"})
+    EXPECT_GT(fs::file_size(cacc / f), 10000u) << f;
+  const std::string gp = slurp(cacc / "plots.gp");
+  EXPECT_NE(gp.find("set yrange [0:*]"), std::string::npos);
+  EXPECT_EQ(gp.find("set yrange [-1.5:1.5]"), std::string::npos);
+  EXPECT_NE(gp.find("set yrange [-1.05 * error_max:1.05 * error_max]"), std::string::npos);
+  EXPECT_NE(gp.find("set multiplot layout 8,1 title \"Fig. 3"), std::string::npos);
+  EXPECT_NE(gp.find("with lines lt 8 title 'AV8 spacing error'"), std::string::npos);
+  EXPECT_NE(gp.find("$min8 << EOD"), std::string::npos);
+  EXPECT_EQ(gp.find("C1 bound"), std::string::npos) << "no verify.json: no bound drawn";
+
+  const fs::path lin = scratch("plots-linear");
+  const std::string args = "--set duration=3 --set metrics.t_settle=1 ";
+  ASSERT_EQ(run("run linear " + args + "-q --out " + lin.string()).code, 0);
+  // A verify.json of another run (another s_D) is not this run's: its bound is not drawn.
+  ASSERT_EQ(run("verify linear " + args + "--set trigger.s_D=0.07 -q --json " +
+                (lin / "verify.json").string())
+                .code,
+            3);
+  ASSERT_EQ(run("plot " + lin.string()).code, 0);
+  EXPECT_TRUE(fs::exists(lin / "fig2b_lateral.png"));
+  EXPECT_EQ(slurp(lin / "plots.gp").find("C1 bound"), std::string::npos);
+  ASSERT_EQ(run("verify linear " + args + "-q --json " + (lin / "verify.json").string()).code, 3);
+  ASSERT_EQ(run("plot " + lin.string()).code, 0);
+  const std::string gp2 = slurp(lin / "plots.gp");
+  const auto verdicts = nlohmann::json::parse(slurp(lin / "verify.json"))["verdicts"];
+  int bounds = 0;
+  for (const auto& v : verdicts)
+    if (v["claim"] == "C1") {
+      ++bounds;
+      EXPECT_NE(gp2.find(fmt::format("{:.9g} with lines dt 2 lw 2 lc 'red' title 'C1 bound",
+                                     v["bound"].get<double>())),
+                std::string::npos)
+          << v["vehicle"];
+    }
+  EXPECT_EQ(bounds, 4);
+  EXPECT_NE(gp2.find("set multiplot layout 4,1 title \"Fig. 3"), std::string::npos);
 }
