@@ -447,3 +447,20 @@ numbers:
   match: 'smallest string-stable h: cacc [0-9.]+ s, acc ([0-9.]+) s'
   format: ".4f"
   fast: true
+
+# ---- docs/verification.md (more in the helper-written section below) ---------------------------
+- id: verification-c7-event-av2-peak-time
+  doc: docs/verification.md
+  quote: "AV2's maximum is at t = 18.57 s, the braking starts at 25 s"
+  expect: "18.57"
+  run: "{platoon} verify {repo}/scenarios/linear-8.yaml --policy event --set plant.disturbance.ax1=0 --set plant.disturbance.ax2=0 --set plant.disturbance.ay=0 --set measurement.zeta_bar=0 --json {out}/v.json"
+  match: 'C7 AV2: max \|e\| AV1 [0-9.]+ m at t = [0-9.]+ s, AV2 [0-9.]+ m at t = ([0-9.]+) s'
+  format: ".2f"
+- id: verification-c7-event-av2-peak
+  doc: docs/verification.md
+  quote: "**`event` makes AV2 much worse** (297 mm, ℓ∞ gain 2.2 at the first pair)"
+  expect: "297"
+  run: "{platoon} verify {repo}/scenarios/linear-8.yaml --policy event --set plant.disturbance.ax1=0 --set plant.disturbance.ax2=0 --set plant.disturbance.ay=0 --set measurement.zeta_bar=0 --json {out}/v.json"
+  match: 'C7 AV2: max \|e\| AV1 [0-9.]+ m at t = [0-9.]+ s, AV2 ([0-9.]+) m'
+  scale: 1000
+  format: ".0f"

@@ -19,7 +19,7 @@ packages=(
   gnuplot-nox              # plots (optional at run time)
   libnlopt-cxx-dev         # the falsifier's local searches (platoon falsify, docs/falsify.md)
   clang-14 libclang-rt-14-dev  # fuzz/: libFuzzer targets (scripts/fuzz.sh)
-  python3                  # scripts/robustness.py (the fault matrix)
+  python3 python3-yaml     # scripts/robustness.py (the fault matrix), scripts/check_docs.py
   libopenmpi-dev openmpi-bin  # the optional MPI sweep build (-DPLATOON_MPI=ON, scripts/mpi_smoke.sh)
   chromium-headless-shell  # renders the sweep report in a test (SweepCli.ReportRendersAndIsNotBlank)
   python3-dev pybind11-dev  # the Python module (python/, docs/python.md)

@@ -54,6 +54,21 @@ TEST(ScenarioIo, PartialFileOverridesBase) {
   EXPECT_EQ(s.name, "linear-queue");
 }
 
+// Any built-in can be a base (docs/scenario-format.md); an unknown one is refused as the file's
+// field `base`, listing the built-ins.
+TEST(ScenarioIo, AnyBuiltInIsABaseAndAnUnknownOneNamesTheField) {
+  for (const char* base : {"cacc-string", "cacc-string-12", "lti-cacc"})
+    EXPECT_EQ(io::parse_scenario(std::string("base: ") + base + "\n", "t").name, base);
+  try {
+    io::parse_scenario("base: cacc-strin\n", "t");
+    ADD_FAILURE() << "an unknown base was accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.field(), "base");
+    EXPECT_TRUE(has(e.what(), "base: unknown built-in scenario 'cacc-strin'")) << e.what();
+    EXPECT_TRUE(has(e.what(), "lti-cacc")) << e.what();
+  }
+}
+
 TEST(ScenarioIo, UnknownKeySuggestsClosest) {
   const std::string e = error_of("trigger:\n  s_sigmaa: 0.2\n");
   EXPECT_TRUE(has(e, "trigger.s_sigmaa")) << e;
