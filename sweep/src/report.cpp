@@ -17,10 +17,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "out_folder.hpp"
 #include "platoon/core/error.hpp"
 #include "platoon/io/output.hpp"
 #include "platoon/io/plot.hpp"
-#include "out_folder.hpp"
+#include "platoon/proofs_numeric/claim.hpp"
 
 namespace platoon::sweep {
 
@@ -32,6 +33,7 @@ namespace {
 struct Point {
   std::uint64_t index = 0;
   double n = NAN, s_sigma = NAN, s_D = NAN, ratio = NAN, error = NAN, interval = NAN;
+  std::string policy;  // trigger.policy when the sweep varies it, else ""
   std::map<std::string, bool> pass;
   bool pareto = false;
 };
@@ -186,6 +188,10 @@ Inputs read_inputs(const fs::path& dir) {
         if (!r.empty()) p.ratio = sum / static_cast<double>(r.size());
       }
       p.s_sigma = param(l, "trigger.s_sigma");
+      if (l.contains("params") && l["params"].contains("trigger.policy")) {
+        p.policy = l["params"]["trigger.policy"].get<std::string>();
+        expect_claim_id(p.policy);  // a policy name is made of what an id is made of
+      }
       p.s_D = param(l, "trigger.s_D");
       if (l.contains("max_long_error") && l["max_long_error"].is_number())
         p.error = l["max_long_error"].get<double>();
@@ -222,13 +228,26 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
   auto nan = [](double x) {
     return std::isfinite(x) ? fmt::format("{:.9g}", x) : std::string("NaN");
   };
+  // The policies the sweep varies (none: one series), in name order; column 9 of
+  // report_cases.dat is a case's index into them.
+  std::vector<std::string> policies;
+  for (const Point& p : pts)
+    if (!p.policy.empty() &&
+        std::find(policies.begin(), policies.end(), p.policy) == policies.end())
+      policies.push_back(p.policy);
+  std::sort(policies.begin(), policies.end());
+  const auto policy_index = [&](const Point& p) {
+    const auto it = std::find(policies.begin(), policies.end(), p.policy);
+    return it == policies.end() ? 0 : static_cast<int>(it - policies.begin());
+  };
   {  // one row per case
     std::string t =
         "# index N s_sigma s_D mean_triggering_ratio_percent max_long_error_m "
-        "min_inter_event_s pareto\n";
+        "min_inter_event_s pareto policy_index\n";
     for (const Point& p : pts)
-      t += fmt::format("{} {} {} {} {} {} {} {}\n", p.index, nan(p.n), nan(p.s_sigma), nan(p.s_D),
-                       nan(p.ratio), nan(p.error), nan(p.interval), p.pareto ? 1 : 0);
+      t += fmt::format("{} {} {} {} {} {} {} {} {}\n", p.index, nan(p.n), nan(p.s_sigma),
+                       nan(p.s_D), nan(p.ratio), nan(p.error), nan(p.interval), p.pareto ? 1 : 0,
+                       policy_index(p));
     io::write_file_atomic(dir / "report_cases.dat", t);
     written.push_back("report_cases.dat");
   }
@@ -257,7 +276,10 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
       std::any_of(pts.begin(), pts.end(), [](const Point& p) { return std::isfinite(p.s_D); });
   std::vector<std::pair<std::string, std::string>> figures;  // (name, caption)
   if (io::gnuplot_available()) {
-    std::string gp = "set grid\nset key outside right\n";
+    // Room around autoscaled data, so that no point sits on the frame (periodic's 100 %).
+    std::string gp =
+        "set grid\nset key outside right\nset offsets graph 0.03, graph 0.03, graph "
+        "0.05, graph 0.05\n";
     auto figure = [&](const std::string& name, const std::string& caption,
                       const std::string& body) {
       for (const char* ext : {"png", "svg"}) {
@@ -268,36 +290,80 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
       }
       figures.emplace_back(name, caption);
     };
-    std::string pr =
-        "set title 'Pass rate per claim against the number of vehicles'\nset xlabel "
-        "'vehicles N'\nset ylabel 'cases passed [%]'\nset yrange [-5:105]\nplot ";
-    int block = 0;
-    for (const std::string& id : claim_ids)
-      pr += fmt::format("{}'report_passrate.dat' index {} using 1:2 with linespoints title '{}'",
-                        block ? ", " : "", block, id),
-          ++block;
-    figure("report_pass_rate_vs_n", "Pass rate per claim against N",
-           (block ? pr : "plot 0 notitle") + "\nset autoscale y\n");
+    // One series per policy (each its colour), or one when the sweep does not vary it;
+    // using_x/using_y are columns or expressions of report_cases.dat.
+    const auto by_policy = [&](const std::string& using_x, const std::string& using_y,
+                               const std::string& style) {
+      std::string series;
+      const std::size_t k_max = std::max<std::size_t>(policies.size(), 1);
+      for (std::size_t k = 0; k < k_max; ++k)
+        series += fmt::format(
+            "{}'report_cases.dat' using {}:($9 == {} ? {} : 1/0) with points {} lt {} title '{}' "
+            "noenhanced",
+            k ? ", " : "", using_x, k, using_y, style, k + 1,
+            policies.empty() ? "case" : policies[k]);
+      return series;
+    };
+    // N is a whole number: a tick per vehicle count where they fit, and half a vehicle of room
+    // either side, so that no point sits on the frame.
+    double n_lo = INFINITY, n_hi = -INFINITY;
+    for (const Point& p : pts)
+      if (std::isfinite(p.n)) n_lo = std::min(n_lo, p.n), n_hi = std::max(n_hi, p.n);
+    const std::string n_axis =
+        !std::isfinite(n_lo)
+            ? std::string()
+            : fmt::format("set xrange [{}:{}]\n{}", n_lo - 0.5, n_hi + 0.5,
+                          n_hi - n_lo <= 20 ? "set xtics 1\n" : "set format x '%.0f'\n");
+    const std::string n_axis_reset = "set autoscale x\nset xtics autofreq\nset format x '% h'\n";
+    if (!claim_ids.empty()) {
+      // The claims side by side at each N (a fraction of a vehicle apart, a marker each): lines
+      // at 100 % and 0 % would otherwise hide each other.
+      std::string pr =
+          "set title 'Pass rate per claim against the number of vehicles'\nset xlabel "
+          "'vehicles N'\nset ylabel 'cases passed [%]'\nset yrange [-5:105]\n" +
+          n_axis + "plot ";
+      const double k_count = static_cast<double>(claim_ids.size());
+      const double step = std::min(0.6 / k_count, 0.12);
+      int block = 0;
+      for (const std::string& id : claim_ids) {
+        pr += fmt::format(
+            "{}'report_passrate.dat' index {} using ($1 + {:.4g}):2 with linespoints lt {} pt {} "
+            "ps 1.2 title '{}' noenhanced",
+            block ? ", " : "", block, (block - (k_count - 1) / 2) * step, block + 1, block % 12 + 1,
+            id);
+        ++block;
+      }
+      figure("report_pass_rate_vs_n",
+             "Pass rate per claim against N (the claims side by side at each N, so that equal "
+             "rates stay visible)",
+             pr + "\nset autoscale y\n" + n_axis_reset);
+    }
+    const std::string policy_note = policies.empty() ? "" : ", one colour per policy";
     if (varied_sigma)
-      figure("report_ratio_vs_s_sigma", "Triggering ratio against s_sigma",
-             "set title 'Mean triggering ratio per case against s_sigma'\nset xlabel 's_sigma'\n"
-             "set ylabel 'triggers [% of samples]'\nplot 'report_cases.dat' using 3:5 with points "
-             "pt 7 ps 0.6 notitle\n");
+      figure("report_ratio_vs_s_sigma", "Triggering ratio against s_σ" + policy_note,
+             "set title 'Mean triggering ratio per case against s_{σ}'\nset xlabel "
+             "'s_{σ}'\nset ylabel 'triggers [% of samples]'\nplot " +
+                 by_policy("3", "$5", "pt 7 ps 0.8") + "\n");
     if (varied_D)
-      figure("report_ratio_vs_s_d", "Triggering ratio against s_D",
+      figure("report_ratio_vs_s_d", "Triggering ratio against s_D" + policy_note,
              "set title 'Mean triggering ratio per case against s_D'\nset xlabel 's_D [m/s^2]'\n"
-             "set ylabel 'triggers [% of samples]'\nplot 'report_cases.dat' using 4:5 with points "
-             "pt 7 ps 0.6 notitle\n");
-    figure("report_min_interval_vs_n", "Min inter-event time against N",
+             "set ylabel 'triggers [% of samples]'\nplot " +
+                 by_policy("4", "$5", "pt 7 ps 0.8") + "\n");
+    figure("report_min_interval_vs_n", "Min inter-event time against N" + policy_note,
            "set title 'Minimum inter-event time per case against N'\nset xlabel 'vehicles N'\n"
-           "set ylabel 'min inter-event time [s]'\nset logscale y\nplot 'report_cases.dat' using "
-           "2:7 with points pt 7 ps 0.6 notitle\nunset logscale y\n");
-    figure("report_tradeoff", "Triggering ratio against tracking error, Pareto front marked",
+           "set ylabel 'min inter-event time [s]'\nset logscale y\n" +
+               n_axis + "plot " + by_policy("2", "$7", "pt 7 ps 0.8") + "\nunset logscale y\n" +
+               n_axis_reset);
+    figure("report_tradeoff",
+           "Triggering ratio against tracking error" + policy_note +
+               "; the Pareto front circled, each labelled with its case index",
            "set title 'Trade-off: triggering ratio against tracking error'\nset xlabel 'mean "
            "triggering ratio [% of samples]'\nset ylabel 'max ultimate longitudinal error [m]'\n"
-           "plot 'report_cases.dat' using 5:6 with points pt 7 ps 0.5 lc 'gray60' title 'case', "
-           "'' using ($8 == 1 ? $5 : 1/0):6 with points pt 6 ps 1.4 lw 2 lc 'red' title "
-           "'Pareto-optimal'\n");
+           "plot " +
+               by_policy("5", "$6", "pt 7 ps 0.6") +
+               ", 'report_cases.dat' using ($8 == 1 ? $5 : 1/0):6 with points pt 6 ps 1.8 lw 2 "
+               "lc 'black' title 'Pareto-optimal', '' using ($8 == 1 ? $5 : 1/0):6:(sprintf('%d', "
+               "$1)) with labels offset char 1.2,0.6 font ',9' notitle\n");
     io::write_file_atomic(dir / "report.gp", gp);
     written.push_back("report.gp");
     const std::string cmd =
@@ -318,19 +384,33 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
       html_escape(final_dir.filename().string()), summary.at("cases").get<std::size_t>(),
       summary.at("failing_cases").get<int>(), summary.at("diverged").get<int>(),
       summary.at("invalid").get<int>());
-  h += "<h2>Claims</h2>\n<table><tr><th>claim</th><th>cases</th><th>passed</th><th>pass rate</th>"
-       "<th>worst margin</th><th>worst case</th><th class='l'>quantity</th></tr>\n";
+  // The spec as the sweep ran it (sweep.yaml), so the report says what was varied.
+  if (std::error_code ec; fs::exists(final_dir / "sweep.yaml", ec))
+    h += "<h2>Spec</h2>\n<pre>" + html_escape(io::read_file(final_dir / "sweep.yaml")) + "</pre>\n";
+  // A case's YAML (the sweep writes one per failing case), linked where it exists.
+  const auto case_link = [&](std::uint64_t index) {
+    const std::string file = fmt::format("failing-case-{}.yaml", index);
+    std::error_code ec;
+    return fs::exists(final_dir / file, ec) ? fmt::format("<a href='{}'>{}</a>", file, index)
+                                            : std::to_string(index);
+  };
+  h += "<h2>Claims</h2>\n<table><tr><th>claim</th><th class='l'>what it checks</th><th>cases</th>"
+       "<th>passed</th><th>pass rate</th><th>worst margin</th><th>worst case</th>"
+       "<th class='l'>quantity</th></tr>\n";
   for (const auto& [id, c] : summary.at("claims").items()) {
     const json& w = c.at("worst");
+    const proofs::Claim* claim = proofs::claims().find(id);
     h += fmt::format(
-        "<tr><td class='l'>{}</td><td>{}</td><td>{}</td><td>{:.1f} %</td><td>{}</td>"
-        "<td>{}</td><td class='l'>{}</td></tr>\n",
-        html_escape(id), c.at("cases").get<int>(), c.at("passed").get<int>(),
+        "<tr><td class='l'>{}</td><td class='l'>{}</td><td>{}</td><td>{}</td><td>{:.1f} %</td>"
+        "<td>{}</td><td>{}</td><td class='l'>{}</td></tr>\n",
+        html_escape(id), claim ? html_escape(std::string(claim->title())) : "(not registered here)",
+        c.at("cases").get<int>(), c.at("passed").get<int>(),
         100.0 * c.at("pass_rate").get<double>(),
         w.contains("margin") && w.at("margin").is_number()
             ? fmt::format("{:.4g}", w.at("margin").get<double>())
             : "n/a",
-        w.at("index").get<std::uint64_t>(), html_escape(w.at("what").get<std::string>()));
+        case_link(w.at("index").get<std::uint64_t>()),
+        html_escape(w.at("what").get<std::string>()));
   }
   h += "</table>\n<h2>Distributions</h2>\n<table><tr><th class='l'>quantity</th><th>min</th>"
        "<th>5 %</th><th>median</th><th>95 %</th><th>max</th></tr>\n";
@@ -345,7 +425,22 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
         label, q["min"].get<double>(), q["p05"].get<double>(), q["median"].get<double>(),
         q["p95"].get<double>(), q["max"].get<double>());
   }
-  h += "</table>\n";
+  h += "</table>\n<p>The triggering ratio is a vehicle's triggers over its sample instants "
+       "(N_trigger / N_total, as in Table 1). It can exceed 100 %: under <code>self</code>, "
+       "<code>event</code> and <code>self+guard</code> with continuous timing a vehicle may "
+       "trigger more than once between two samples.</p>\n";
+  if (claim_ids.empty())
+    h += "<p>No claim was checked on any case (<code>mode: metrics</code>): no pass rates, and "
+         "no pass-rate figure.</p>\n";
+  {  // every failing case, linked to its YAML
+    std::string failing;
+    for (const Point& p : pts)
+      if (std::any_of(p.pass.begin(), p.pass.end(), [](const auto& c) { return !c.second; }))
+        failing += case_link(p.index) + " ";
+    if (!failing.empty())
+      h += "<p>Failing cases (each a scenario: <code>platoon verify failing-case-K.yaml</code>): " +
+           failing + "</p>\n";
+  }
   const auto pareto =
       std::count_if(pts.begin(), pts.end(), [](const Point& p) { return p.pareto; });
   h += fmt::format(
@@ -353,7 +448,7 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
       "and a lower tracking error): ",
       pareto);
   for (const Point& p : pts)
-    if (p.pareto) h += fmt::format("{} ", p.index);
+    if (p.pareto) h += case_link(p.index) + " ";
   h += "</p>\n<h2>Figures</h2>\n";
   if (figures.empty()) h += "<p>gnuplot is not installed: no figures.</p>\n";
   for (const auto& [name, caption] : figures) {

@@ -272,3 +272,60 @@ TEST(SweepCli, ReportRendersAndIsNotBlank) {
   EXPECT_GT(fs::file_size(dir / "report.png"), 10 * fs::file_size(dir / "blank.png"))
       << "report.png is about as small as a blank page";
 }
+
+// The report's review findings (issue 27), seen in what it writes: s_σ is not gnuplot's
+// "s_s igma", N has whole-number ticks with room either side, the claims' pass-rate lines are
+// set side by side, a varied policy gets its own colour, the Pareto points their case index;
+// report.html shows the spec, each claim's title and links to the failing cases' YAML, and
+// explains ratios above 100 %; a metrics-mode sweep gets no (blank) pass-rate figure.
+TEST(SweepCli, ReportShowsTheSpecTheClaimsAndThePolicies) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const fs::path dir = fs::path(testing::TempDir()) / "sweep_cli_report_fixes";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "spec.yaml")
+      << "name: fixes\ncases: 12\nseed: 4\nvehicles: {count: [2, 5]}\n"
+         "vary:\n  duration: {values: [2]}\n  metrics.t_settle: {values: [1]}\n"
+         "  trigger.policy: {values: [self, periodic, event]}\n  trigger.s_sigma: [0.05, 0.3]\n";
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run("sweep " + (dir / "spec.yaml").string() + " -q --out " + out.string()), 3);
+  ASSERT_EQ(run("sweep --report " + out.string()), 0);
+  const std::string gp = slurp(out / "report.gp");
+  EXPECT_NE(gp.find("s_{σ}"), std::string::npos);
+  EXPECT_EQ(gp.find("s_sigma'"), std::string::npos) << "enhanced text would render s_s igma";
+  {  // half a vehicle either side of the N drawn, a tick per vehicle count
+    const std::size_t at = gp.find("set xrange [");
+    ASSERT_NE(at, std::string::npos);
+    const std::string line = gp.substr(at, gp.find('\n', at) - at);
+    EXPECT_NE(line.find(".5:"), std::string::npos) << line;
+    EXPECT_EQ(line.substr(line.size() - 3), ".5]") << line;
+    EXPECT_EQ(gp.compare(gp.find('\n', at) + 1, 12, "set xtics 1\n"), 0);
+  }
+  EXPECT_NE(gp.find("using ($1 + -"), std::string::npos) << "the claims are not dodged";
+  for (const char* policy : {"'event'", "'periodic'", "'self'"})
+    EXPECT_NE(gp.find(std::string("title ") + policy + " noenhanced"), std::string::npos) << policy;
+  EXPECT_NE(gp.find("with labels offset"), std::string::npos) << "Pareto points unlabelled";
+  const std::string html = slurp(out / "report.html");
+  EXPECT_NE(html.find("<h2>Spec</h2>\n<pre>name: fixes"), std::string::npos);
+  EXPECT_NE(html.find("Zeno-freedom: a strictly positive minimum inter-event time"),
+            std::string::npos);
+  EXPECT_NE(html.find("It can exceed 100 %"), std::string::npos);
+  std::size_t links = 0;
+  for (std::size_t at = 0; (at = html.find("<a href='failing-case-", at)) != std::string::npos;
+       ++at) {
+    ++links;
+    const std::size_t end = html.find('\'', at + 9);
+    EXPECT_TRUE(fs::exists(out / html.substr(at + 9, end - at - 9)))
+        << html.substr(at + 9, end - at - 9);
+  }
+  EXPECT_GT(links, 0u);
+
+  std::ofstream(dir / "metrics.yaml") << "name: m\ncases: 4\nseed: 4\nmode: metrics\n"
+                                         "vary:\n  duration: {values: [2]}\n"
+                                         "  metrics.t_settle: {values: [1]}\n";
+  const fs::path metrics = dir / "metrics";
+  ASSERT_EQ(run("sweep " + (dir / "metrics.yaml").string() + " -q --out " + metrics.string()), 0);
+  ASSERT_EQ(run("sweep --report " + metrics.string()), 0);
+  EXPECT_FALSE(fs::exists(metrics / "report_pass_rate_vs_n.png"));
+  EXPECT_NE(slurp(metrics / "report.html").find("no pass-rate figure"), std::string::npos);
+}
