@@ -26,17 +26,33 @@ packages=(
   python3-numpy python3-pytest python3-matplotlib python3-pandas  # its tests and examples
 )
 
+# Node.js and npm for the interactive sweep report (js/: Vega-Lite, and puppeteer-core for its
+# browser test), from Debian unless a Node.js with npm is already there (NodeSource's nodejs
+# carries its own npm, and Debian's npm would conflict with it).
+if ! command -v npm >/dev/null 2>&1; then packages+=(nodejs npm); fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages already installed"
-  exit 0
+else
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  echo "install-deps: installing ${missing[*]}"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-echo "install-deps: installing ${missing[*]}"
-$SUDO apt-get update -q
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+# The npm packages, exactly as js/package-lock.json pins them (npm ci), into js/node_modules;
+# skipped when that lock file is what was installed last. CMake reads the minified Vega files
+# from there at configure time; without them the report is static (PNG/SVG) and says so.
+root="$(cd "$(dirname "$0")/.." && pwd)"
+if ! cmp -s "$root/js/package-lock.json" "$root/js/node_modules/.platoon-installed-lock" 2>/dev/null; then
+  echo "install-deps: npm ci in js/ (Vega-Lite for the sweep report, puppeteer-core for its test)"
+  (cd "$root/js" && npm ci --no-audit --no-fund --loglevel=error)
+  cp "$root/js/package-lock.json" "$root/js/node_modules/.platoon-installed-lock"
+else
+  echo "install-deps: js/node_modules is what js/package-lock.json pins"
+fi

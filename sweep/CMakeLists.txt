@@ -1,12 +1,48 @@
 platoon_add_library(sweep
   SOURCES src/spec.cpp src/case.cpp src/outcome.cpp src/progress.cpp src/summary.cpp src/runner.cpp
-          src/resume.cpp src/mpi.cpp src/report.cpp src/stream.cpp
+          src/resume.cpp src/mpi.cpp src/report.cpp src/report_interactive.cpp src/stream.cpp
           src/falsify_spec.cpp src/falsify_search.cpp src/falsify.cpp
   DEPS platoon::io platoon::proofs_numeric yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 # The falsifier's local searches (src/falsify_search.cpp): NLopt's derivative-free methods.
 target_link_libraries(platoon_sweep PRIVATE NLopt::nlopt)
 # identity.json records the version that started a sweep (src/resume.cpp).
 target_compile_definitions(platoon_sweep PRIVATE PLATOON_VERSION="${PROJECT_VERSION}")
+
+# The interactive report's JavaScript (src/report_js.hpp): embedded from js/node_modules when
+# scripts/install-deps.sh has installed it there (npm ci); nothing is downloaded here. Without it
+# the report is static (PNG/SVG) and says why.
+set(PLATOON_JS_DIR ${PROJECT_SOURCE_DIR}/js/node_modules)
+set(platoon_report_js
+    "vega=${PLATOON_JS_DIR}/vega/build/vega.min.js=${PLATOON_JS_DIR}/vega/package.json"
+    "vega-lite=${PLATOON_JS_DIR}/vega-lite/build/vega-lite.min.js=${PLATOON_JS_DIR}/vega-lite/package.json"
+    "vega-embed=${PLATOON_JS_DIR}/vega-embed/build/vega-embed.min.js=${PLATOON_JS_DIR}/vega-embed/package.json")
+set(platoon_report_js_files "")
+foreach(spec IN LISTS platoon_report_js)
+  string(REPLACE "=" ";" parts "${spec}")
+  list(GET parts 1 js)
+  list(GET parts 2 package)
+  list(APPEND platoon_report_js_files ${js} ${package})
+endforeach()
+find_package(Python3 COMPONENTS Interpreter)
+set(platoon_report_js_found ${Python3_Interpreter_FOUND})
+foreach(f IN LISTS platoon_report_js_files)
+  if(NOT EXISTS ${f})
+    set(platoon_report_js_found FALSE)
+  endif()
+endforeach()
+if(platoon_report_js_found)
+  set(generated ${CMAKE_CURRENT_BINARY_DIR}/report_js.cpp)
+  add_custom_command(OUTPUT ${generated}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cmake/embed_js.py ${generated} ${platoon_report_js}
+    DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_js.py ${platoon_report_js_files}
+    COMMENT "Embedding the sweep report's JavaScript from js/node_modules")
+  target_sources(platoon_sweep PRIVATE ${generated})
+  target_include_directories(platoon_sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  message(STATUS "platoon: the sweep report is interactive (Vega-Lite from js/node_modules)")
+else()
+  target_sources(platoon_sweep PRIVATE src/report_js_none.cpp)
+  message(STATUS "platoon: js/node_modules not found (scripts/install-deps.sh): the sweep report is static")
+endif()
 
 # -DPLATOON_MPI=ON: `mpirun -n R platoon sweep ...` shares the cases across ranks (docs/sweeps.md),
 # with Debian's OpenMPI.

@@ -57,11 +57,15 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME arch_platoon_yaml_is_the_scripts
     COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/arch_platoon.py ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon > /dev/null && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plad01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plad01.yaml && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plan01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plan01.yaml && cmp ${CMAKE_CURRENT_BINARY_DIR}/arch-platoon/arch-plaa01.yaml ${PROJECT_SOURCE_DIR}/examples/benchmarks/arch-plaa01.yaml")
   set_tests_properties(arch_platoon_yaml_is_the_scripts PROPERTIES LABELS scripts)
-  # The numbers the docs quote, rerun (scripts/doc_numbers.yaml; the entries marked fast).
-  add_test(NAME check_docs_fast
-    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_docs.py --fast -j 1
-            --binary $<TARGET_FILE:platoon>)
-  set_tests_properties(check_docs_fast PROPERTIES LABELS scripts TIMEOUT 300)
+  # The numbers the docs quote, rerun (scripts/doc_numbers.yaml; the entries marked fast). Not
+  # under the sanitizers: a slowed binary prints the same digits, and the suite already runs
+  # these scenarios there.
+  if(NOT PLATOON_SANITIZE)
+    add_test(NAME check_docs_fast
+      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_docs.py --fast -j 1
+              --binary $<TARGET_FILE:platoon>)
+    set_tests_properties(check_docs_fast PROPERTIES LABELS scripts TIMEOUT 300)
+  endif()
   # The checker is code under test: a table with a wrong digit, a quote the doc lacks and a
   # malformed entry must each fail it.
   add_test(NAME check_docs_fails_on_a_wrong_number
@@ -69,6 +73,14 @@ if(Python3_Interpreter_FOUND)
             ${PROJECT_SOURCE_DIR}/scripts/check_docs.py $<TARGET_FILE:platoon>)
   set_tests_properties(check_docs_fails_on_a_wrong_number PROPERTIES LABELS scripts TIMEOUT 120)
 endif()
+
+# The interactive sweep report in headless Chromium (puppeteer-core from js/node_modules): every
+# chart rendered, a hover shows a case, a failing case's link resolves, the policy filter works;
+# screenshots in build/<preset>/artifacts/report (docs/sweeps.md, "The report").
+add_test(NAME report_in_browser
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run_browser_test.sh $<TARGET_FILE:platoon>
+          ${PROJECT_BINARY_DIR}/artifacts/report)
+set_tests_properties(report_in_browser PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 180)
 
 # The fuzz targets' seeds and every input they found, replayed (fuzz/, docs/robustness.md).
 platoon_add_test(test_fuzz_replay

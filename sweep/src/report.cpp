@@ -22,6 +22,8 @@
 #include "platoon/io/output.hpp"
 #include "platoon/io/plot.hpp"
 #include "platoon/proofs_numeric/claim.hpp"
+#include "report_case.hpp"
+#include "report_interactive.hpp"
 
 namespace platoon::sweep {
 
@@ -30,13 +32,7 @@ using nlohmann::json;
 
 namespace {
 
-struct Point {
-  std::uint64_t index = 0;
-  double n = NAN, s_sigma = NAN, s_D = NAN, ratio = NAN, error = NAN, interval = NAN;
-  std::string policy;  // trigger.policy when the sweep varies it, else ""
-  std::map<std::string, bool> pass;
-  bool pareto = false;
-};
+using Point = detail::ReportCase;
 
 double param(const json& l, const char* key) {
   if (!l.contains("params") || !l["params"].contains(key) || !l["params"][key].is_number())
@@ -449,7 +445,12 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
       pareto);
   for (const Point& p : pts)
     if (p.pareto) h += case_link(p.index) + " ";
-  h += "</p>\n<h2>Figures</h2>\n";
+  h += "</p>\n";
+  h += detail::interactive_section(pts, claim_ids, [&](std::uint64_t index) {
+    std::error_code ec;
+    return fs::exists(final_dir / fmt::format("failing-case-{}.yaml", index), ec);
+  });
+  h += "<h2>Figures</h2>\n";
   if (figures.empty()) h += "<p>gnuplot is not installed: no figures.</p>\n";
   for (const auto& [name, caption] : figures) {
     std::string svg = io::read_file(dir / (name + ".svg"));

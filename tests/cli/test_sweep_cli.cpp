@@ -252,7 +252,8 @@ TEST(SweepCli, ReportRendersAndIsNotBlank) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "gnuplot is not installed: report.html has no figures to render";
   std::size_t svgs = 0;
-  for (std::size_t at = 0; (at = html.find("<svg", at)) != std::string::npos; ++at) ++svgs;
+  // The static figures, inline (the interactive charts' JavaScript has "<svg" too).
+  for (std::size_t at = 0; (at = html.find("<figure><svg", at)) != std::string::npos; ++at) ++svgs;
   EXPECT_EQ(svgs, 5u);  // pass rate, ratio vs s_sigma, vs s_D, min interval, trade-off
   EXPECT_TRUE(fs::exists(out / "report_tradeoff.png"));
   if (std::system("command -v chromium-headless-shell >/dev/null 2>&1") != 0)
