@@ -41,7 +41,7 @@ set(PLATOON_PYTHON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/module.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/columns.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/convert.cpp
     CACHE INTERNAL "")
 set(PLATOON_PYTHON_FILES ${CMAKE_CURRENT_SOURCE_DIR}/platoon/__init__.py
-    ${CMAKE_CURRENT_SOURCE_DIR}/platoon/_platoon.pyi ${CMAKE_CURRENT_SOURCE_DIR}/platoon/py.typed
+    ${CMAKE_CURRENT_SOURCE_DIR}/platoon/plot.py ${CMAKE_CURRENT_SOURCE_DIR}/platoon/_platoon.pyi ${CMAKE_CURRENT_SOURCE_DIR}/platoon/py.typed
     CACHE INTERNAL "")
 
 # platoon_add_python_module(target dir [sources...]): the `platoon` package in dir/platoon with
@@ -53,6 +53,9 @@ function(platoon_add_python_module target dir)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/python/src)
   target_link_libraries(${target} PRIVATE platoon::sweep platoon::io platoon::proofs_numeric)
   platoon_warnings(${target})
+  # `import platoon` names this interpreter when NumPy is missing from the one importing it.
+  target_compile_definitions(${target} PRIVATE
+    "PLATOON_PYTHON_BUILT_FOR=\"${Python3_EXECUTABLE} (Python ${Python3_VERSION})\"")
   set_target_properties(${target} PROPERTIES OUTPUT_NAME _platoon
                         LIBRARY_OUTPUT_DIRECTORY ${dir}/platoon)
   foreach(f IN LISTS PLATOON_PYTHON_FILES)

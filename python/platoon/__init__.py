@@ -20,7 +20,21 @@ from __future__ import annotations
 import os
 from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Union
 
+import sys
+
 from . import _platoon
+
+# The tables are NumPy arrays: without NumPy in this interpreter, say so now, and which
+# interpreter the module was built for, rather than fail inside the first run().
+try:
+    import numpy as _numpy  # noqa: F401
+except ImportError as _error:
+    raise ImportError(
+        f"platoon needs NumPy, which this interpreter ({sys.executable}, Python "
+        f"{sys.version.split()[0]}) cannot import: {_error}. The module was built for "
+        f"{_platoon.__built_for__}; run it with that interpreter, or install NumPy for this one "
+        f"(Debian: python3-numpy, which scripts/install-deps.sh installs)") from _error
+
 from ._platoon import (
     InputError,
     Scenario,
@@ -47,6 +61,7 @@ __all__ = [
     "sweep",
     "sweep_to",
     "falsify",
+    "results_frame",
     "trigger_terms",
     "verify",
 ]
@@ -146,6 +161,20 @@ class Result:
 
         return pd.DataFrame(columns)
 
+    def table1(self):
+        """The paper's Table 1 as a pandas DataFrame, one row per vehicle (index "AV1", ...):
+        N_trigger, N_total, the triggering ratio N_trigger/N_total [%] and the paper's "Ratio"
+        column, which is the reduction 100 − ratio [%] (docs/model.md errata 2)."""
+        import pandas as pd
+
+        rows = self.summary["vehicles"]
+        return pd.DataFrame(
+            {"N_trigger": [v["triggers"] for v in rows],
+             "N_total": [self.summary["N_total"]] * len(rows),
+             "triggering_ratio_percent": [v["triggering_ratio_percent"] for v in rows],
+             "reduction_percent": [v["reduction_percent"] for v in rows]},
+            index=pd.Index([v["vehicle"] for v in rows], name="vehicle"))
+
     def __repr__(self) -> str:
         status = "diverged" if self.diverged else "ok"
         return (f"<platoon.Result {self.summary['scenario']} ({self.summary['policy']}): "
@@ -235,6 +264,20 @@ class Verdicts(list):
         """The asserted verdicts that failed."""
         return [v for v in self if v["asserted"] and not v["passed"]]
 
+    def to_pandas(self):
+        """The verdicts as a pandas DataFrame, one row each; ``vehicle`` is an integer column
+        (pandas' nullable Int64: <NA> for a verdict about the whole platoon), ``axis`` "x", "y"
+        or None."""
+        import pandas as pd
+
+        columns = ["claim", "quantity", "vehicle", "axis", "measured", "bound", "margin",
+                   "passed", "asserted", "time", "detail"]
+        frame = pd.DataFrame([{c: v.get(c) for c in columns} for v in self], columns=columns)
+        frame["vehicle"] = frame["vehicle"].astype("Int64")
+        for c in ("measured", "bound", "margin", "time"):
+            frame[c] = frame[c].astype("float64")
+        return frame
+
 
 def verify(scenario: Union[Scenario, str, os.PathLike], policy: Optional[str] = None, also: Sequence[str] = (),
            omegas: Sequence[float] = (), progress: Any = None) -> Verdicts:
@@ -277,6 +320,47 @@ def sweep_to(dir: Union[str, os.PathLike], spec: SweepSpec, jobs: Optional[int] 
     with open(os.path.join(os.fspath(dir), "summary.json"), encoding="utf-8") as f:
         out["summary"] = json.load(f)
     return out
+
+
+def results_frame(cases: Union[str, os.PathLike, Iterator[Dict[str, Any]], Sequence[Dict[str, Any]]]):
+    """A sweep's cases as a pandas DataFrame, one row per case (index: the case index): from a
+    sweep folder (its results.jsonl), or the records ``sweep()`` yields. Columns: status, seed,
+    fingerprint, each varied parameter by its key (``trigger.s_sigma``, ``vehicles``, ...),
+    ``triggering_ratio_percent`` (the mean over the vehicles), ``max_long_error``,
+    ``min_inter_event_time``, ``events``, and per claim ``pass.<id>`` (True/False, <NA> where
+    the claim asserted nothing on that case) and ``margin.<id>`` (its worst margin)."""
+    import pandas as pd
+
+    if isinstance(cases, (str, os.PathLike)):
+        import json
+
+        path = os.path.join(os.fspath(cases), "results.jsonl")
+        with open(path, encoding="utf-8") as f:
+            cases = [json.loads(line) for line in f if line.strip()]
+    rows = []
+    for c in cases:
+        row: Dict[str, Any] = {"index": c["index"], "status": c.get("status"),
+                               "seed": c.get("seed"), "fingerprint": c.get("fingerprint")}
+        row.update(c.get("params", {}))
+        ratios = [x for x in c.get("triggering_ratio_percent") or [] if x is not None]
+        row["triggering_ratio_percent"] = sum(ratios) / len(ratios) if ratios else None
+        for key in ("max_long_error", "min_inter_event_time", "events"):
+            row[key] = c.get(key)
+        for claim, verdict in (c.get("claims") or {}).items():
+            asserted = verdict.get("asserted", 0) > 0
+            row[f"pass.{claim}"] = verdict.get("pass") if asserted else None
+            row[f"margin.{claim}"] = verdict.get("worst_margin") if asserted else None
+        rows.append(row)
+    frame = pd.DataFrame(rows)
+    if frame.empty:
+        return frame
+    for column in frame.columns:
+        if column.startswith("pass."):
+            frame[column] = frame[column].astype("boolean")
+        elif column.startswith("margin.") or column in ("triggering_ratio_percent",
+                                                         "max_long_error", "min_inter_event_time"):
+            frame[column] = frame[column].astype("float64")
+    return frame.set_index("index")
 
 
 def falsify(spec: SweepSpec, dir: Union[str, os.PathLike], jobs: Optional[int] = None,

@@ -449,7 +449,13 @@ PYBIND11_MODULE(_platoon, m) {
                                  override_texts(overrides, kw));
       },
       py::arg("name_or_path") = "linear", py::arg("overrides") = py::none());
-  m.def("scenarios", &core::builtin_scenario_names);
+  // As `platoon scenarios` lists them: the built-ins, then the family cacc-string-N.
+  m.def("scenarios", [] {
+    std::vector<std::string> names = core::builtin_scenario_names();
+    names.emplace_back("cacc-string-N");
+    return names;
+  });
+  m.attr("__built_for__") = PLATOON_PYTHON_BUILT_FOR;
   m.def("policies", [] { return names_of(core::trigger_policies()); });
   m.def("claims", [] { return names_of(proofs::claims()); });
   m.def("controllers", [] { return names_of(core::controller_families()); });
