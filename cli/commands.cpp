@@ -172,10 +172,18 @@ int cmd_run(const RunOptions& o) {
           "`platoon plot " +
           dir.string() + "`)";
     } else {
-      const auto images =
-          io::write_plots(out.dir(), fmt::format("{} ({})", s.name, s.trigger.policy),
-                          static_cast<int>(s.vehicles.size()), s.metrics.min_distance);
-      plot_note = fmt::format("plots: {} images in {}", images.size(), dir.string());
+      // A figure gnuplot cannot draw costs the figures, not the run: the outputs are kept.
+      try {
+        const auto images =
+            io::write_plots(out.dir(), fmt::format("{} ({})", s.name, s.trigger.policy),
+                            static_cast<int>(s.vehicles.size()), s.metrics.min_distance);
+        plot_note = fmt::format("plots: {} images in {}", images.size(), dir.string());
+      } catch (const std::runtime_error& e) {
+        plot_note = fmt::format(
+            "platoon: warning: no plots drawn ({}); the run's files are "
+            "written, `platoon plot {}` retries",
+            e.what(), dir.string());
+      }
     }
   }
   rt::throw_if_interrupted();  // a signal during the writing: do not commit

@@ -124,7 +124,9 @@ int main(int argc, char** argv) {
                    "then spin")
       ->check(platoon::cli::finite_number(0, 10000, false, "[0, 10000] us"))
       ->needs(realtime);
-  run_cmd->add_flag("--quiet,-q", run.quiet, "Print only the output directory");
+  run_cmd->add_flag("--quiet,-q", run.quiet,
+                    "Print only the line naming the files written (no tables); warnings and "
+                    "--plot's note still go to stderr");
   run_cmd->add_flag("--yes,-y", run.yes,
                     "Run even when the work is estimated at more than 10 min (it asks otherwise)");
 
@@ -230,7 +232,8 @@ int main(int argc, char** argv) {
       ->add_option("--case", sweep.case_index,
                    "Run case K alone and print its results line (writes nothing)")
       ->check(platoon::cli::whole_number(INT64_MAX, "[0, 2^63 - 1]"));
-  sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress display");
+  sweep_cmd->add_flag("--quiet,-q", sweep.quiet,
+                      "No progress display (the summary table is still printed)");
 
   platoon::cli::FalsifyOptions falsify;
   auto* falsify_cmd = app.add_subcommand(
@@ -250,7 +253,8 @@ int main(int argc, char** argv) {
   falsify_cmd->add_flag("--resume", falsify.resume,
                         "Continue an interrupted falsification in --out: evaluations in "
                         "history.jsonl are not run again");
-  falsify_cmd->add_flag("--quiet,-q", falsify.quiet, "No progress display");
+  falsify_cmd->add_flag("--quiet,-q", falsify.quiet,
+                        "No progress display (the answer is still printed)");
 
   try {
     app.parse(argc, argv);

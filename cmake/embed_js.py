@@ -7,6 +7,7 @@ Each file becomes raw string literals of under 60,000 bytes (ISO C++ asks compil
   embed_js.py OUT.cpp NAME=FILE.js=package.json ...
 """
 import json
+import re
 import sys
 
 DELIM = "platoonjs"
@@ -19,6 +20,8 @@ def chunks(data):
         end = min(start + CHUNK, len(data))
         while end < len(data) and data[end] >= 0x80:  # inside a multi-byte character
             end -= 1
+        if end <= start:
+            sys.exit("embed_js.py: no ASCII byte in a whole chunk: not a minified script")
         yield data[start:end]
         start = end
 
@@ -30,10 +33,14 @@ def main():
              "namespace platoon::sweep::detail {", "", "namespace {"]
     entries = []
     for k, spec in enumerate(specs):
-        name, path, package = spec.split("=")
+        name, path, package = spec.split("=", 2)
         data = open(path, "rb").read()
-        if (")" + DELIM + '"').encode() in data:
-            sys.exit(f"embed_js.py: {path} contains the raw-string delimiter )" + DELIM + '"')
+        # The page inlines the file in a <script>: "</script" or "<!--" in it would end or
+        # change the element; the source map's URL would send devtools after a file not there.
+        data = re.sub(rb"\n?//# sourceMappingURL=\S*\s*$", b"\n", data)
+        for bad in (b"</script", b"<!--", (")" + DELIM + '"').encode()):
+            if bad in data.lower():
+                sys.exit(f"embed_js.py: {path} contains {bad.decode()!r}: it cannot be inlined as is")
         version = json.load(open(package, encoding="utf-8"))["version"]
         parts = [c.decode("utf-8") for c in chunks(data)]
         lines.append(f"constexpr const char* kScript{k}[] = {{")

@@ -51,8 +51,14 @@ fi
 root="$(cd "$(dirname "$0")/.." && pwd)"
 if ! cmp -s "$root/js/package-lock.json" "$root/js/node_modules/.platoon-installed-lock" 2>/dev/null; then
   echo "install-deps: npm ci in js/ (Vega-Lite for the sweep report, puppeteer-core for its test)"
-  (cd "$root/js" && npm ci --no-audit --no-fund --loglevel=error)
-  cp "$root/js/package-lock.json" "$root/js/node_modules/.platoon-installed-lock"
+  # Under sudo, as the user who owns the checkout: a root-owned js/node_modules would be theirs
+  # to delete by hand.
+  as_user=()
+  if [ "$(id -u)" -eq 0 ] && [ -n "${SUDO_USER:-}" ] && [ "$SUDO_USER" != root ]; then
+    as_user=(sudo -u "$SUDO_USER")
+  fi
+  (cd "$root/js" && "${as_user[@]}" npm ci --no-audit --no-fund --loglevel=error)
+  "${as_user[@]}" cp "$root/js/package-lock.json" "$root/js/node_modules/.platoon-installed-lock"
 else
   echo "install-deps: js/node_modules is what js/package-lock.json pins"
 fi

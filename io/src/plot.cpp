@@ -36,6 +36,16 @@ bool gnuplot_available() {
   return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
 }
 
+bool run_gnuplot(const std::filesystem::path& dir, const std::string& script,
+                 const std::string& log) {
+  // One word for /bin/sh: single-quoted, a quote inside as '\''.
+  std::string quoted = "'";
+  for (const char c : dir.string()) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  quoted += "'";
+  const std::string cmd = "cd " + quoted + " && gnuplot " + script + " > " + log + " 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
+
 namespace {
 
 // Whether any vehicle or the reference moves laterally (formation.csv's r_y and p_y columns
@@ -44,15 +54,17 @@ bool has_lateral_motion(const std::filesystem::path& csv, int n) {
   std::ifstream in(csv);
   std::string line;
   if (!std::getline(in, line)) return false;
-  std::vector<int> columns{2};  // 0-based: r_y, then p_y of each vehicle
-  for (int i = 1; i <= n; ++i) columns.push_back(4 + 5 * (i - 1));
-  std::vector<double> first;
+  const int width = 3 + 5 * n;  // t, r_x, r_y, then 5 per vehicle
+  std::vector<bool> lateral(static_cast<std::size_t>(width), false);
+  lateral[2] = true;  // 0-based: r_y, then p_y of each vehicle
+  for (int i = 1; i <= n; ++i) lateral[static_cast<std::size_t>(4 + 5 * (i - 1))] = true;
+  std::vector<double> first, row;
   while (std::getline(in, line)) {
-    std::vector<double> row;
+    row.clear();
     std::size_t pos = 0;
-    for (int c = 0; pos <= line.size(); ++c) {
+    for (int c = 0; pos <= line.size() && c < width; ++c) {
       const std::size_t next = std::min(line.find(',', pos), line.size());
-      if (std::find(columns.begin(), columns.end(), c) != columns.end())
+      if (lateral[static_cast<std::size_t>(c)])
         row.push_back(std::strtod(line.c_str() + pos, nullptr));
       pos = next + 1;
     }
@@ -66,21 +78,40 @@ bool has_lateral_motion(const std::filesystem::path& csv, int n) {
 
 // What Fig. 3 marks per vehicle: its shortest interval (summary.json) and C1's bound, when the
 // folder holds a verify.json of the same run (`platoon verify --json DIR/verify.json`: the
-// same fingerprint), which is where the bound is computed.
+// same fingerprint), which is where the bound is computed. The files are the user's: a field
+// of the wrong type, or one that is missing, means no mark, never an error.
 struct IntervalMarks {
   double min = NAN, min_at = NAN, c1_bound = NAN;
   std::string c1_basis;
 };
-std::vector<IntervalMarks> interval_marks(const std::filesystem::path& dir, int n) {
-  std::vector<IntervalMarks> marks(static_cast<std::size_t>(n));
-  const auto number = [](const nlohmann::json& j, const char* key) {
-    return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
+struct RunMarks {
+  std::vector<IntervalMarks> vehicles;
+  double end_time = NAN;  // s, summary.json's: every Fig. 3 panel spans [0, end_time]
+};
+// The basis C1 names ("tau_rule", "T_p"): it goes into gnuplot's script, so only a name.
+bool is_basis_name(const std::string& s) {
+  return !s.empty() && s.size() <= 32 &&
+         s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") ==
+             std::string::npos;
+}
+RunMarks interval_marks(const std::filesystem::path& dir, int n) {
+  using nlohmann::json;
+  RunMarks out;
+  out.vehicles.resize(static_cast<std::size_t>(n));
+  std::vector<IntervalMarks>& marks = out.vehicles;
+  const auto number = [](const json& j, const char* key) {
+    return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
+  };
+  const auto text = [](const json& j, const char* key) {
+    return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>()
+                                                                  : std::string();
   };
   std::string fingerprint;
   if (std::ifstream f(dir / "summary.json"); f) {
-    const nlohmann::json sj = nlohmann::json::parse(f, nullptr, false);
-    if (sj.is_object() && sj.contains("vehicles")) {
-      fingerprint = sj.value("fingerprint", "");
+    const json sj = json::parse(f, nullptr, false);
+    if (sj.is_object() && sj.contains("vehicles") && sj["vehicles"].is_array()) {
+      fingerprint = text(sj, "fingerprint");
+      out.end_time = number(sj, "end_time");
       for (std::size_t i = 0; i < marks.size() && i < sj["vehicles"].size(); ++i) {
         marks[i].min = number(sj["vehicles"][i], "interval_min");
         marks[i].min_at = number(sj["vehicles"][i], "interval_min_at");
@@ -88,21 +119,23 @@ std::vector<IntervalMarks> interval_marks(const std::filesystem::path& dir, int 
     }
   }
   if (std::ifstream f(dir / "verify.json"); f && !fingerprint.empty()) {
-    const nlohmann::json vj = nlohmann::json::parse(f, nullptr, false);
-    if (vj.is_object() && vj.value("fingerprint", "") == fingerprint && vj.contains("verdicts"))
-      for (const auto& v : vj["verdicts"]) {
-        if (v.value("claim", "") != "C1" || !v["vehicle"].is_string()) continue;
-        const std::string who = v["vehicle"].get<std::string>();  // "AV3"
-        const int i = who.size() > 2 ? std::atoi(who.c_str() + 2) : 0;
+    const json vj = json::parse(f, nullptr, false);
+    if (vj.is_object() && text(vj, "fingerprint") == fingerprint && vj.contains("verdicts") &&
+        vj["verdicts"].is_array())
+      for (const json& v : vj["verdicts"]) {
+        const std::string who = text(v, "vehicle");  // "AV3"
+        if (text(v, "claim") != "C1" || who.rfind("AV", 0) != 0) continue;
+        const int i = std::atoi(who.c_str() + 2);
         if (i < 1 || i > n) continue;
-        marks[i - 1].c1_bound = number(v, "bound");
-        const std::string detail = v.value("detail", "");  // "bound = tau_rule; ..."
+        marks[static_cast<std::size_t>(i - 1)].c1_bound = number(v, "bound");
+        const std::string detail = text(v, "detail");  // "bound = tau_rule; ..."
         const std::size_t eq = detail.find("bound = ");
-        if (eq != std::string::npos)
-          marks[i - 1].c1_basis = detail.substr(eq + 8, detail.find(';', eq) - eq - 8);
+        if (eq == std::string::npos) continue;
+        const std::string basis = detail.substr(eq + 8, detail.find(';', eq) - eq - 8);
+        if (is_basis_name(basis)) marks[static_cast<std::size_t>(i - 1)].c1_basis = basis;
       }
   }
-  return marks;
+  return out;
 }
 
 // An interval in the unit that reads best on Fig. 3.
@@ -191,11 +224,15 @@ std::vector<std::string> write_plots(const std::filesystem::path& dir, const std
 
   // Fig. 3: one panel per vehicle (up to 8; a larger platoon shares one), each vehicle's
   // shortest interval marked and labelled, and C1's bound where verify.json has it.
-  const std::vector<IntervalMarks> marks = interval_marks(dir, n);
+  const RunMarks run_marks = interval_marks(dir, n);
+  const std::vector<IntervalMarks>& marks = run_marks.vehicles;
   const bool panels = n <= 8;
   std::string d =
       "set xlabel 'time t [s]'\nset logscale y\nset format y '10^{%L}'\n"
       "set key outside right top Left reverse\n";
+  // The panels share the run's time span (autoscaled, each would have its own).
+  if (std::isfinite(run_marks.end_time) && run_marks.end_time > 0)
+    d += fmt::format("set xrange [0:{:.9g}]\n", run_marks.end_time);
   d += panels ? fmt::format(
                     "set multiplot layout {},1 title \"Fig. 3 Inter-event intervals - "
                     "{}\"\n{}set ylabel 'interval [s]'\n",
@@ -207,29 +244,43 @@ std::vector<std::string> write_plots(const std::filesystem::path& dir, const std
   std::string series;
   for (int i = 1; i <= n; ++i) {
     const IntervalMarks& m = marks[static_cast<std::size_t>(i - 1)];
-    std::string one = fmt::format(
-        "'events.csv' every ::1 using 1:($2=={} ? $3 : 1/0) with points lt {} pt 7 ps 0.3 "
-        "title 'AV{}'",
-        i, i, i);
-    if (std::isfinite(m.min) && std::isfinite(m.min_at) && m.min > 0) {
-      d += fmt::format("$min{} << EOD\n{:.9g},{:.9g}\nEOD\n", i, m.min_at, m.min);
-      one += fmt::format(
-          ", $min{} using 1:2 with points pt 6 ps 2.5 lw 2 lc 'black' title 'min {} at "
-          "{:.3g} s'",
-          i, interval_text(m.min), m.min_at);
+    // A vehicle that never triggered twice has no interval: its panel says so (gnuplot refuses
+    // a plot whose every point is undefined).
+    const bool has_intervals = std::isfinite(m.min) && m.min > 0;
+    std::string one;
+    if (has_intervals) {
+      one = fmt::format(
+          "'events.csv' every ::1 using 1:($2=={} ? $3 : 1/0) with points lt {} pt 7 ps 0.3 "
+          "title 'AV{}'",
+          i, i, i);
+      if (std::isfinite(m.min_at)) {
+        d += fmt::format("$min{} << EOD\n{:.9g},{:.9g}\nEOD\n", i, m.min_at, m.min);
+        one += fmt::format(
+            ", $min{} using 1:2 with points pt 6 ps 2.5 lw 2 lc {} title 'AV{} min {} at {:.3g} "
+            "s'",
+            i, panels ? std::string("'black'") : fmt::format("{}", i), i, interval_text(m.min),
+            m.min_at);
+      }
+      if (std::isfinite(m.c1_bound) && m.c1_bound > 0)
+        one += fmt::format(
+            ", {:.9g} with lines dt 2 lw 2 lc 'red' title 'C1 bound ({}) {}' noenhanced",
+            m.c1_bound, m.c1_basis.empty() ? "policy" : m.c1_basis, interval_text(m.c1_bound));
     }
-    if (std::isfinite(m.c1_bound) && m.c1_bound > 0)
-      one += fmt::format(
-          ", {:.9g} with lines dt 2 lw 2 lc 'red' title 'C1 bound ({}) {}' noenhanced", m.c1_bound,
-          m.c1_basis.empty() ? "policy" : m.c1_basis, interval_text(m.c1_bound));
-    if (panels)  // the time axis is labelled once, under the last panel
-      d += fmt::format("set xlabel '{}'\nplot {}\n", i == n ? "time t [s]" : "", one);
-    else
+    if (panels) {  // the time axis is labelled once, under the last panel
+      d += fmt::format("set xlabel '{}'\n", i == n ? "time t [s]" : "");
+      d += has_intervals ? "plot " + one + "\n"
+                         : fmt::format(
+                               "set yrange [1e-6:1]\nset label 9 'AV{}: no inter-event interval' "
+                               "at graph 0.5, graph 0.5 center\nplot 10 notitle\nunset label 9\n"
+                               "set autoscale y\n",
+                               i);
+    } else if (has_intervals) {
       series += (series.empty() ? "" : ", ") + one;
+    }
   }
-  if (!panels) d += "plot " + series + "\n";
+  if (!panels) d += "plot " + (series.empty() ? std::string("10 notitle") : series) + "\n";
   d += "unset logscale y\nset format y '% h'\nunset title\nset key outside right top noreverse "
-       "Right\n" +
+       "Right\nset autoscale x\n" +
        unaligned;
   figure("fig3_intervals", d, panels ? std::max(800, 200 * n) : 800);
 
@@ -272,9 +323,7 @@ std::vector<std::string> write_plots(const std::filesystem::path& dir, const std
     f << gp;
     if (!f) throw std::runtime_error("cannot write " + (dir / "plots.gp").string());
   }
-  const std::string cmd =
-      fmt::format("cd '{}' && gnuplot plots.gp > gnuplot.log 2>&1", dir.string());
-  if (std::system(cmd.c_str()) != 0)
+  if (!run_gnuplot(dir, "plots.gp", "gnuplot.log"))
     throw std::runtime_error("gnuplot failed; see " + (dir / "gnuplot.log").string());
   std::filesystem::remove(dir / "gnuplot.log");
   return images;

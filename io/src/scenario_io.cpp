@@ -179,17 +179,15 @@ core::Scenario parse_scenario(const std::string& text, const std::string& origin
       throw InputError("base", "expected the name of a built-in scenario");
     base = doc["base"].Scalar();
     doc.remove("base");
-    // Named as the file's field, not as a scenario argument: the user wrote `base:`.
-    if (!core::is_builtin_scenario(base)) {
-      try {
-        core::builtin_scenario(base);
-      } catch (const InputError& e) {
-        const std::string m = e.what(), prefix = e.field() + ": ";
-        throw InputError("base", m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m);
-      }
-    }
   }
-  return finish(merge(builtin_node(base), doc), overrides);
+  YAML::Node base_node;
+  try {
+    base_node = builtin_node(base);
+  } catch (const InputError& e) {  // named as the file's field: the user wrote `base:`
+    const std::string m = e.what(), prefix = e.field() + ": ";
+    throw InputError("base", m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m);
+  }
+  return finish(merge(base_node, doc), overrides);
 }
 
 core::Scenario load_scenario(const std::string& name_or_path,

@@ -228,9 +228,7 @@ void history_figure(const fs::path& dir, const FalsifySpec& spec) {
       "'' using 1:5 skip 1 with lines lw 2 lc rgb '#000000' title 'smallest so far'\n",
       label, spec.global + 0.5);
   io::write_file_atomic(dir / "history.gp", gp);
-  const std::string cmd =
-      "cd " + detail::shell_quoted(dir.string()) + " && gnuplot history.gp > history.gp.log 2>&1";
-  if (std::system(cmd.c_str()) != 0)
+  if (!io::run_gnuplot(dir, "history.gp", "history.gp.log"))
     throw std::runtime_error("gnuplot failed on history.svg; see " +
                              (dir / "history.gp.log").string());
   fs::remove(dir / "history.gp.log");

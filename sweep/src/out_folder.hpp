@@ -53,11 +53,4 @@ class LineFile {
 void check_fresh_folder(const fs::path& dir, const std::vector<fs::path>& markers,
                         const std::string& what);
 
-// `text` as one word for /bin/sh: single-quoted, a quote inside as '\''.
-inline std::string shell_quoted(const std::string& text) {
-  std::string q = "'";
-  for (const char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 }  // namespace platoon::sweep::detail

@@ -193,6 +193,10 @@ Inputs read_inputs(const fs::path& dir) {
         p.error = l["max_long_error"].get<double>();
       if (l.contains("min_inter_event_time") && l["min_inter_event_time"].is_number())
         p.interval = l["min_inter_event_time"].get<double>();
+      // A diverged or invalid case's metrics cover the part that ran (a diverged run's error
+      // can be 0 before it stopped): not points of the trade-off, nor of its Pareto front.
+      if (!l.contains("status") || !l["status"].is_string() || l["status"] != "ok")
+        p.ratio = p.error = p.interval = NAN;
       if (l.contains("claims"))
         for (const auto& [id, c] : l["claims"].items()) {
           expect_claim_id(id);
@@ -204,8 +208,6 @@ Inputs read_inputs(const fs::path& dir) {
   }
   return in;
 }
-
-// `text` as one word of sh, whatever it holds ('…', each ' as '\'').
 
 }  // namespace
 
@@ -335,36 +337,44 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
              pr + "\nset autoscale y\n" + n_axis_reset);
     }
     const std::string policy_note = policies.empty() ? "" : ", one colour per policy";
-    if (varied_sigma)
+    // gnuplot refuses a scatter with no defined point (every case diverged or was invalid):
+    // such a figure is left out.
+    const auto drawable = [&](double Point::*x, double Point::*y) {
+      return std::any_of(pts.begin(), pts.end(), [&](const Point& p) {
+        return std::isfinite(p.*x) && std::isfinite(p.*y) && (y != &Point::interval || p.*y > 0);
+      });
+    };
+    if (varied_sigma && drawable(&Point::s_sigma, &Point::ratio))
       figure("report_ratio_vs_s_sigma", "Triggering ratio against s_σ" + policy_note,
              "set title 'Mean triggering ratio per case against s_{σ}'\nset xlabel "
              "'s_{σ}'\nset ylabel 'triggers [% of samples]'\nplot " +
                  by_policy("3", "$5", "pt 7 ps 0.8") + "\n");
-    if (varied_D)
+    if (varied_D && drawable(&Point::s_D, &Point::ratio))
       figure("report_ratio_vs_s_d", "Triggering ratio against s_D" + policy_note,
              "set title 'Mean triggering ratio per case against s_D'\nset xlabel 's_D [m/s^2]'\n"
              "set ylabel 'triggers [% of samples]'\nplot " +
                  by_policy("4", "$5", "pt 7 ps 0.8") + "\n");
-    figure("report_min_interval_vs_n", "Min inter-event time against N" + policy_note,
-           "set title 'Minimum inter-event time per case against N'\nset xlabel 'vehicles N'\n"
-           "set ylabel 'min inter-event time [s]'\nset logscale y\n" +
-               n_axis + "plot " + by_policy("2", "$7", "pt 7 ps 0.8") + "\nunset logscale y\n" +
-               n_axis_reset);
-    figure("report_tradeoff",
-           "Triggering ratio against tracking error" + policy_note +
-               "; the Pareto front circled, each labelled with its case index",
-           "set title 'Trade-off: triggering ratio against tracking error'\nset xlabel 'mean "
-           "triggering ratio [% of samples]'\nset ylabel 'max ultimate longitudinal error [m]'\n"
-           "plot " +
-               by_policy("5", "$6", "pt 7 ps 0.6") +
-               ", 'report_cases.dat' using ($8 == 1 ? $5 : 1/0):6 with points pt 6 ps 1.8 lw 2 "
-               "lc 'black' title 'Pareto-optimal', '' using ($8 == 1 ? $5 : 1/0):6:(sprintf('%d', "
-               "$1)) with labels offset char 1.2,0.6 font ',9' notitle\n");
+    if (drawable(&Point::n, &Point::interval))
+      figure("report_min_interval_vs_n", "Min inter-event time against N" + policy_note,
+             "set title 'Minimum inter-event time per case against N'\nset xlabel 'vehicles N'\n"
+             "set ylabel 'min inter-event time [s]'\nset logscale y\n" +
+                 n_axis + "plot " + by_policy("2", "$7", "pt 7 ps 0.8") + "\nunset logscale y\n" +
+                 n_axis_reset);
+    if (drawable(&Point::ratio, &Point::error))
+      figure(
+          "report_tradeoff",
+          "Triggering ratio against tracking error" + policy_note +
+              "; the Pareto front circled, each labelled with its case index",
+          "set title 'Trade-off: triggering ratio against tracking error'\nset xlabel 'mean "
+          "triggering ratio [% of samples]'\nset ylabel 'max ultimate longitudinal error [m]'\n"
+          "plot " +
+              by_policy("5", "$6", "pt 7 ps 0.6") +
+              ", 'report_cases.dat' using ($8 == 1 ? $5 : 1/0):6 with points pt 6 ps 1.8 lw 2 "
+              "lc 'black' title 'Pareto-optimal', '' using ($8 == 1 ? $5 : 1/0):6:(sprintf('%d', "
+              "$1)) with labels offset char 1.2,0.6 font ',9' notitle\n");
     io::write_file_atomic(dir / "report.gp", gp);
     written.push_back("report.gp");
-    const std::string cmd =
-        "cd " + detail::shell_quoted(dir.string()) + " && gnuplot report.gp 2> report.gp.log";
-    if (std::system(cmd.c_str()) != 0)
+    if (!io::run_gnuplot(dir, "report.gp", "report.gp.log"))
       throw std::runtime_error("gnuplot failed on the report's figures: " +
                                io::read_file(dir / "report.gp.log"));
   }
@@ -428,11 +438,13 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
   if (claim_ids.empty())
     h += "<p>No claim was checked on any case (<code>mode: metrics</code>): no pass rates, and "
          "no pass-rate figure.</p>\n";
-  {  // every failing case, linked to its YAML
+  {  // the failing cases, linked to their YAML (the first 200: a sweep may have millions)
     std::string failing;
+    std::size_t count = 0;
     for (const Point& p : pts)
       if (std::any_of(p.pass.begin(), p.pass.end(), [](const auto& c) { return !c.second; }))
-        failing += case_link(p.index) + " ";
+        if (++count <= 200) failing += case_link(p.index) + " ";
+    if (count > 200) failing += fmt::format("and {} more", count - 200);
     if (!failing.empty())
       h += "<p>Failing cases (each a scenario: <code>platoon verify failing-case-K.yaml</code>): " +
            failing + "</p>\n";
@@ -451,7 +463,9 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
     return fs::exists(final_dir / fmt::format("failing-case-{}.yaml", index), ec);
   });
   h += "<h2>Figures</h2>\n";
-  if (figures.empty()) h += "<p>gnuplot is not installed: no figures.</p>\n";
+  if (!io::gnuplot_available()) h += "<p>gnuplot is not installed: no figures.</p>\n";
+  h += "<p>A figure none of whose cases has the values it plots (every case diverged or was "
+       "invalid: their metrics cover only the part that ran) is left out.</p>\n";
   for (const auto& [name, caption] : figures) {
     std::string svg = io::read_file(dir / (name + ".svg"));
     if (const auto at = svg.find("<svg"); at != std::string::npos) svg = svg.substr(at);

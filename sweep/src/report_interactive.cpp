@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "report_js.hpp"
 
@@ -95,7 +96,8 @@ std::string interactive_section(const std::vector<ReportCase>& cases,
   if (scripts.empty())
     return "<h2>Interactive charts</h2>\n<p>Not in this build: it found no js/node_modules "
            "(<code>bash scripts/install-deps.sh</code> installs Vega-Lite there with npm; then "
-           "rebuild). The figures below are the static ones.</p>\n";
+           "configure again, <code>cmake --preset release</code>, and rebuild). The figures "
+           "below are the static ones.</p>\n";
   // The cases and, per case and asserted claim, one pass row (the pass-rate chart aggregates
   // them after the filters, so that the policy filter applies to it too).
   json rows = json::array(), pass_rows = json::array();
@@ -157,13 +159,17 @@ std::string interactive_section(const std::vector<ReportCase>& cases,
                       "cases");
   if (!claim_ids.empty()) {
     json pass = {
-        {"title", "Pass rate per claim against N (the filters apply)"},
+        {"title",
+         "Pass rate per claim against N (the policy filter applies; a claim chosen "
+         "shows that claim)"},
         {"width", 640},
         {"height", 300},
         {"params", params()},
         {"data", {{"name", "passes"}}},
         {"transform",
-         json::array({{{"filter", kFilter}},
+         // The policy filter, and the chosen claim alone: "cases failing Ck" would leave
+         // only its failures, a rate of 0 %.
+         json::array({{{"filter", "policy_sel == 'all' || datum.policy == policy_sel"}},
                       {{"filter", "claim_sel == 'all' || datum.claim == claim_sel"}},
                       {{"aggregate", json::array({{{"op", "mean"}, {"field", "pass"}, {"as", "p"}},
                                                   {{"op", "count"}, {"as", "cases"}}})},

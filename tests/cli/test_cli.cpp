@@ -369,3 +369,40 @@ TEST(Cli, PlotsFollowTheData) {
   EXPECT_EQ(bounds, 4);
   EXPECT_NE(gp2.find("set multiplot layout 4,1 title \"Fig. 3"), std::string::npos);
 }
+
+// What Fig. 3 reads from the folder is the user's: a verify.json whose C1 detail carries a quote
+// and a backtick (gnuplot would run the backtick) is drawn with no label from it, mistyped
+// fields mean no marks (not an internal error), and a vehicle that never triggered twice gets a
+// panel saying so (gnuplot refuses an all-undefined plot, which took the whole run with it).
+TEST(Cli, PlotsSurviveHostileAndEmptyInputs) {
+  if (!platoon::io::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path dir = scratch("plots-hostile");
+  ASSERT_EQ(run("run linear --set duration=0.13 --set metrics.record_interval=0.001 --set "
+                "metrics.t_settle=0 --set trigger.s_D=1000 --plot -q --out " +
+                dir.string())
+                .code,
+            0);
+  EXPECT_TRUE(fs::exists(dir / "fig3_intervals.png"));
+  EXPECT_NE(slurp(dir / "plots.gp").find("AV2: no inter-event interval"), std::string::npos);
+  const fs::path planted = dir / "PLANTED";
+  nlohmann::json v = {{"fingerprint", summary(dir)["fingerprint"]},
+                      {"verdicts",
+                       {{{"claim", "C1"},
+                         {"vehicle", "AV1"},
+                         {"bound", 1e-5},
+                         {"detail", "bound = x' `touch " + planted.string() + "` 'y; more"}}}}};
+  std::ofstream(dir / "verify.json") << v.dump();
+  ASSERT_EQ(run("plot " + dir.string()).code, 0);
+  EXPECT_FALSE(fs::exists(planted)) << "gnuplot ran a command from verify.json";
+  EXPECT_NE(slurp(dir / "plots.gp").find("title 'C1 bound (policy) 10 µs'"), std::string::npos);
+  // Mistyped fields: no marks, figures still drawn.
+  auto s = summary(dir);
+  s["fingerprint"] = 5;
+  s["vehicles"][0]["interval_min"] = "short";
+  std::ofstream(dir / "summary.json") << s.dump();
+  v["verdicts"] = "none";
+  std::ofstream(dir / "verify.json") << v.dump();
+  const Result r = run("plot " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(dir / "plots.gp").find("C1 bound"), std::string::npos);
+}

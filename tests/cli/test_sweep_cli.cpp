@@ -330,3 +330,31 @@ TEST(SweepCli, ReportShowsTheSpecTheClaimsAndThePolicies) {
   EXPECT_FALSE(fs::exists(metrics / "report_pass_rate_vs_n.png"));
   EXPECT_NE(slurp(metrics / "report.html").find("no pass-rate figure"), std::string::npos);
 }
+
+// A diverged case's metrics cover the part that ran (its error can be 0 before it stopped): the
+// report draws it on no trade-off figure and never on the Pareto front.
+TEST(SweepCli, ReportLeavesDivergedCasesOffTheFront) {
+  const fs::path dir = fs::path(testing::TempDir()) / "sweep_cli_report_diverged";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "spec.yaml") << "name: div\ncases: 2\nseed: 1\nvary:\n"
+                                      "  duration: {values: [3]}\n"
+                                      "  metrics.t_settle: {values: [1]}\n"
+                                      "  observer.innovation: {values: [predecessor]}\n";
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run("sweep " + (dir / "spec.yaml").string() + " -q --out " + out.string()), 3);
+  ASSERT_NE(slurp(out / "results.jsonl").find("\"status\":\"diverged\""), std::string::npos);
+  ASSERT_EQ(run("sweep --report " + out.string()), 0);
+  std::istringstream rows(slurp(out / "report_cases.dat"));
+  int cases = 0;
+  for (std::string line; std::getline(rows, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    ++cases;
+    std::istringstream f(line);
+    std::string index, n, s_sigma, s_D, ratio, error, interval, pareto;
+    f >> index >> n >> s_sigma >> s_D >> ratio >> error >> interval >> pareto;
+    EXPECT_EQ(error, "NaN") << line;
+    EXPECT_EQ(pareto, "0") << line;
+  }
+  EXPECT_EQ(cases, 2);
+}

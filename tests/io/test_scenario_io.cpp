@@ -67,6 +67,13 @@ TEST(ScenarioIo, AnyBuiltInIsABaseAndAnUnknownOneNamesTheField) {
     EXPECT_TRUE(has(e.what(), "base: unknown built-in scenario 'cacc-strin'")) << e.what();
     EXPECT_TRUE(has(e.what(), "lti-cacc")) << e.what();
   }
+  try {  // a cacc-string-N out of range is the field `base` too
+    io::parse_scenario("base: cacc-string-5000\n", "t");
+    ADD_FAILURE() << "cacc-string-5000 was accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.field(), "base");
+    EXPECT_TRUE(has(e.what(), "base: cacc-string-N: N must be in [2, 1000]")) << e.what();
+  }
 }
 
 TEST(ScenarioIo, UnknownKeySuggestsClosest) {

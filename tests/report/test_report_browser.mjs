@@ -8,12 +8,13 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { createRequire } from 'node:module';
+import { fileURLToPath } from 'node:url';
 
 const [reportDir, outDir] = process.argv.slice(2);
 const require = createRequire(import.meta.url);
 let puppeteer;
 try {
-  puppeteer = require(path.resolve(path.dirname(new URL(import.meta.url).pathname),
+  puppeteer = require(path.resolve(path.dirname(fileURLToPath(import.meta.url)),
                                    '../../js/node_modules/puppeteer-core'));
 } catch (e) {
   console.log('SKIP: puppeteer-core is not in js/node_modules (bash scripts/install-deps.sh)');

@@ -27,6 +27,11 @@ class FormationCsvSink final : public rt::Sink {
 
 bool gnuplot_available();
 
+// Runs `gnuplot SCRIPT` in DIR (a file there), its output into DIR/LOG: true when gnuplot
+// succeeded. DIR reaches the shell as one quoted word, whatever it holds.
+bool run_gnuplot(const std::filesystem::path& dir, const std::string& script,
+                 const std::string& log);
+
 // Writes DIR/plots.gp and runs gnuplot on it in DIR. Returns the written image names; throws
 // std::runtime_error when gnuplot fails. `title` names the scenario and policy.
 std::vector<std::string> write_plots(const std::filesystem::path& dir, const std::string& title,
