@@ -1718,3 +1718,809 @@ numbers:
   read: 'v.json'
   match: '"claim": "C6",\s*"detail": "(?:[^"\\]|\\.)*",\s*"margin": [^,]+,\s*"measured": ([^,]+),'
   format: '.2f'
+
+# ---- docs/benchmarks-external.md, falsify.md, model.md, scenario-format.md, claims.md, python.md,
+# sweeps.md, extending.md --------------------------------------------------------------------
+
+# ---- docs/benchmarks-external.md, the networked variant's findings -----------------------------
+- id: benchmarks-external-event-triggers-in-all
+  doc: docs/benchmarks-external.md
+  quote: "(365 triggers in all)"
+  expect: "365"
+  run: '{platoon} run {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=event --out {out}/r'
+  match: '(?m)^  AV\d+\s+(\d+)\s+\d+\s+[0-9.]+\s+[0-9.]+$'
+  reduce: sum
+  format: ","
+  fast: true
+- id: benchmarks-external-event-timeout
+  doc: docs/benchmarks-external.md
+  quote: "the 15 ms timeout then also drops a *connected* neighbour"
+  expect: "15"
+  note: controller.lti.timeout of the scenario (1.5 T_p), as show-config prints it
+  run: '{platoon} show-config {repo}/examples/benchmarks/arch-plad01.yaml'
+  match: '(?m)^\s+timeout: ([0-9.e-]+)$'
+  scale: 1000
+  format: ".0f"
+- id: benchmarks-external-event-e2-ratio
+  doc: docs/benchmarks-external.md
+  quote: "which is why e2 and e3 are 4.6 times larger than under `periodic`"
+  expect: "4.6"
+  note: min e2 under event over min e2 under periodic (BND50-e2's measured value)
+  run: |-
+    {platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --policy periodic --json {out}/p.json > /dev/null 2>&1
+    {platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --policy event --json {out}/e.json > /dev/null 2>&1
+    python3 - <<'EOF'
+    import json
+    def low(f, q):
+        return [v['measured'] for v in json.load(open(f))['verdicts'] if v['quantity'].startswith(q)][0]
+    for e in ('e2', 'e3'):
+        print('ratio', e, low('e.json', 'BND50-' + e + ':') / low('p.json', 'BND50-' + e + ':'))
+    EOF
+  match: 'ratio e2 ([0-9.]+)'
+  format: ".1f"
+- id: benchmarks-external-event-e3-ratio
+  doc: docs/benchmarks-external.md
+  quote: "which is why e2 and e3 are 4.6 times larger than under `periodic`"
+  expect: "4.6"
+  run: |-
+    {platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --policy periodic --json {out}/p.json > /dev/null 2>&1
+    {platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --policy event --json {out}/e.json > /dev/null 2>&1
+    python3 - <<'EOF'
+    import json
+    def low(f, q):
+        return [v['measured'] for v in json.load(open(f))['verdicts'] if v['quantity'].startswith(q)][0]
+    for e in ('e2', 'e3'):
+        print('ratio', e, low('e.json', 'BND50-' + e + ':') / low('p.json', 'BND50-' + e + ':'))
+    EOF
+  match: 'ratio e3 ([0-9.]+)'
+  format: ".1f"
+- id: benchmarks-external-verify-exit
+  doc: docs/benchmarks-external.md
+  quote: "`verify` exits 3 on this scenario"
+  expect: "3"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --policy periodic --json {out}/v.json > /dev/null 2>&1; echo "exit=$?"'
+  match: 'exit=(\d+)'
+- id: benchmarks-external-c3-default-bound
+  doc: docs/benchmarks-external.md
+  quote: "C3's default ultimate bound (0.5 m after t_settle = 6 s)"
+  expect: "0.5"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --policy periodic --json {out}/v.json'
+  match: 'C3\s+AV\d+\s+ultimate \|longitudinal error\| \[m\]\s+\S+\s+\S+\s+(\S+)'
+  reduce: max
+  format: ".1f"
+  fast: true
+- id: benchmarks-external-c3-t-settle
+  doc: docs/benchmarks-external.md
+  quote: "C3's default ultimate bound (0.5 m after t_settle = 6 s)"
+  expect: "6"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --policy periodic --json {out}/v.json'
+  match: 'from t_settle = ([0-9.]+) s'
+  fast: true
+- id: benchmarks-external-c7-l2-e2-over-e1
+  doc: docs/benchmarks-external.md
+  quote: "AV2's, the benchmark's e2 over e1, is 1.23"
+  expect: "1.23"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --policy periodic --json {out}/v.json'
+  match: 'C7\s+AV3\s+l2 gain \S+ / \S+\s+\S+\s+(\S+)'
+  format: ".2f"
+  fast: true
+- id: benchmarks-external-falsifier-evaluations
+  doc: docs/benchmarks-external.md
+  quote: "in 2,000 evaluations (29.2 s on 2 cores)"
+  expect: "2,000"
+  run: '{platoon} falsify {repo}/examples/falsify/plad01-bnd30.yaml -q -j 2 --out {out}/f'
+  json: "f/result.json:evaluations"
+  format: ","
+
+# ---- docs/benchmarks-external.md, the sweep of the networked variant ----------------------------
+- id: benchmarks-external-sweep-cases
+  doc: docs/benchmarks-external.md
+  quote: "40 cases drawn over the policy"
+  expect: "40"
+  note: the sweep's results summarised by the inline python (every entry of this block shares the command)
+  run: &arch_sweep |-
+    {platoon} sweep {repo}/examples/sweeps/arch-plad01.yaml -j 2 -q --out {out}/s > /dev/null 2>&1
+    python3 - <<'EOF'
+    import json
+    R = [json.loads(l) for l in open('s/results.jsonl')]
+    ev = [r for r in R if r['params']['trigger.policy'] == 'event']
+    ne = [r for r in R if r['params']['trigger.policy'] != 'event']
+    bad = [r for r in ev if not r['claims']['bounds']['pass']]
+    worst = min(R, key=lambda r: r['claims']['bounds']['worst_margin'])
+    print('cases', len(R))
+    print('c1_pass', sum(r['claims']['C1']['pass'] for r in R))
+    print('nonevent_bounds_pass', sum(r['claims']['bounds']['pass'] for r in ne), 'of', len(ne))
+    print('event_bounds_fail', len(bad), 'of', len(ev))
+    print('fail_timeout_min', min(r['params']['controller.lti.timeout'] for r in bad))
+    print('fail_timeout_max', max(r['params']['controller.lti.timeout'] for r in bad))
+    print('worst_case', worst['index'], 'timeout', worst['params']['controller.lti.timeout'])
+    if worst['claims']['bounds']['worst_what'].startswith('BND30-e3'):
+        print('worst_e3', worst['claims']['bounds']['worst_margin'] - 30)
+    EOF
+  match: '(?m)^cases (\d+)$'
+- id: benchmarks-external-sweep-c1-every-case
+  doc: docs/benchmarks-external.md
+  quote: "40 cases drawn over the policy"
+  expect: "40"
+  note: the cases whose C1 passes (C1 holds in every case)
+  run: *arch_sweep
+  match: '(?m)^c1_pass (\d+)$'
+- id: benchmarks-external-sweep-nonevent-pass
+  doc: docs/benchmarks-external.md
+  quote: "hold in all 26 cases under `periodic`, `self` and `self+guard`"
+  expect: "26"
+  note: the cases under those policies whose bounds pass (all of them)
+  run: *arch_sweep
+  match: '(?m)^nonevent_bounds_pass (\d+) of \1$'
+- id: benchmarks-external-sweep-event-fail
+  doc: docs/benchmarks-external.md
+  quote: "fail in 9 of the 14 under `event`"
+  expect: "9"
+  run: *arch_sweep
+  match: '(?m)^event_bounds_fail (\d+) of'
+- id: benchmarks-external-sweep-event-cases
+  doc: docs/benchmarks-external.md
+  quote: "fail in 9 of the 14 under `event`"
+  expect: "14"
+  run: *arch_sweep
+  match: '(?m)^event_bounds_fail \d+ of (\d+)$'
+- id: benchmarks-external-sweep-fail-timeout-min
+  doc: docs/benchmarks-external.md
+  quote: "each with a timeout between 0.07 and 0.19 s"
+  expect: "0.07"
+  run: *arch_sweep
+  match: '(?m)^fail_timeout_min ([0-9.]+)$'
+  format: ".2f"
+- id: benchmarks-external-sweep-fail-timeout-max
+  doc: docs/benchmarks-external.md
+  quote: "each with a timeout between 0.07 and 0.19 s"
+  expect: "0.19"
+  run: *arch_sweep
+  match: '(?m)^fail_timeout_max ([0-9.]+)$'
+  format: ".2f"
+- id: benchmarks-external-sweep-stale-for-up-to
+  doc: docs/benchmarks-external.md
+  quote: "(predicted with their held input for up to 0.19 s)"
+  expect: "0.19"
+  run: *arch_sweep
+  match: '(?m)^fail_timeout_max ([0-9.]+)$'
+  format: ".2f"
+- id: benchmarks-external-sweep-worst-case
+  doc: docs/benchmarks-external.md
+  quote: "the worst, case 29 (timeout 0.10 s)"
+  expect: "29"
+  run: *arch_sweep
+  match: '(?m)^worst_case (\d+) '
+- id: benchmarks-external-sweep-worst-timeout
+  doc: docs/benchmarks-external.md
+  quote: "the worst, case 29 (timeout 0.10 s)"
+  expect: "0.10"
+  run: *arch_sweep
+  match: '(?m)^worst_case \d+ timeout ([0-9.]+)$'
+  format: ".2f"
+- id: benchmarks-external-sweep-worst-e3
+  doc: docs/benchmarks-external.md
+  quote: "reaches e3 = −46.6 m, violating BND42 and BND30"
+  expect: "−46.6"
+  run: *arch_sweep
+  match: '(?m)^worst_e3 (\S+)$'
+  format: ".1f"
+- id: benchmarks-external-sweep-worst-closest
+  doc: docs/benchmarks-external.md
+  quote: "brings AV3 and AV4 within 3.4 m of each other (C6 fails too when that case is verified)"
+  expect: "3.4"
+  run: '{platoon} sweep {repo}/examples/sweeps/arch-plad01.yaml -j 2 -q --out {out}/s > /dev/null 2>&1; {platoon} verify {out}/s/failing-case-29.yaml --json {out}/v.json'
+  match: 'C6\s+all\s+min pairwise distance \[m\]\s+FAIL\s+(\S+)'
+  format: ".1f"
+
+# ---- docs/benchmarks-external.md, the Plexe table ------------------------------------------------
+- id: benchmarks-external-plexe-cacc-string-gamma-05
+  doc: docs/benchmarks-external.md
+  quote: "| `cacc-string` | 0.1 | 0.2728 s; 3.1627 s | 0.9791 / 0.9097 / 0.7201 | 0.9713 |"
+  expect: "0.9791"
+  run: '{platoon} verify cacc-string --frequency-sweep --json {out}/v.json'
+  match: 'max \|Gamma\(j0.5\)\| measured\s+\S+\s+(\S+)'
+  format: ".4f"
+- id: benchmarks-external-plexe-cacc-string-gamma-1
+  doc: docs/benchmarks-external.md
+  quote: "| `cacc-string` | 0.1 | 0.2728 s; 3.1627 s | 0.9791 / 0.9097 / 0.7201 | 0.9713 |"
+  expect: "0.9097"
+  run: '{platoon} verify cacc-string --frequency-sweep --json {out}/v.json'
+  match: 'max \|Gamma\(j1\)\| measured\s+\S+\s+(\S+)'
+  format: ".4f"
+- id: benchmarks-external-plexe-cacc-string-gamma-2
+  doc: docs/benchmarks-external.md
+  quote: "| `cacc-string` | 0.1 | 0.2728 s; 3.1627 s | 0.9791 / 0.9097 / 0.7201 | 0.9713 |"
+  expect: "0.7201"
+  run: '{platoon} verify cacc-string --frequency-sweep --json {out}/v.json'
+  match: 'max \|Gamma\(j2\)\| measured\s+\S+\s+(\S+)'
+  format: ".4f"
+- id: benchmarks-external-plexe-cacc-string-l2
+  doc: docs/benchmarks-external.md
+  quote: "| `cacc-string` | 0.1 | 0.2728 s; 3.1627 s | 0.9791 / 0.9097 / 0.7201 | 0.9713 |"
+  expect: "0.9713"
+  run: '{platoon} verify cacc-string --frequency-sweep --json {out}/v.json'
+  match: 'C7\s+AV3\s+l2 gain \S+ / \S+\s+\S+\s+(\S+)'
+  format: ".4f"
+- id: benchmarks-external-plexe-defaults-gamma-05
+  doc: docs/benchmarks-external.md
+  quote: "| Plexe's defaults | 0.5 | 0.3008 s; 3.1628 s | 0.9809 / 0.9142 / 0.7152 | 0.9739 |"
+  expect: "0.9809"
+  run: '{platoon} verify {repo}/examples/benchmarks/plexe-cacc.yaml --frequency-sweep --json {out}/v.json'
+  match: 'max \|Gamma\(j0.5\)\| measured\s+\S+\s+(\S+)'
+  format: ".4f"
+- id: benchmarks-external-plexe-defaults-gamma-1
+  doc: docs/benchmarks-external.md
+  quote: "| Plexe's defaults | 0.5 | 0.3008 s; 3.1628 s | 0.9809 / 0.9142 / 0.7152 | 0.9739 |"
+  expect: "0.9142"
+  run: '{platoon} verify {repo}/examples/benchmarks/plexe-cacc.yaml --frequency-sweep --json {out}/v.json'
+  match: 'max \|Gamma\(j1\)\| measured\s+\S+\s+(\S+)'
+  format: ".4f"
+- id: benchmarks-external-plexe-defaults-gamma-2
+  doc: docs/benchmarks-external.md
+  quote: "| Plexe's defaults | 0.5 | 0.3008 s; 3.1628 s | 0.9809 / 0.9142 / 0.7152 | 0.9739 |"
+  expect: "0.7152"
+  run: '{platoon} verify {repo}/examples/benchmarks/plexe-cacc.yaml --frequency-sweep --json {out}/v.json'
+  match: 'max \|Gamma\(j2\)\| measured\s+\S+\s+(\S+)'
+  format: ".4f"
+- id: benchmarks-external-plexe-defaults-l2
+  doc: docs/benchmarks-external.md
+  quote: "| Plexe's defaults | 0.5 | 0.3008 s; 3.1628 s | 0.9809 / 0.9142 / 0.7152 | 0.9739 |"
+  expect: "0.9739"
+  run: '{platoon} verify {repo}/examples/benchmarks/plexe-cacc.yaml --frequency-sweep --json {out}/v.json'
+  match: 'C7\s+AV3\s+l2 gain \S+ / \S+\s+\S+\s+(\S+)'
+  format: ".4f"
+- id: benchmarks-external-plexe-more-headway
+  doc: docs/benchmarks-external.md
+  quote: "The slower drive line needs 10 % more headway"
+  expect: "10"
+  note: Plexe's smallest string-stable CACC headway over cacc-string's, less 1, in per cent
+  run: |-
+    {platoon} verify cacc-string --frequency-sweep --json {out}/a.json > a.txt 2>&1
+    {platoon} verify {repo}/examples/benchmarks/plexe-cacc.yaml --frequency-sweep --json {out}/b.json > b.txt 2>&1
+    python3 - <<'EOF'
+    import re
+    h = [float(re.search(r'smallest string-stable h: cacc ([0-9.]+) s', open(f).read()).group(1)) for f in ('a.txt', 'b.txt')]
+    print('more headway', (h[1] / h[0] - 1) * 100)
+    EOF
+  match: 'more headway ([0-9.]+)'
+  format: ".0f"
+- id: benchmarks-external-plexe-closed-form-cacc-string
+  doc: docs/benchmarks-external.md
+  quote: "agrees with the closed form to 3·10⁻⁴ (C7-frequency asserts both)"
+  expect: "3·10⁻⁴"
+  run: '{platoon} verify cacc-string --frequency-sweep --json {out}/v.json'
+  match: '\|measured - closed form\| / closed at w = \S+\s+\S+\s+(\S+)'
+  reduce: max
+  format: "·10"
+- id: benchmarks-external-plexe-closed-form-plexe
+  doc: docs/benchmarks-external.md
+  quote: "agrees with the closed form to 3·10⁻⁴ (C7-frequency asserts both)"
+  expect: "3·10⁻⁴"
+  run: '{platoon} verify {repo}/examples/benchmarks/plexe-cacc.yaml --frequency-sweep --json {out}/v.json'
+  match: '\|measured - closed form\| / closed at w = \S+\s+\S+\s+(\S+)'
+  reduce: max
+  format: "·10"
+- id: benchmarks-external-plexe-acc-threshold-cacc-string
+  doc: docs/benchmarks-external.md
+  quote: "(3.1627 s against 3.1628 s)"
+  expect: "3.1627"
+  run: '{platoon} verify cacc-string --frequency-sweep --json {out}/v.json'
+  match: 'smallest string-stable h: cacc [0-9.]+ s, acc ([0-9.]+) s'
+  format: ".4f"
+- id: benchmarks-external-plexe-acc-threshold-plexe
+  doc: docs/benchmarks-external.md
+  quote: "(3.1627 s against 3.1628 s)"
+  expect: "3.1628"
+  run: '{platoon} verify {repo}/examples/benchmarks/plexe-cacc.yaml --frequency-sweep --json {out}/v.json'
+  match: 'smallest string-stable h: cacc [0-9.]+ s, acc ([0-9.]+) s'
+  format: ".4f"
+
+# ---- docs/falsify.md -------------------------------------------------------------------------
+- id: falsify-plad01-evaluations
+  doc: docs/falsify.md
+  quote: "2,000 evaluations in 29.2 s, worst e_1 = −26.8503 m at t = 13.75 s"
+  expect: "2,000"
+  run: '{platoon} falsify {repo}/examples/falsify/plad01-bnd30.yaml -q -j 2 --out {out}/f'
+  json: "f/result.json:evaluations"
+  format: ","
+- id: falsify-plad01-e1
+  doc: docs/falsify.md
+  quote: "2,000 evaluations in 29.2 s, worst e_1 = −26.8503 m at t = 13.75 s"
+  expect: "−26.8503"
+  run: '{platoon} falsify {repo}/examples/falsify/plad01-bnd30.yaml -q -j 2 --out {out}/f'
+  json: "f/result.json:worst.margin"
+  offset: -30
+  format: ".4f"
+- id: falsify-plad01-time
+  doc: docs/falsify.md
+  quote: "2,000 evaluations in 29.2 s, worst e_1 = −26.8503 m at t = 13.75 s"
+  expect: "13.75"
+  run: '{platoon} falsify {repo}/examples/falsify/plad01-bnd30.yaml -q -j 2 --out {out}/f'
+  json: "f/result.json:worst.time"
+  format: ".2f"
+- id: falsify-plad01-e3-worst
+  doc: docs/falsify.md
+  quote: "(examples/falsify/plad01-bnd30-e3.yaml) the falsifier reaches −9.2964 m"
+  expect: "−9.2964"
+  note: the e3 example's result and its local searches, summarised by the inline python
+  run: &e3_search |-
+    {platoon} falsify {repo}/examples/falsify/plad01-bnd30-e3.yaml -q -j 2 --out {out}/f > /dev/null 2>&1
+    python3 - <<'EOF'
+    import json
+    r = json.load(open('f/result.json'))
+    H = [json.loads(l) for l in open('f/history.jsonl')]
+    best = [min(h['margin'] for h in H if h['start'] == s['start']) for s in r['local_searches']]
+    ends = [round(b, 6) for b in best]
+    common = max(set(ends), key=ends.count)
+    print('worst_e3', r['worst']['margin'] - 30)
+    print('evaluations', r['evaluations'])
+    print('local_minimum_e3', common - 30, 'searches', ends.count(common), 'of', len(ends))
+    for s in r['local_searches']:
+        print('search', s['start'], s['evaluations'], s['nlopt_result'])
+    EOF
+  match: '(?m)^worst_e3 (\S+)$'
+  format: ".4f"
+- id: falsify-plad01-e3-local-minimum
+  doc: docs/falsify.md
+  quote: "three of its four local searches end in that same local minimum, −5.3952 m"
+  expect: "−5.3952"
+  run: *e3_search
+  match: '(?m)^local_minimum_e3 (\S+) searches 3 of 4$'
+  format: ".4f"
+- id: falsify-plad01-e3-stopped-after
+  doc: docs/falsify.md
+  quote: "stops after 415 of its 450 when NLopt reports that rounding limits further progress (`ROUNDOFF_LIMITED` in result.json's `local_searches`; 1,965 evaluations in all)"
+  expect: "415"
+  note: the local search that did not use its whole budget
+  run: *e3_search
+  match: '(?m)^search \d+ (\d+) (?!MAXEVAL_REACHED)\S+$'
+- id: falsify-plad01-e3-stop-reason
+  doc: docs/falsify.md
+  quote: "stops after 415 of its 450 when NLopt reports that rounding limits further progress (`ROUNDOFF_LIMITED` in result.json's `local_searches`; 1,965 evaluations in all)"
+  expect: "ROUNDOFF_LIMITED"
+  run: *e3_search
+  match: '(?m)^search \d+ \d+ ((?!MAXEVAL_REACHED)\S+)$'
+- id: falsify-plad01-e3-search-budget
+  doc: docs/falsify.md
+  quote: "stops after 415 of its 450 when NLopt reports that rounding limits further progress (`ROUNDOFF_LIMITED` in result.json's `local_searches`; 1,965 evaluations in all)"
+  expect: "450"
+  run: *e3_search
+  match: '(?m)^search \d+ (\d+) MAXEVAL_REACHED$'
+  reduce: max
+- id: falsify-plad01-e3-evaluations
+  doc: docs/falsify.md
+  quote: "stops after 415 of its 450 when NLopt reports that rounding limits further progress (`ROUNDOFF_LIMITED` in result.json's `local_searches`; 1,965 evaluations in all)"
+  expect: "1,965"
+  run: *e3_search
+  match: '(?m)^evaluations (\d+)$'
+  format: ","
+- id: falsify-plad01-e3-corners-20
+  doc: docs/falsify.md
+  quote: "with `evaluations: 300` and `search: {global: 40, corners: 20, starts: 2}` reaches −9.2962 m"
+  expect: "−9.2962"
+  note: the e3 example with the budget and search the doc names (its base made absolute)
+  run: "sed -e 's|^base: .*|base: {repo}/examples/benchmarks/arch-plad01.yaml|' -e 's|^evaluations: .*|evaluations: 300|' -e 's|^search: .*|search: {{global: 40, corners: 20, starts: 2}}|' {repo}/examples/falsify/plad01-bnd30-e3.yaml > {out}/spec.yaml && {platoon} falsify {out}/spec.yaml -q -j 2 --out {out}/f"
+  json: "f/result.json:worst.margin"
+  offset: -30
+  format: ".4f"
+- id: falsify-plad01-e3-corners-40
+  doc: docs/falsify.md
+  quote: "with `corners: 40` −8.3514 m"
+  expect: "−8.3514"
+  run: "sed -e 's|^base: .*|base: {repo}/examples/benchmarks/arch-plad01.yaml|' -e 's|^evaluations: .*|evaluations: 300|' -e 's|^search: .*|search: {{global: 40, corners: 40, starts: 2}}|' {repo}/examples/falsify/plad01-bnd30-e3.yaml > {out}/spec.yaml && {platoon} falsify {out}/spec.yaml -q -j 2 --out {out}/f"
+  json: "f/result.json:worst.margin"
+  offset: -30
+  format: ".4f"
+- id: falsify-plad01-e3-budget-150-corners
+  doc: docs/falsify.md
+  quote: "150 evaluations with `{global: 20, corners: 10, starts: 1}` −7.6352 m"
+  expect: "−7.6352"
+  run: "sed -e 's|^base: .*|base: {repo}/examples/benchmarks/arch-plad01.yaml|' -e 's|^evaluations: .*|evaluations: 150|' -e 's|^search: .*|search: {{global: 20, corners: 10, starts: 1}}|' {repo}/examples/falsify/plad01-bnd30-e3.yaml > {out}/spec.yaml && {platoon} falsify {out}/spec.yaml -q -j 2 --out {out}/f"
+  json: "f/result.json:worst.margin"
+  offset: -30
+  format: ".4f"
+- id: falsify-plan01-evaluations
+  doc: docs/falsify.md
+  quote: "lasting up to 20 s): 2,000 evaluations in 29–30 s"
+  expect: "2,000"
+  run: '{platoon} falsify {repo}/examples/falsify/plan01-bnd30.yaml -q -j 2 --out {out}/f'
+  json: "f/result.json:evaluations"
+  format: ","
+- id: falsify-plan01-e1
+  doc: docs/falsify.md
+  quote: "worst e_1 = −25.5371 m at t = 18.5 s (margin 4.46291)"
+  expect: "−25.5371"
+  run: '{platoon} falsify {repo}/examples/falsify/plan01-bnd30.yaml -q -j 2 --out {out}/f'
+  json: "f/result.json:worst.margin"
+  offset: -30
+  format: ".4f"
+- id: falsify-plan01-time
+  doc: docs/falsify.md
+  quote: "worst e_1 = −25.5371 m at t = 18.5 s (margin 4.46291)"
+  expect: "18.5"
+  run: '{platoon} falsify {repo}/examples/falsify/plan01-bnd30.yaml -q -j 2 --out {out}/f'
+  json: "f/result.json:worst.time"
+  format: ".1f"
+- id: falsify-plan01-loss-start
+  doc: docs/falsify.md
+  quote: "its loss starting at 18.59 s — after the minimum"
+  expect: "18.59"
+  run: '{platoon} falsify {repo}/examples/falsify/plan01-bnd30.yaml -q -j 2 --out {out}/f'
+  read: "f/result.json"
+  match: '"outages\[0\]\.start": ([0-9.]+)'
+  format: ".2f"
+- id: falsify-plaa01-evaluations
+  doc: docs/falsify.md
+  quote: "2,000 evaluations in 26–33 s (two runs), worst e_1 = −27.2638 m at t = 13.51 s"
+  expect: "2,000"
+  run: &plaa01 |-
+    {platoon} falsify {repo}/examples/falsify/plaa01-bnd30.yaml -q -j 2 --out {out}/f > /dev/null 2>&1
+    python3 - <<'EOF'
+    import json
+    r = json.load(open('f/result.json'))
+    x = r['worst']['x']
+    w = sorted((x['outages[%d].start' % k], x['outages[%d].start' % k] + x['outages[%d].length' % k]) for k in range(4))
+    lo, hi, n = w[0][0], w[0][1], 1
+    for s, e in w[1:]:
+        if s <= hi:
+            hi, n = max(hi, e), n + 1
+    print('evaluations', r['evaluations'])
+    print('worst_e1', r['worst']['margin'] - 30, 'time', r['worst']['time'])
+    print('disconnected', lo, 'to', hi, 'windows', n)
+    for s, e in w:
+        if s > hi:
+            print('later_window_start', s)
+    EOF
+  match: '(?m)^evaluations (\d+)$'
+  format: ","
+- id: falsify-plaa01-e1
+  doc: docs/falsify.md
+  quote: "2,000 evaluations in 26–33 s (two runs), worst e_1 = −27.2638 m at t = 13.51 s"
+  expect: "−27.2638"
+  run: *plaa01
+  match: '(?m)^worst_e1 (\S+) time'
+  format: ".4f"
+- id: falsify-plaa01-time
+  doc: docs/falsify.md
+  quote: "2,000 evaluations in 26–33 s (two runs), worst e_1 = −27.2638 m at t = 13.51 s"
+  expect: "13.51"
+  run: *plaa01
+  match: '(?m)^worst_e1 \S+ time (\S+)$'
+  format: ".2f"
+- id: falsify-plaa01-disconnected-from
+  doc: docs/falsify.md
+  quote: "keep the followers disconnected from 0.13 s to 9.88 s (three overlapping windows"
+  expect: "0.13"
+  note: the union of the loss windows that overlap the first one
+  run: *plaa01
+  match: '(?m)^disconnected (\S+) to'
+  format: ".2f"
+- id: falsify-plaa01-disconnected-to
+  doc: docs/falsify.md
+  quote: "keep the followers disconnected from 0.13 s to 9.88 s (three overlapping windows"
+  expect: "9.88"
+  run: *plaa01
+  match: '(?m)^disconnected \S+ to (\S+) windows 3$'
+  format: ".2f"
+- id: falsify-plaa01-fourth-window
+  doc: docs/falsify.md
+  quote: "the fourth starts at 19.8 s, after the minimum"
+  expect: "19.8"
+  run: *plaa01
+  match: '(?m)^later_window_start (\S+)$'
+  format: ".1f"
+
+# ---- docs/model.md -----------------------------------------------------------------------------
+- id: model-predecessor-observer-collision
+  doc: docs/model.md
+  quote: "(it does not: the platoon collides within 0.34 s"
+  expect: "0.34"
+  run: '{platoon} run linear --set observer.innovation=predecessor --out {out}/r'
+  match: 'min pairwise distance [0-9.]+ m \(AV\d+-AV\d+ at t = ([0-9.]+) s\)'
+  format: ".2f"
+  fast: true
+- id: model-cacc-threshold
+  doc: docs/model.md
+  quote: "(docs/verification.md: 0.273 s for CACC, 3.163 s for ACC at the `cacc-string` constants)"
+  expect: "0.273"
+  run: '{platoon} verify cacc-string --policy periodic --frequency-sweep --json {out}/v.json'
+  match: 'smallest string-stable h: cacc ([0-9.]+) s'
+  format: ".3f"
+- id: model-acc-threshold
+  doc: docs/model.md
+  quote: "(docs/verification.md: 0.273 s for CACC, 3.163 s for ACC at the `cacc-string` constants)"
+  expect: "3.163"
+  run: '{platoon} verify cacc-string --policy periodic --frequency-sweep --json {out}/v.json'
+  match: 'smallest string-stable h: cacc [0-9.]+ s, acc ([0-9.]+) s'
+  format: ".3f"
+- id: model-cacc-closed-form-agreement
+  doc: docs/model.md
+  quote: "agrees with it to 3·10⁻⁴ under `periodic`"
+  expect: "3·10⁻⁴"
+  run: '{platoon} verify cacc-string --policy periodic --frequency-sweep --json {out}/v.json'
+  match: '\|measured - closed form\| / closed at w = \S+\s+\S+\s+(\S+)'
+  reduce: max
+  format: "·10"
+- id: model-sampled-over-continuous-noiseless
+  doc: docs/model.md
+  quote: "with ζ̄ = 0, `sampled` triggers ~4× more often than `continuous`"
+  expect: "4"
+  note: the platoon's triggers under sampled timing over those under continuous (linear, self)
+  run: &timing_ratio |-
+    for z in 0 0.02; do for t in continuous sampled; do {platoon} run linear --set measurement.zeta_bar=$z --set trigger.timing=$t --out {out}/r-$z-$t > /dev/null 2>&1; done; done
+    python3 - <<'EOF'
+    import json
+    def n(z, t):
+        return sum(v['triggers'] for v in json.load(open('r-%s-%s/summary.json' % (z, t)))['vehicles'])
+    for z in ('0', '0.02'):
+        print('sampled/continuous zeta_bar', z, n(z, 'sampled') / n(z, 'continuous'))
+    EOF
+  match: 'sampled/continuous zeta_bar 0 ([0-9.]+)'
+  format: ".0f"
+- id: model-sampled-over-continuous-noise
+  doc: docs/model.md
+  quote: "ζ̄ = 0.02 m the noise dominates u̇̂ and the ratio falls to ~1.1×"
+  expect: "1.1"
+  run: *timing_ratio
+  match: 'sampled/continuous zeta_bar 0.02 ([0-9.]+)'
+  format: ".1f"
+- id: model-min-inter-event-time
+  doc: docs/model.md
+  quote: "why the minimum inter-event time is ~7 µs"
+  expect: "7"
+  note: the smallest interval of linear's run (7.3 µs)
+  run: '{platoon} run linear --out {out}/r'
+  json: "r/summary.json:vehicles.*.interval_min"
+  reduce: min
+  scale: 1e6
+  format: ".0f"
+  fast: true
+- id: model-min-inter-event-time-within
+  doc: docs/model.md
+  quote: "reached in the first 12 ms of the start-up transient"
+  expect: "12"
+  note: every vehicle's shortest interval is reached before this many ms (the latest instant, rounded up)
+  run: |-
+    {platoon} run linear --out {out}/r > /dev/null 2>&1
+    python3 - <<'EOF'
+    import json, math
+    print('within_ms', math.ceil(1000 * max(v['interval_min_at'] for v in json.load(open('r/summary.json'))['vehicles'])))
+    EOF
+  match: 'within_ms (\d+)'
+- id: model-lti-cacc-peak-gains
+  doc: docs/model.md
+  quote: "(C7's peak gains 0.98 and below)"
+  expect: "0.98"
+  run: '{platoon} verify lti-cacc --json {out}/v.json'
+  match: 'C7\s+AV(?:[3-9]|\d\d+)\s+peak gain \S+ / \S+\s+\S+\s+(\S+)'
+  reduce: max
+  format: ".2f"
+
+# ---- docs/scenario-format.md -----------------------------------------------------------------------
+- id: scenario-format-settle-linear
+  doc: docs/scenario-format.md
+  quote: "15 s of `linear`'s 50 s, 40 s of `cacc-string`'s 100 s"
+  expect: "15"
+  run: '{platoon} run linear --out {out}/r'
+  match: 'Tracking \(after t_settle = ([0-9.]+) s'
+  fast: true
+- id: scenario-format-duration-linear
+  doc: docs/scenario-format.md
+  quote: "15 s of `linear`'s 50 s, 40 s of `cacc-string`'s 100 s"
+  expect: "50"
+  run: '{platoon} run linear --out {out}/r'
+  json: "r/summary.json:duration"
+  format: ".0f"
+  fast: true
+- id: scenario-format-settle-cacc-string
+  doc: docs/scenario-format.md
+  quote: "15 s of `linear`'s 50 s, 40 s of `cacc-string`'s 100 s"
+  expect: "40"
+  run: '{platoon} run cacc-string --out {out}/r'
+  match: 'Tracking \(after t_settle = ([0-9.]+) s'
+- id: scenario-format-duration-cacc-string
+  doc: docs/scenario-format.md
+  quote: "15 s of `linear`'s 50 s, 40 s of `cacc-string`'s 100 s"
+  expect: "100"
+  run: '{platoon} run cacc-string --out {out}/r'
+  json: "r/summary.json:duration"
+  format: ".0f"
+- id: scenario-format-divergence-bound-n
+  doc: docs/scenario-format.md
+  quote: "1000 up to N = 51)"
+  expect: "51"
+  note: the largest N of cacc-string-N whose divergence_bound is still 1000
+  run: 'for n in 49 50 51 52 53; do echo "N $n $({platoon} show-config cacc-string-$n | grep divergence_bound)"; done'
+  match: '(?m)^N (\d+)\s+divergence_bound: 1000$'
+  reduce: last
+- id: scenario-format-divergence-bound-value
+  doc: docs/scenario-format.md
+  quote: "1000 up to N = 51)"
+  expect: "1000"
+  run: 'for n in 49 50 51 52 53; do echo "N $n $({platoon} show-config cacc-string-$n | grep divergence_bound)"; done'
+  match: '(?m)^N 51\s+divergence_bound: (\d+)$'
+- id: scenario-format-random-edges
+  doc: docs/scenario-format.md
+  quote: "3,000 vehicles at the default 0.2 are 1.8·10⁶"
+  expect: "1.8"
+  note: the expected extra edges validation names, for 3,000 vehicles on a random topology
+  run: |-
+    python3 - <<'EOF' > {out}/big.yaml
+    print('topology: {{kind: random}}')
+    print('vehicles:')
+    for i in range(3000):
+        print('  - {{mass: 1800, c_r: 0.01, cda: 0.68, p0: [%d, 5.4], v0: [12, 0], p_hat0: [%d, 5.4], v_hat0: [12, 0], delta: [%d, 0]}}' % (50 - 10 * i, 50 - 10 * i, -10 * i))
+    EOF
+    {platoon} show-config {out}/big.yaml
+  read: stderr
+  exit: [2]
+  match: 'extra_edge_probability: 0.2 draws N\(N-1\)p = (\d+) edges among 3000 vehicles'
+  scale: 1e-6
+  format: ".1f"
+- id: scenario-format-random-edges-default
+  doc: docs/scenario-format.md
+  quote: "3,000 vehicles at the default 0.2 are 1.8·10⁶"
+  expect: "0.2"
+  run: |-
+    python3 - <<'EOF' > {out}/big.yaml
+    print('topology: {{kind: random}}')
+    print('vehicles:')
+    for i in range(3000):
+        print('  - {{mass: 1800, c_r: 0.01, cda: 0.68, p0: [%d, 5.4], v0: [12, 0], p_hat0: [%d, 5.4], v_hat0: [12, 0], delta: [%d, 0]}}' % (50 - 10 * i, 50 - 10 * i, -10 * i))
+    EOF
+    {platoon} show-config {out}/big.yaml
+  read: stderr
+  exit: [2]
+  match: 'extra_edge_probability: ([0-9.]+) draws N\(N-1\)p = \d+ edges among 3000 vehicles'
+
+# ---- docs/extending.md ----------------------------------------------------------------------------
+- id: extending-cacc-kp-range
+  doc: docs/extending.md
+  quote: "(`controller.cacc.k_p: must be in (0, 1000] 1/s^2, got 0`)"
+  expect: "1000"
+  run: '{platoon} show-config cacc-string --set controller.cacc.k_p=0'
+  read: stderr
+  exit: [2]
+  match: 'controller\.cacc\.k_p: must be in \(0, (\d+)\] 1/s\^2, got 0'
+
+# ---- docs/claims.md -----------------------------------------------------------------------------
+- id: claims-c3-t-settle-default
+  doc: docs/claims.md
+  quote: "(t_settle = 15 s default)"
+  expect: "15"
+  run: '{platoon} verify linear --json {out}/v.json'
+  match: 'from t_settle = ([0-9.]+) s'
+  fast: true
+- id: claims-c3-spacing-radius
+  doc: docs/claims.md
+  quote: "(defaults: spacing 0.5 m, lateral 0.1 m)"
+  expect: "0.5"
+  run: '{platoon} verify linear --json {out}/v.json'
+  match: 'C3\s+AV\d+\s+ultimate \|longitudinal error\| \[m\]\s+\S+\s+\S+\s+(\S+)'
+  reduce: max
+  format: ".1f"
+  fast: true
+- id: claims-c3-lateral-radius
+  doc: docs/claims.md
+  quote: "(defaults: spacing 0.5 m, lateral 0.1 m)"
+  expect: "0.1"
+  run: '{platoon} verify linear --json {out}/v.json'
+  match: 'C3\s+AV\d+\s+ultimate \|lateral error\| \[m\]\s+\S+\s+\S+\s+(\S+)'
+  reduce: max
+  format: ".1f"
+  fast: true
+- id: claims-c6-min-distance-default
+  doc: docs/claims.md
+  quote: "(default 5 m); spacing never reverses"
+  expect: "5"
+  run: '{platoon} verify linear --json {out}/v.json'
+  match: 'C6\s+all\s+min pairwise distance \[m\]\s+\S+\s+\S+\s+(\S+)'
+  fast: true
+- id: claims-c3-trend-runs
+  doc: docs/claims.md
+  quote: "because it needs 6 more runs"
+  expect: "6"
+  note: the points C3-trend reports, one run each (s_sigma and s_D at 2, 1, 1/2 times)
+  run: '{platoon} verify linear --trend --json {out}/v.json'
+  match: '[0-9.]+ m at (s_\w+ = [0-9.]+) \('
+  reduce: count
+- id: claims-c7-frequency-omega-lowest
+  doc: docs/claims.md
+  quote: "(default 0.1, 0.2, 0.5, 1, 2, 5 rad/s; `--omegas` sets them)"
+  expect: "0.1"
+  run: '{platoon} verify cacc-string --frequency-sweep --json {out}/v.json'
+  match: 'max \|Gamma\(j([0-9.]+)\)\| measured'
+  reduce: min
+- id: claims-c7-frequency-omega-highest
+  doc: docs/claims.md
+  quote: "(default 0.1, 0.2, 0.5, 1, 2, 5 rad/s; `--omegas` sets them)"
+  expect: "5"
+  run: '{platoon} verify cacc-string --frequency-sweep --json {out}/v.json'
+  match: 'max \|Gamma\(j([0-9.]+)\)\| measured'
+  reduce: max
+
+# ---- docs/sweeps.md -----------------------------------------------------------------------------
+- id: sweeps-throughput-cases
+  doc: docs/sweeps.md
+  quote: "`examples/sweeps/throughput.yaml`, 64 `linear` cases"
+  expect: "64"
+  run: '{platoon} sweep {repo}/examples/sweeps/throughput.yaml -j 2 -q --out {out}/s'
+  json: "s/summary.json:cases"
+
+# ---- docs/python.md ------------------------------------------------------------------------------
+- id: python-linear-fingerprint
+  doc: docs/python.md
+  quote: "r.fingerprint # '31c7546af018a5a9', as `platoon run` prints it"
+  expect: "31c7546af018a5a9"
+  run: '{platoon} run linear --out {out}/r'
+  match: 'fingerprint ([0-9a-f]{16})'
+  fast: true
+- id: python-tradeoff-cases
+  doc: docs/python.md
+  quote: "the 24-case random-topology sweep `examples/sweeps/tradeoff.yaml`"
+  expect: "24"
+  run: '{platoon} sweep {repo}/examples/sweeps/tradeoff.yaml -j 2 -q --out {out}/s'
+  json: "s/summary.json:cases"
+
+# docs/model.md §11: the chaotic self/continuous schedule, two runs 1e-12 m apart.
+- id: model-chaos-first-trigger-difference
+  doc: docs/model.md
+  quote: "first moves a trigger time by more than 1 ns at t = 5.1 s"
+  expect: "5.1"
+  run: &chaos |-
+    {platoon} run linear --out a -q > /dev/null
+    {platoon} show-config linear | sed 's/p_hat0: \[48, 5.5\]/p_hat0: [48.000000000001, 5.5]/' > b.yaml
+    {platoon} run b.yaml --out b -q > /dev/null
+    python3 - <<'PY'
+    import csv, json
+    ea, eb = (list(csv.DictReader(open(d + "/events.csv"))) for d in "ab")
+    first = next(x for x, y in zip(ea, eb) if abs(float(x["t"]) - float(y["t"])) > 1e-9 or x["vehicle"] != y["vehicle"])
+    print("first", first["t"])
+    sa, sb = (json.load(open(d + "/summary.json"))["vehicles"] for d in "ab")
+    for x, y in zip(sa, sb):
+        print("triggers", x["vehicle"], 100 * abs(y["triggers"] - x["triggers"]) / x["triggers"])
+        print("rms", x["vehicle"], 100 * abs(y["rms_long_error"] / x["rms_long_error"] - 1))
+    fa, fb = (list(csv.DictReader(open(d + "/formation.csv"))) for d in "ab")
+    print("position", max(abs(float(x[k]) - float(y[k])) for x, y in zip(fa, fb) for k in x if k.startswith("p_")))
+    PY
+  match: '(?m)^first (\S+)$'
+  format: ".1f"
+- id: model-chaos-trigger-count-av4
+  doc: docs/model.md
+  quote: "it moves AV4's trigger count by 0.9 % (AV3's by 0.4 %, AV1's and AV2's not at all)"
+  expect: "0.9"
+  run: *chaos
+  match: '(?m)^triggers AV4 (\S+)$'
+  format: ".1f"
+- id: model-chaos-trigger-count-av3
+  doc: docs/model.md
+  quote: "it moves AV4's trigger count by 0.9 % (AV3's by 0.4 %, AV1's and AV2's not at all)"
+  expect: "0.4"
+  run: *chaos
+  match: '(?m)^triggers AV3 (\S+)$'
+  format: ".1f"
+- id: model-chaos-trigger-count-unmoved
+  doc: docs/model.md
+  quote: "it moves AV4's trigger count by 0.9 % (AV3's by 0.4 %, AV1's and AV2's not at all)"
+  expect: "0"
+  run: *chaos
+  match: '(?m)^triggers AV[12] (\S+)$'
+  reduce: max
+  format: ".0f"
+- id: model-chaos-positions
+  doc: docs/model.md
+  quote: "positions by up to 1.5 mm"
+  expect: "1.5"
+  run: *chaos
+  match: '(?m)^position (\S+)$'
+  scale: 1000
+  format: ".1f"
+- id: model-chaos-rms
+  doc: docs/model.md
+  quote: "RMS spacing errors by 0.03 %"
+  expect: "0.03"
+  run: *chaos
+  match: '(?m)^rms AV\d+ (\S+)$'
+  reduce: max
+  format: ".2f"
