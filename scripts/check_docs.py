@@ -13,6 +13,7 @@ number and how to read it from the command's output. For every entry the script 
   python3 scripts/check_docs.py --fast          # the entries marked fast (the ctest check_docs_fast)
   python3 scripts/check_docs.py --only ID ...   # some entries
   python3 scripts/check_docs.py --list          # the table, without running anything
+  python3 scripts/check_docs.py --quotes        # only whether every quote is still in its doc
 
 Speed numbers (docs/benchmarks.md's timings) are not in the table: they are measurements of a
 machine, with the machine and the date beside them, and a rerun prints other digits.
@@ -177,6 +178,8 @@ def main():
     ap.add_argument("--fast", action="store_true", help="only the entries marked fast")
     ap.add_argument("--only", nargs="+", metavar="ID")
     ap.add_argument("--list", action="store_true")
+    ap.add_argument("--quotes", action="store_true",
+                    help="only check that every quote is still in its document (no commands run)")
     ap.add_argument("-j", "--jobs", type=int, default=2)
     a = ap.parse_args()
     try:
@@ -199,7 +202,7 @@ def main():
     if a.jobs < 1:
         print("check_docs: --jobs: must be at least 1", file=sys.stderr)
         return 2
-    if not os.path.isfile(a.binary) or not os.access(a.binary, os.X_OK):
+    if not a.quotes and (not os.path.isfile(a.binary) or not os.access(a.binary, os.X_OK)):
         print(f"check_docs: --binary: {a.binary} is not an executable (build it first: "
               "cmake --build --preset release)", file=sys.stderr)
         return 2
@@ -219,6 +222,11 @@ def main():
         if normalised(e["quote"]) not in docs[path]:
             failures.append((e, "the document no longer contains the quote"))
 
+    if a.quotes:
+        for e, why in failures:
+            print(f"MISMATCH {e['id']} ({e['doc']}): {why}\n  quote: {e['quote']}", file=sys.stderr)
+        print(f"{len(table) - len(failures)} of {len(table)} quotes found in their documents")
+        return 3 if failures else 0
     scratch = tempfile.mkdtemp(prefix="check-docs-")
     try:
         runner = Runner(os.path.abspath(a.binary), scratch)

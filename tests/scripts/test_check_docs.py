@@ -55,6 +55,14 @@ with tempfile.TemporaryDirectory() as tmp:
     expect(code == 2 and "exactly one group" in out, f"a regex with two groups: exit {code}")
     code, out = table(run="{platoon} run linear --set duration=-1 --out {out}/r")
     expect(code == 1 and "exit 2" in out, f"a command that fails is an internal failure: exit {code}: {out}")
+    code, out = table()
+    path = os.path.join(tmp, "table.yaml")
+    p = subprocess.run([sys.executable, check_docs, "--table", path, "--quotes", "--binary", "/nonexistent"],
+                       capture_output=True, text=True)
+    expect(p.returncode == 0 and "1 of 1 quotes found" in p.stdout, f"--quotes runs nothing: {p.stdout}{p.stderr}")
+    table(quote="N_total = 2000 vehicles")
+    p = subprocess.run([sys.executable, check_docs, "--table", path, "--quotes"], capture_output=True, text=True)
+    expect(p.returncode == 3 and "no longer contains" in p.stderr, f"--quotes finds a lost quote: {p.returncode}")
     code, out = table(match=r"no such line (\d+)")
     expect(code == 3 and "got None" in out, f"a pattern that matches nothing fails: exit {code}")
 
