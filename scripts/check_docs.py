@@ -112,7 +112,8 @@ def render(entry, values):
     reduce = entry.get("reduce", "first")
     if reduce == "count":
         return str(len(values))
-    if "format" not in entry and "scale" not in entry and reduce in ("first", "last"):
+    # The text as printed, unless the entry transforms the number.
+    if not {"format", "scale", "round", "offset"} & set(entry) and reduce in ("first", "last"):
         return str(REDUCERS[reduce](values))
     try:
         numbers = [float(str(v).replace(",", "")) for v in values]

@@ -273,7 +273,8 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
   const bool varied_D =
       std::any_of(pts.begin(), pts.end(), [](const Point& p) { return std::isfinite(p.s_D); });
   std::vector<std::pair<std::string, std::string>> figures;  // (name, caption)
-  if (io::gnuplot_available()) {
+  const bool gnuplot = io::gnuplot_available();              // a shell call: asked once
+  if (gnuplot) {
     // Room around autoscaled data, so that no point sits on the frame (periodic's 100 %).
     std::string gp =
         "set grid\nset key outside right\nset offsets graph 0.03, graph 0.03, graph "
@@ -463,7 +464,7 @@ std::vector<std::string> write_report(const fs::path& final_dir) {
     return fs::exists(final_dir / fmt::format("failing-case-{}.yaml", index), ec);
   });
   h += "<h2>Figures</h2>\n";
-  if (!io::gnuplot_available()) h += "<p>gnuplot is not installed: no figures.</p>\n";
+  if (!gnuplot) h += "<p>gnuplot is not installed: no figures.</p>\n";
   h += "<p>A figure none of whose cases has the values it plots (every case diverged or was "
        "invalid: their metrics cover only the part that ran) is left out.</p>\n";
   for (const auto& [name, caption] : figures) {
