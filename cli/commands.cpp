@@ -247,6 +247,20 @@ int cmd_scenarios() {
   return 0;
 }
 
+std::filesystem::path json_output_path(const std::string& given,
+                                       const std::filesystem::path& fallback) {
+  namespace fs = std::filesystem;
+  const fs::path path = given.empty() ? fallback : fs::path(given);
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  if (ec)
+    throw core::InputError("--json",
+                           "cannot create '" + path.parent_path().string() + "': " + ec.message());
+  if (!io::is_plain_file_name(path.filename().string()))
+    throw core::InputError("--json", "'" + path.string() + "' does not name a file");
+  return path;
+}
+
 int interrupted_exit_code() noexcept {
   const int signal = rt::interrupt_request().load(std::memory_order_relaxed);
   return 128 + (signal > 0 ? signal : SIGINT);

@@ -33,6 +33,8 @@ struct VerifyOptions {
   bool trend = false;
   bool frequency_sweep = false;  // C7-frequency
   std::vector<double> omegas;
+  bool certify = false;       // certified ranges beside the run's (docs/certification.md)
+  double certify_step = 0.0;  // set to proofs::kDefaultCertifyStep by main
   int jobs = 1;
   bool resume = false;  // --random: continue an interrupted sweep
   bool quiet = false;   // -q: only the last line (the verdict and where verify.json went)

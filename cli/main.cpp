@@ -16,6 +16,7 @@
 #include "platoon/core/isa.hpp"
 #include "platoon/core/names.hpp"
 #include "platoon/core/trigger_policy.hpp"
+#include "platoon/proofs_numeric/certified_loop.hpp"
 #include "platoon/proofs_numeric/claim.hpp"
 #include "platoon/rt_executor/integrator.hpp"
 #include "platoon/rt_executor/interrupt.hpp"
@@ -207,6 +208,18 @@ int main(int argc, char** argv) {
                    "--frequency-sweep")
       ->check(platoon::cli::finite_number(0, 1e3, true, "(0, 1000] rad/s"))
       ->delimiter(',');
+  verify_cmd->add_flag("--certify", verify.certify,
+                       "Also certify: where the loop is linear (lti under continuous), bounds "
+                       "and C6 carry bounds proved for every leader acceleration in the "
+                       "reference's range; else 'not certifiable: why' (docs/certification.md)");
+  verify.certify_step = platoon::proofs::kDefaultCertifyStep;
+  verify_cmd
+      ->add_option("--certify-step", verify.certify_step,
+                   "The certifier's grid [s], at most (smaller: tighter and slower); implies "
+                   "--certify")
+      ->each([&verify](const std::string&) { verify.certify = true; })
+      ->check(platoon::cli::finite_number(0, 1, true, "(0, 1] s"))
+      ->capture_default_str();
 
   platoon::cli::SweepOptions sweep;
   auto* sweep_cmd = app.add_subcommand(

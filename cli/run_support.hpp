@@ -2,6 +2,7 @@
 // Shared by the run and verify commands.
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include "platoon/core/scenario.hpp"
@@ -41,6 +42,12 @@ void print_warnings(const core::Scenario& s);
 // The exit code of a run stopped by the interrupt flag (rt::interrupt_request): 128 + the
 // signal that set it (130 for SIGINT, 143 for SIGTERM), as for a process the signal ended.
 int interrupted_exit_code() noexcept;
+
+// Where a command writes its JSON (`--json`, or `fallback` when none is given), its folder
+// created; an uncreatable folder or a path that names no file throws InputError("--json").
+// Called before the work, so that a bad path costs nothing.
+std::filesystem::path json_output_path(const std::string& given,
+                                       const std::filesystem::path& fallback);
 
 // A registered trigger policy's name; an unknown one throws InputError naming `option`
 // (--policy, --compare), the known names and the closest one.

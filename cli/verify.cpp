@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -74,18 +75,20 @@ std::string verdict_table(const std::vector<proofs::Verdict>& vs) {
 }
 
 json verdict_json(const proofs::Verdict& v) {
-  return {{"claim", v.claim},
-          {"quantity", v.what},
-          {"vehicle", who(v.vehicle)},
-          {"pass", v.pass},
-          {"asserted", v.asserted},
-          {"kind", proofs::verdict_kind(v)},
-          {"measured", io::finite_or_null(v.measured)},
-          {"bound", io::finite_or_null(v.bound)},
-          {"margin", io::finite_or_null(v.margin)},
-          {"axis", v.axis < 0 ? json(nullptr) : json(v.axis == 0 ? "x" : "y")},
-          {"time", io::finite_or_null(v.time)},
-          {"detail", v.detail}};
+  json o = {{"claim", v.claim},
+            {"quantity", v.what},
+            {"vehicle", who(v.vehicle)},
+            {"pass", v.pass},
+            {"asserted", v.asserted},
+            {"kind", proofs::verdict_kind(v)},
+            {"measured", io::finite_or_null(v.measured)},
+            {"bound", io::finite_or_null(v.bound)},
+            {"margin", io::finite_or_null(v.margin)},
+            {"axis", v.axis < 0 ? json(nullptr) : json(v.axis == 0 ? "x" : "y")},
+            {"time", io::finite_or_null(v.time)},
+            {"detail", v.detail}};
+  if (std::isfinite(v.certified_value)) o["certified_value"] = v.certified_value;  // --certify
+  return o;
 }
 
 json detail_json(const proofs::DetailRecord& d) {
@@ -208,10 +211,13 @@ int verify_random(const VerifyOptions& o) {
 }  // namespace
 
 int cmd_verify(const VerifyOptions& o) {
+  if (o.random > 0 && o.certify)
+    throw core::InputError("--certify", "certifies one scenario's loop; not with --random");
   if (o.random > 0) return verify_random(o);
   core::Scenario s = io::load_scenario(o.scenario, o.overrides);
   if (!o.policy.empty()) s.trigger.policy = parse_policy(o.policy);
   print_warnings(s);
+  const fs::path json_path = json_output_path(o.json, fs::path("out") / s.name / "verify.json");
   ProgressLine progress(s.name + " verify", o.quiet);
   rt::ExecutorOptions opts;
   opts.progress = std::ref(progress);
@@ -227,7 +233,8 @@ int cmd_verify(const VerifyOptions& o) {
                            ? static_cast<double>(o.omegas.empty() ? 6 : o.omegas.size())
                            : 0.0),
                   o.yes);
-  const proofs::Report rep = proofs::verify_scenario(s, opts, also, o.omegas);
+  const proofs::Report rep =
+      proofs::verify_scenario(s, opts, also, o.omegas, o.certify ? o.certify_step : 0.0);
   if (!o.quiet) {
     std::cout << fmt::format("Claims on {} (policy {}, {} timing, {} s; fingerprint {})\n", s.name,
                              s.trigger.policy, core::to_string(s.trigger.timing), s.duration,
@@ -238,15 +245,6 @@ int cmd_verify(const VerifyOptions& o) {
         if (!v.pass || c.claim->explain_always())
           std::cout << fmt::format("  {} {}: {}\n", v.claim, who(v.vehicle), v.detail);
   }
-  const fs::path json_path =
-      o.json.empty() ? fs::path("out") / s.name / "verify.json" : fs::path(o.json);
-  std::error_code ec;
-  if (json_path.has_parent_path()) fs::create_directories(json_path.parent_path(), ec);
-  if (ec)
-    throw core::InputError(
-        "--json", "cannot create '" + json_path.parent_path().string() + "': " + ec.message());
-  if (!io::is_plain_file_name(json_path.filename().string()))
-    throw core::InputError("--json", "'" + json_path.string() + "' does not name a file");
   io::write_file_atomic(json_path, report_json(s, rep).dump(2) + "\n", "--json");
   for (const auto& c : rep.claims)
     for (const auto& [name, text] : c.result.files)

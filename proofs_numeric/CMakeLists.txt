@@ -4,7 +4,9 @@ platoon_add_library(proofs_numeric
           src/claims/c3_trend.cpp src/claims/c4_lyapunov.cpp src/claims/c5_topology.cpp
           src/claims/c6_safety.cpp src/claims/c7_string.cpp
           src/claims/c7_frequency.cpp src/claims/bounds.cpp src/string_stability.cpp
-          src/certified/arb_matrix.cpp src/certified/generator_sum.cpp
+          src/certified/arb_matrix.cpp src/certified/certified_loop.cpp
+          src/certified/certified_verdict.cpp
+          src/certified/generator_sum.cpp
           src/certified/linear_reach.cpp src/certified/validate.cpp
           src/certified/zeno_bound.cpp
   DEPS platoon::rt_executor Eigen3::Eigen Boost::graph fmt::fmt)

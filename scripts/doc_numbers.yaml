@@ -2598,6 +2598,104 @@ numbers:
   format: ".2f"
 
 # ---- docs/certification.md -------------------------------------------------------------------
+- id: verify-certify-plad01-e1
+  doc: docs/certification.md
+  quote: "| e_1 (AV2) | −10.54 m | −26.8554 m |"
+  expect: "−26.8554"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=continuous --set controller.lti.timeout=0 --certify --json v.json'
+  read: v.json
+  match: '"certified_value": (\S+),\s*"claim": "bounds",\s*"detail": "BND30-e1 '
+  format: ".4f"
+  exit: [3]
+  fast: true
+- id: verify-certify-plad01-e1-run
+  doc: docs/certification.md
+  quote: "| e_1 (AV2) | −10.54 m | −26.8554 m |"
+  expect: "−10.54"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=continuous --set controller.lti.timeout=0 --certify --json v.json'
+  read: v.json
+  match: '"measured": (\S+),\s*"pass": \w+,\s*"quantity": "BND30-e1:'
+  format: ".2f"
+  exit: [3]
+  fast: true
+- id: verify-certify-plad01-e2
+  doc: docs/certification.md
+  quote: "| e_2 (AV3) | −3.426 m | −24.2435 m |"
+  expect: "−24.2435"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=continuous --set controller.lti.timeout=0 --certify --json v.json'
+  read: v.json
+  match: '"certified_value": (\S+),\s*"claim": "bounds",\s*"detail": "BND30-e2 '
+  format: ".4f"
+  exit: [3]
+  fast: true
+- id: verify-certify-plad01-e2-run
+  doc: docs/certification.md
+  quote: "| e_2 (AV3) | −3.426 m | −24.2435 m |"
+  expect: "−3.426"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=continuous --set controller.lti.timeout=0 --certify --json v.json'
+  read: v.json
+  match: '"measured": (\S+),\s*"pass": \w+,\s*"quantity": "BND30-e2:'
+  format: ".3f"
+  exit: [3]
+  fast: true
+- id: verify-certify-plad01-e3
+  doc: docs/certification.md
+  quote: "| e_3 (AV4) | −3.546 m | −9.4233 m |"
+  expect: "−9.4233"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=continuous --set controller.lti.timeout=0 --certify --json v.json'
+  read: v.json
+  match: '"certified_value": (\S+),\s*"claim": "bounds",\s*"detail": "BND30-e3 '
+  format: ".4f"
+  exit: [3]
+  fast: true
+- id: verify-certify-plad01-e3-run
+  doc: docs/certification.md
+  quote: "| e_3 (AV4) | −3.546 m | −9.4233 m |"
+  expect: "−3.546"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=continuous --set controller.lti.timeout=0 --certify --json v.json'
+  read: v.json
+  match: '"measured": (\S+),\s*"pass": \w+,\s*"quantity": "BND30-e3:'
+  format: ".3f"
+  exit: [3]
+  fast: true
+- id: verify-certify-plad01-c6
+  doc: docs/certification.md
+  quote: "| C6 min distance | 39.46 m | 23.1446 m |"
+  expect: "23.1446"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=continuous --set controller.lti.timeout=0 --certify --json v.json'
+  read: v.json
+  match: '"certified_value": (\S+),\s*"claim": "C6"'
+  format: ".4f"
+  exit: [3]
+  fast: true
+- id: verify-certify-plad01-c6-run
+  doc: docs/certification.md
+  quote: "| C6 min distance | 39.46 m | 23.1446 m |"
+  expect: "39.46"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=continuous --set controller.lti.timeout=0 --certify --json v.json'
+  read: v.json
+  match: '"claim": "C6",[^{}]*"measured": (\S+),'
+  format: ".2f"
+  exit: [3]
+  fast: true
+- id: verify-certify-lti-cacc-gap
+  doc: docs/certification.md
+  quote: "`certified only: gap AV1-AV2 >= −9.50, which may close`"
+  expect: "−9.50"
+  run: '{platoon} verify lti-cacc --set trigger.policy=continuous --set channel.delay=0 --certify --json v.json'
+  read: v.json
+  match: 'certified only: gap AV1-AV2 >= (\S+),'
+  format: ".2f"
+  fast: true
+- id: verify-certify-lti-cacc-run
+  doc: docs/certification.md
+  quote: "The run's 18.5 m is not proved"
+  expect: "18.5"
+  run: '{platoon} verify lti-cacc --set trigger.policy=continuous --set channel.delay=0 --certify --json v.json'
+  read: v.json
+  match: '"claim": "C6",[^{}]*"measured": (\S+),'
+  format: ".1f"
+  fast: true
 - id: certify-plad01-e1-certified
   doc: docs/certification.md
   quote: "| e_1 | −26.8543 m | 13.78 s | −26.8466 m (13.76 s) |"

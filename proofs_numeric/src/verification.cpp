@@ -19,7 +19,7 @@ namespace {
 // The run and the claims `wanted` selects among those that apply to the scenario.
 Report verify_selected(const core::Scenario& s, const rt::ExecutorOptions& opts,
                        const std::function<bool(const Claim&)>& wanted,
-                       const std::vector<double>& omegas) {
+                       const std::vector<double>& omegas, double certify_step) {
   if (recording_bytes(s) > kMaxRecordingBytes)
     throw core::InputError(
         "duration", fmt::format("verify records every sample instant: {:.1f} GiB for {} vehicles "
@@ -54,7 +54,8 @@ Report verify_selected(const core::Scenario& s, const rt::ExecutorOptions& opts,
   }
   const core::Topology topology =
       core::Topology::build(s.topology, static_cast<int>(s.vehicles.size()));
-  const RunRecord rr{s, ex.model(), topology, rec.recording(), metrics.metrics(), omegas};
+  const RunRecord rr{s,      ex.model(),  topology, rec.recording(), metrics.metrics(),
+                     omegas, certify_step};
   for (const Claim* c : claims().all()) {
     if (!wanted(*c)) continue;
     if (!c->applies_to(*ex.model().family) || !c->applies_to_scenario(s)) continue;
@@ -72,16 +73,19 @@ bool listed(const std::vector<std::string>& ids, std::string_view id) {
 }  // namespace
 
 Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts,
-                       const std::vector<std::string>& also, const std::vector<double>& omegas) {
+                       const std::vector<std::string>& also, const std::vector<double>& omegas,
+                       double certify_step) {
   for (const auto& id : also) claim(id);  // an unknown id fails before the run
   return verify_selected(
-      s, opts, [&](const Claim& c) { return c.by_default() || listed(also, c.name()); }, omegas);
+      s, opts, [&](const Claim& c) { return c.by_default() || listed(also, c.name()); }, omegas,
+      certify_step);
 }
 
 Report verify_claims(const core::Scenario& s, const std::vector<std::string>& only,
                      const rt::ExecutorOptions& opts) {
   for (const auto& id : only) claim(id);
-  return verify_selected(s, opts, [&](const Claim& c) { return listed(only, c.name()); }, {});
+  return verify_selected(
+      s, opts, [&](const Claim& c) { return listed(only, c.name()); }, {}, 0.0);
 }
 
 }  // namespace platoon::proofs

@@ -272,24 +272,30 @@ class Verdicts(list):
         import pandas as pd
 
         columns = ["claim", "quantity", "vehicle", "axis", "measured", "bound", "margin",
-                   "passed", "asserted", "time", "detail"]
+                   "passed", "asserted", "kind", "certified_value", "time", "detail"]
         frame = pd.DataFrame([{c: v.get(c) for c in columns} for v in self], columns=columns)
         frame["vehicle"] = frame["vehicle"].astype("Int64")
-        for c in ("measured", "bound", "margin", "time"):
+        for c in ("measured", "bound", "margin", "certified_value", "time"):
             frame[c] = frame[c].astype("float64")
         return frame
 
 
 def verify(scenario: Union[Scenario, str, os.PathLike], policy: Optional[str] = None, also: Sequence[str] = (),
-           omegas: Sequence[float] = (), progress: Any = None) -> Verdicts:
+           omegas: Sequence[float] = (), progress: Any = None, certify: bool = False,
+           certify_step: float = 0.02) -> Verdicts:
     """Runs the scenario and checks every claim that applies (docs/claims.md), as
     ``platoon verify``. ``policy`` overrides trigger.policy; ``also`` adds claims that are off
     by default (e.g. "C3-trend", "C7-frequency"); ``omegas`` are C7-frequency's frequencies;
-    ``progress`` as for ``run`` (the main run's)."""
+    ``progress`` as for ``run`` (the main run's). ``certify`` as ``verify --certify`` (with
+    ``--certify-step``): bounds and C6 carry certified values (``certified_value``, ``kind``
+    "certified") where the loop is linear (docs/certification.md)."""
     scenario = _as_scenario(scenario)
+    if certify and not (0 < certify_step <= 1):
+        raise ValueError(f"certify_step: must be in (0, 1] s, got {certify_step}")
     p = _progress_of(progress, scenario.name + " verify")
     try:
-        raw = _platoon.verify(scenario, policy or "", list(also), list(omegas), p)
+        raw = _platoon.verify(scenario, policy or "", list(also), list(omegas),
+                              certify_step if certify else 0.0, p)
     finally:
         if isinstance(p, _ProgressLine):
             p.close()

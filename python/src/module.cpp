@@ -211,14 +211,14 @@ py::object finite_or_none(double v) {
 
 py::dict verify(const core::Scenario& base, const std::string& policy,
                 const std::vector<std::string>& also, const std::vector<double>& omegas,
-                const py::object& progress) {
+                double certify_step, const py::object& progress) {
   rt::ExecutorOptions opts;
   set_progress(opts, progress);
   core::Scenario s = base;
   if (!policy.empty())
     s.trigger.policy = std::string(core::trigger_policies().get(policy, "policy").name());
   const proofs::Report rep =
-      python::off_gil([&] { return proofs::verify_scenario(s, opts, also, omegas); });
+      python::off_gil([&] { return proofs::verify_scenario(s, opts, also, omegas, certify_step); });
   py::list verdicts;
   for (const proofs::Verdict& v : rep.verdicts) {
     py::dict d;
@@ -234,6 +234,7 @@ py::dict verify(const core::Scenario& base, const std::string& policy,
     d["kind"] = proofs::verdict_kind(v);
     d["time"] = finite_or_none(v.time);
     d["detail"] = v.detail;
+    if (std::isfinite(v.certified_value)) d["certified_value"] = v.certified_value;
     verdicts.append(d);
   }
   py::dict out;
@@ -485,7 +486,7 @@ PYBIND11_MODULE(_platoon, m) {
         py::arg("realtime") = py::none(), py::arg("progress") = py::none());
   m.def("verify", &verify, py::arg("scenario"), py::arg("policy") = "",
         py::arg("also") = std::vector<std::string>{}, py::arg("omegas") = std::vector<double>{},
-        py::arg("progress") = py::none());
+        py::arg("certify_step") = 0.0, py::arg("progress") = py::none());
 
   py::class_<SweepIterator>(m, "SweepIterator")
       .def("__iter__", [](SweepIterator& it) -> SweepIterator& { return it; })

@@ -228,6 +228,25 @@ def test_verify_equals_the_cli(tmp_path):
     assert any(v["claim"] == "C4" and not v["passed"] for v in vs.failed())
 
 
+def test_verify_certify_equals_the_cli(tmp_path):
+    plad01 = str(SOURCE / "examples" / "benchmarks" / "arch-plad01.yaml")
+    settings = {"trigger.policy": "continuous", "controller.lti.timeout": 0}
+    vs = platoon.verify(platoon.scenario(plad01, settings), certify=True)
+    p = cli("verify", plad01, "--set", "trigger.policy=continuous", "--set",
+            "controller.lti.timeout=0", "--certify", "--json", str(tmp_path / "v.json"),
+            check=False)
+    assert p.returncode == 3  # C3 and C7 fail on the benchmark's braking
+    ref = json.loads((tmp_path / "v.json").read_text())["verdicts"]
+    assert [v["kind"] for v in vs] == [v["kind"] for v in ref]
+    assert [v.get("certified_value") for v in vs] == [v.get("certified_value") for v in ref]
+    certified = [v for v in vs if v["kind"] == "certified"]
+    assert {v["claim"] for v in certified} == {"bounds", "C6"} and len(certified) == 10
+    frame = vs.to_pandas()
+    assert frame["certified_value"].notna().sum() == 10
+    with pytest.raises(ValueError, match="certify_step"):
+        platoon.verify(platoon.scenario(plad01, settings), certify=True, certify_step=0)
+
+
 def test_sweep_iterator_and_sweep_to_equal_the_cli(tmp_path):
     spec = SOURCE / "examples" / "sweeps" / "tradeoff.yaml"
     cli("sweep", str(spec), "--out", str(tmp_path / "cli"), "-j", "2", "-q", check=False)

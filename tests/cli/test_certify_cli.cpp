@@ -90,3 +90,64 @@ TEST(CertifyCli, BadSpecsExitTwoNamingTheField) {
   EXPECT_EQ(d.code, 2);
   EXPECT_NE(d.err.find("modes.m"), std::string::npos) << d.err;
 }
+
+// `verify --certify` on the benchmark's loop (continuous, a link down drops at once): verify.json
+// carries the certified value and the kind of each bounds and C6 verdict; on a held loop each
+// says why it is not certifiable; the options' ranges exit 2.
+TEST(CertifyCli, VerifyCertifyCarriesTheKindAndTheValue) {
+  const std::string plad01 =
+      std::string(PLATOON_SOURCE_DIR) + "/examples/benchmarks/arch-plad01.yaml";
+  const fs::path json = scratch("verify_certify") / "verify.json";
+  fs::create_directories(json.parent_path());
+  const Result r = run("verify " + plad01 +
+                       " --set trigger.policy=continuous --set controller.lti.timeout=0 --certify "
+                       "--json " +
+                       json.string());
+  ASSERT_EQ(r.code, 3) << r.err;  // C3 and C7 fail on the benchmark's braking (a finding)
+  EXPECT_NE(r.out.find("cert."), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  int certified = 0;
+  for (const auto& v : j["verdicts"]) {
+    if (v["claim"] != "bounds" && v["claim"] != "C6") {
+      EXPECT_FALSE(v.contains("certified_value")) << v["quantity"];
+      continue;
+    }
+    EXPECT_EQ(v["kind"], "certified") << v["quantity"];
+    EXPECT_LE(v["certified_value"].get<double>(), v["measured"].get<double>()) << v["quantity"];
+    EXPECT_GE(v["certified_value"].get<double>(), v["bound"].get<double>()) << v["quantity"];
+    ++certified;
+  }
+  EXPECT_EQ(certified, 10);
+
+  const fs::path held = scratch("verify_certify") / "held.json";
+  const Result h = run("verify " + plad01 + " --certify --json " + held.string());
+  ASSERT_EQ(h.code, 3) << h.err;
+  const nlohmann::json hj = nlohmann::json::parse(slurp(held));
+  for (const auto& v : hj["verdicts"])
+    if (v["claim"] == "C6") {
+      EXPECT_EQ(v["kind"], "held on runs");
+      EXPECT_NE(v["detail"].get<std::string>().find("not certifiable: trigger.policy periodic"),
+                std::string::npos)
+          << v["detail"];
+    }
+
+  for (const std::string bad :
+       {"--certify --certify-step 0", "--certify --certify-step 2", "--certify --random 3"}) {
+    const Result b = run("verify " + plad01 + " " + bad);
+    EXPECT_EQ(b.code, 2) << bad;
+    EXPECT_NE(b.err.find("--certify"), std::string::npos) << bad << ": " << b.err;
+  }
+}
+
+// A --json that cannot be written is a bad argument, found before the work (exit 2).
+TEST(CertifyCli, AnUnwritableJsonExitsTwoBeforeTheWork) {
+  const fs::path blocker = scratch("certify_blocker");
+  fs::create_directories(blocker.parent_path());
+  std::ofstream(blocker) << "a file, not a folder";
+  const Result r =
+      run("certify " + std::string(PLATOON_SOURCE_DIR) +
+          "/examples/certify/arch-plad01.yaml --json " + (blocker / "certify.json").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--json"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("certified"), std::string::npos) << r.out;  // nothing was computed
+}

@@ -8,6 +8,7 @@
 #include "../../proofs_numeric/src/certified/generator_sum.hpp"  // white-box: the sums
 #include "../../proofs_numeric/src/certified/step_integral.hpp"
 #include "../io/arch_platoon_model.hpp"
+#include "plad01_problem.hpp"
 #include "platoon/core/error.hpp"
 #include "platoon/io/scenario_io.hpp"
 #include "platoon/proofs_numeric/certified_zeno.hpp"
@@ -133,24 +134,7 @@ TEST(LinearReach, ABoundWithoutItsRoundingIsCaught) {
 // benchmark reaches on the 10 ms grid with inputs constant on its steps (computed independently,
 // tests/io/arch_platoon_model.hpp), and within 1 m of it; the attained values are that minimum.
 TEST(LinearReach, Plad01CertifiedBelowTheReachableMinimum) {
-  proofs::LinearReachProblem p;
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(9, 1);
-  B(1, 0) = 1;
-  p.modes = {{"connected", arch_platoon::benchmark_matrix(true), B},
-             {"disconnected", arch_platoon::benchmark_matrix(false), B}};
-  p.schedule = {{0, 0}, {5, 1}, {10, 0}, {15, 1}};
-  p.x0_lo = p.x0_hi = Eigen::VectorXd::Zero(9);
-  p.w_lo = Eigen::VectorXd::Constant(1, -9);
-  p.w_hi = Eigen::VectorXd::Constant(1, 1);
-  p.duration = 20;
-  p.steps = 2000;
-  for (int j = 0; j < 3; ++j) {
-    proofs::OutputBound b;
-    b.name = "e" + std::to_string(j + 1);
-    b.c = Eigen::RowVectorXd::Unit(9, 3 * j);
-    b.lo = -30;
-    p.outputs.push_back(b);
-  }
+  const proofs::LinearReachProblem p = platoon_test::plad01_problem(2000, -30);
   const auto result = proofs::certify_linear_reach(p);
   for (int j = 0; j < 3; ++j) {
     const auto& r = result.outputs[j];

@@ -438,6 +438,26 @@ class Lti final : public ControllerFamily {
   int axis_stride(const VehicleModel& m) const noexcept override {
     return plant_of(m).size() + 1;  // the plant's entries, then ξ
   }
+  // The x axis's law() with every link up: under `continuous` (timeout 0) a packet is the
+  // sender's true state at the instant, so the prediction is the identity.
+  std::optional<LinearLaw> linear_law(const VehicleModel& m) const override {
+    const LtiGains& g = gains_of(m);
+    LinearLaw law;
+    for (int e = 0; e < 3; ++e) law.reference[e] = g.reference[e], law.own[e] = g.own[e];
+    law.gap[0] = g.gap[0];
+    law.gap[1] = g.gap[1];
+    law.d_r = g.d_r;
+    law.xi = g.xi;
+    law.rate = g.rate;
+    law.link_hold = g.timeout;
+    for (int k = 0; k < g.linked; ++k) {
+      LinearLink link;
+      link.source = m.in[static_cast<std::size_t>(g.slot[k])].j;
+      for (int e = 0; e < 3; ++e) link.gains[e] = g.neighbour[k][e];
+      law.links.push_back(link);
+    }
+    return law;
+  }
   EntryName entry_name(const VehicleModel&, int) const noexcept override { return {"xi"}; }
   bool senses_gap() const noexcept override { return true; }
   // The spacing error of metrics, C3 and C7 subtracts h v_i (ControllerFamily::headway); the law

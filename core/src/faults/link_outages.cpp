@@ -46,6 +46,10 @@ class LinkOutages final : public FaultModel {
     return {path + ": AV" + std::to_string(link.from) + " -> AV" + std::to_string(link.to) +
             " is not a link of the topology"};
   }
+  std::optional<std::vector<Edge>> links_taken_down(const FaultEntry& e,
+                                                    const Topology&) const override {
+    return std::vector<Edge>{{e.vehicle(0), e.vehicle(1)}};
+  }
   void install(const FaultEntry& e, std::size_t, FaultHooks& hooks) const override {
     hooks.add_channel(std::make_unique<LinkDown>(e.vehicle(0), e.vehicle(1), hooks.window(e)));
   }

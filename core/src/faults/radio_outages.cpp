@@ -47,6 +47,15 @@ class RadioOutages final : public FaultModel {
   }
   std::span<const FaultField> fields() const noexcept override { return kFields; }
   std::span<const RobustnessCell> robustness_cells() const noexcept override { return kCells; }
+  // Every link into and out of the vehicle (a delayed packet's arrival is moot: the
+  // certifier's loop has no delay).
+  std::optional<std::vector<Edge>> links_taken_down(const FaultEntry& e,
+                                                    const Topology& t) const override {
+    std::vector<Edge> down;
+    for (const Edge& edge : t.edges())
+      if (edge.from == e.vehicle(0) || edge.to == e.vehicle(0)) down.push_back(edge);
+    return down;
+  }
   void install(const FaultEntry& e, std::size_t, FaultHooks& hooks) const override {
     hooks.add_channel(std::make_unique<RadioDown>(e.vehicle(0), hooks.window(e)));
   }

@@ -32,6 +32,16 @@ class LinearLag final : public PlantModel {
     p.constants[0] = s.parameters.number("plant.tau");
   }
   int acceleration_slot() const noexcept override { return 2; }
+  std::string linear_x_axis(const PlantParams& p, LinearPlantAxis& out) const override {
+    if (std::string why = linear_x_disturbance(p); !why.empty()) return why;
+    out.A = Eigen::MatrixXd::Zero(3, 3);
+    out.A(0, 1) = 1.0;
+    out.A(1, 2) = 1.0;
+    out.A(2, 2) = -1.0 / p.constants[0];
+    out.b = Eigen::VectorXd::Zero(3);
+    out.b(2) = 1.0 / p.constants[0];
+    return "";
+  }
   std::string_view entry_name(int k) const noexcept override {
     return k == 2 ? "a" : PlantModel::entry_name(k);
   }

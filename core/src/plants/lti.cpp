@@ -98,6 +98,17 @@ class LtiPlant final : public PlantModel {
     }
     dxa[1] += d / p.mass;
   }
+  std::string linear_x_axis(const PlantParams& p, LinearPlantAxis& out) const override {
+    if (std::string why = linear_x_disturbance(p); !why.empty()) return why;
+    out.A = Eigen::MatrixXd::Zero(kStates, kStates);
+    out.b = Eigen::VectorXd::Zero(kStates);
+    for (int r = 0; r < kStates; ++r) {
+      for (int c = 0; c < kStates; ++c)
+        out.A(r, c) = p.matrices[static_cast<std::size_t>(r * kStates + c)];
+      out.b(r) = p.matrices[static_cast<std::size_t>(kStates * kStates + r)];
+    }
+    return "";
+  }
   void initial_state(double p0, double v0, double* xa) const noexcept override {
     xa[0] = p0;
     xa[1] = v0;

@@ -15,14 +15,27 @@ Matrix from_eigen(const Eigen::MatrixXd& a) {
   return m;
 }
 
-Matrix from_decimals(const Eigen::MatrixXd& a) {
-  Matrix m = from_eigen(a);
+Eigen::MatrixXd decimal_radius(const Eigen::MatrixXd& a) {
+  Eigen::MatrixXd r = Eigen::MatrixXd::Zero(a.rows(), a.cols());
   for (Eigen::Index i = 0; i < a.rows(); ++i)
     for (Eigen::Index j = 0; j < a.cols(); ++j)
       // Integers below 2⁵³ are exact; a subnormal is off by up to 2⁻¹⁰⁷⁵.
       if (a(i, j) != std::round(a(i, j)) || std::fabs(a(i, j)) >= 0x1p53)
-        mag_set_d(arb_radref(m.at(i, j)), std::max(std::ldexp(std::fabs(a(i, j)), -53), 0x1p-1074));
+        r(i, j) = std::max(std::ldexp(std::fabs(a(i, j)), -53), 0x1p-1074);
+  return r;
+}
+
+Matrix balls(const Eigen::MatrixXd& mid, const Eigen::MatrixXd& radius) {
+  const Eigen::MatrixXd r = radius.size() == 0 ? decimal_radius(mid) : radius;
+  Matrix m = from_eigen(mid);
+  for (Eigen::Index i = 0; i < mid.rows(); ++i)
+    for (Eigen::Index j = 0; j < mid.cols(); ++j)
+      if (r(i, j) != 0.0) mag_set_d(arb_radref(m.at(i, j)), r(i, j));  // rounds up
   return m;
+}
+
+Matrix from_decimals(const Eigen::MatrixXd& a) {
+  return balls(a, Eigen::MatrixXd());
 }
 
 Matrix product(const Matrix& a, const Matrix& b) {

@@ -62,6 +62,11 @@ Matrix from_eigen(const Eigen::MatrixXd& a);
 // ulp of it, |x|·2⁻⁵³, so each entry becomes the ball x ± |x|·2⁻⁵³ — except integers, which a
 // double holds exactly.
 Matrix from_decimals(const Eigen::MatrixXd& a);
+// The radii from_decimals gives a's entries.
+Eigen::MatrixXd decimal_radius(const Eigen::MatrixXd& a);
+// Each entry the ball mid ± radius (radius of mid's shape, entries ≥ 0); an empty radius:
+// from_decimals(mid).
+Matrix balls(const Eigen::MatrixXd& mid, const Eigen::MatrixXd& radius);
 Matrix product(const Matrix& a, const Matrix& b);
 Matrix transpose(const Matrix& a);
 // Entrywise |a|: each entry the ball of |x| over x in the entry's ball.

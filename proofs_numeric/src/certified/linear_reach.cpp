@@ -15,6 +15,7 @@
 
 #include "arb_matrix.hpp"
 #include "generator_sum.hpp"
+#include "platoon/core/interrupt.hpp"
 #include "platoon/proofs_numeric/linear_reach.hpp"
 #include "step_integral.hpp"
 
@@ -141,7 +142,7 @@ ModeData mode_data(const LinearMode& mode, const Ball& h) {
   ModeData d(n, p);
   // Φ and G from one exponential: e^{[[A, B], [0, 0]] h} = [[Φ, G], [0, I]] (Van Loan 1978).
   Matrix M(n + p, n + p);
-  const Matrix A = arb::from_decimals(mode.A), B = arb::from_decimals(mode.B);
+  const Matrix A = arb::balls(mode.A, mode.A_radius), B = arb::balls(mode.B, mode.B_radius);
   for (slong i = 0; i < n; ++i) {
     for (slong j = 0; j < n; ++j) arb_mul(M.at(i, j), A.at(i, j), h.get(), kPrec);
     for (slong j = 0; j < p; ++j) arb_mul(M.at(i, n + j), B.at(i, j), h.get(), kPrec);
@@ -322,12 +323,15 @@ LinearReachResult certify_linear_reach(const LinearReachProblem& problem) {
   validate(problem);
   const slong n = problem.modes[0].A.rows(), p = problem.modes[0].B.cols();
   // Bounds on the same output share its directions: `dir_of[b]` is bound b's column of L.
-  std::vector<Eigen::RowVectorXd> unique;
+  std::vector<const OutputBound*> unique;
   std::vector<std::size_t> dir_of;
   for (const OutputBound& b : problem.outputs) {
     std::size_t u = 0;
-    while (u < unique.size() && unique[u] != b.c) ++u;
-    if (u == unique.size()) unique.push_back(b.c);
+    while (u < unique.size() &&
+           !(unique[u]->c == b.c && unique[u]->c_radius.size() == b.c_radius.size() &&
+             unique[u]->c_radius == b.c_radius))
+      ++u;
+    if (u == unique.size()) unique.push_back(&b);
     dir_of.push_back(u);
   }
   const slong outs = static_cast<slong>(unique.size());
@@ -357,9 +361,22 @@ LinearReachResult certify_linear_reach(const LinearReachProblem& problem) {
   std::vector<ModeData> modes;
   for (const LinearMode& m : problem.modes) modes.push_back(mode_data(m, h));
 
-  Eigen::MatrixXd L(n, outs);
-  for (slong o = 0; o < outs; ++o) L.col(o) = unique[o].transpose();
-  const Matrix Lb = arb::from_decimals(L);
+  Eigen::MatrixXd L(n, outs), L_radius(n, outs);
+  bool radii = false;
+  for (slong o = 0; o < outs; ++o) {
+    const OutputBound& b = *unique[static_cast<std::size_t>(o)];
+    L.col(o) = b.c.transpose();
+    radii = radii || b.c_radius.size() > 0;
+  }
+  if (radii)  // every column as balls: a decimal's as from_decimals makes it
+    for (slong o = 0; o < outs; ++o) {
+      const OutputBound& b = *unique[static_cast<std::size_t>(o)];
+      if (b.c_radius.size() > 0)
+        L_radius.col(o) = b.c_radius.transpose();
+      else
+        L_radius.col(o) = arb::decimal_radius(b.c.transpose());
+    }
+  const Matrix Lb = arb::balls(L, radii ? L_radius : Eigen::MatrixXd());
 
   // The reachable set at the current segment's start: Φ(s, 0) X0 ⊕ Σ mid_w-part ⊕ generators.
   Matrix Phi0 = identity(n);
@@ -443,6 +460,7 @@ LinearReachResult certify_linear_reach(const LinearReachProblem& problem) {
     for (int m = 0; m < seg.steps; ++m) {
       const int k = seg.first + m;
       const int r = m % kRestart;
+      if (r == 0) core::throw_if_interrupted();  // every 32 steps: under 0.1 s on the CACC chain
       if (r == 0) {
         if (m > 0) base = power(md, m, h);
         abs_base = arb::absolute(base);

@@ -21,6 +21,20 @@ void finite_entries(const Eigen::MatrixXd& m, const std::string& field) {
         throw InputError(fmt::format("{}[{}][{}]", field, i, j), "must be a finite number");
 }
 
+// Empty, or of mid's shape with finite entries >= 0.
+void radius_entries(const Eigen::MatrixXd& r, const Eigen::MatrixXd& mid,
+                    const std::string& field) {
+  if (r.size() == 0) return;
+  if (r.rows() != mid.rows() || r.cols() != mid.cols())
+    throw InputError(field, fmt::format("must be empty or {} × {}, got {} × {}", mid.rows(),
+                                        mid.cols(), r.rows(), r.cols()));
+  finite_entries(r, field);
+  for (Eigen::Index i = 0; i < r.rows(); ++i)
+    for (Eigen::Index j = 0; j < r.cols(); ++j)
+      if (!(r(i, j) >= 0.0))
+        throw InputError(fmt::format("{}[{}][{}]", field, i, j), "must be >= 0");
+}
+
 void box(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, Eigen::Index size,
          const std::string& field, const char* what) {
   if (lo.size() != size || hi.size() != size)
@@ -64,6 +78,8 @@ void validate(const LinearReachProblem& p) {
                                              mode.B.rows(), mode.B.cols()));
     finite_entries(mode.A, f + ".A");
     finite_entries(mode.B, f + ".B");
+    radius_entries(mode.A_radius, mode.A, f + ".A_radius");
+    radius_entries(mode.B_radius, mode.B, f + ".B_radius");
   }
   if (p.schedule.empty() || p.schedule.front().start != 0.0)
     throw InputError("schedule", "needs a first entry at start 0");
@@ -99,6 +115,7 @@ void validate(const LinearReachProblem& p) {
       throw InputError(f + ".c",
                        fmt::format("needs {} entries (the state), got {}", n, b.c.size()));
     finite_entries(b.c, f + ".c");
+    radius_entries(b.c_radius, b.c, f + ".c_radius");
     if (std::isnan(b.lo) || std::isnan(b.hi) || !(b.lo <= b.hi) || b.lo == INFINITY ||
         b.hi == -INFINITY)
       throw InputError(f, fmt::format("needs lo <= hi, got [{}, {}]", b.lo, b.hi));

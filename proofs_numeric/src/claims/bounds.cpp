@@ -5,8 +5,10 @@
 #include "builtin.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "platoon/core/output_bound.hpp"
+#include "platoon/proofs_numeric/certified_loop.hpp"
 
 namespace platoon::proofs {
 
@@ -84,7 +86,12 @@ class Bounds final : public Claim {
 
   ClaimResult check(const RunRecord& r) const override {
     ClaimResult out;
-    for (const core::OutputBound& b : r.scenario.metrics.bounds) {
+    const std::vector<core::OutputBound>& bounds = r.scenario.metrics.bounds;
+    std::optional<CertifiedLoop> loop;
+    if (r.certify_step > 0.0)
+      loop = certify_loop(r.scenario, r.model, r.topology, bounds, r.certify_step);
+    for (std::size_t ib = 0; ib < bounds.size(); ++ib) {
+      const core::OutputBound& b = bounds[ib];
       double lo_v = INFINITY, hi_v = -INFINITY, lo_t = NAN, hi_t = NAN;
       std::size_t n = 0;
       const std::size_t samples = r.rec.samples.empty() ? 0 : r.rec.samples[0].size();
@@ -99,23 +106,32 @@ class Bounds final : public Claim {
         if (!(y <= hi_v)) hi_v = y, hi_t = t;
       }
       const std::string y = output_text(b);
-      const auto add = [&](Verdict vd, double t) {
+      const auto add = [&](Verdict vd, double t, bool lower) {
         vd.time = t;
         vd.require(n > 0);
         vd.detail =
             n > 0 ? fmt::format("{} = {}: {} sample instants in [{:g}, {:g}) s", b.name, y, n,
                                 b.start, b.end)
                   : fmt::format("{}: no sample instant in [{:g}, {:g}) s", b.name, b.start, b.end);
+        if (loop && !loop->not_certifiable.empty()) add_not_certifiable(vd, loop->not_certifiable);
+        if (loop && loop->not_certifiable.empty()) {
+          const CertifiedRange& range = loop->ranges[ib];
+          if (!range.not_certifiable.empty())
+            add_not_certifiable(vd, range.not_certifiable);
+          else
+            add_certified(vd, lower, lower ? range.lo : range.hi,
+                          lower ? range.lo_time : range.hi_time, *loop);
+        }
         out.verdicts.push_back(std::move(vd));
       };
       if (std::isfinite(b.lo))
         add(make_verdict(name(), fmt::format("{}: min {}", b.name, y), 0, lo_v, Sense::at_least,
                          b.lo),
-            lo_t);
+            lo_t, true);
       if (std::isfinite(b.hi))
         add(make_verdict(name(), fmt::format("{}: max {}", b.name, y), 0, hi_v, Sense::at_most,
                          b.hi),
-            hi_t);
+            hi_t, false);
     }
     return out;
   }

@@ -17,11 +17,13 @@
 //     control().
 // Every trigger policy works with every family: a policy sees only u, ū and u̇̂.
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "platoon/core/linear_form.hpp"
 #include "platoon/core/parameters.hpp"
 #include "platoon/core/plant_model.hpp"
 #include "platoon/core/reference.hpp"
@@ -89,6 +91,10 @@ class ControllerFamily {
   // Hurwitz), each "field: ...": the commands print them on stderr and run anyway. Called only
   // on a valid scenario (scenario_warnings, scenario.hpp).
   virtual std::vector<std::string> warnings(const Scenario&) const { return {}; }
+  // Vehicle m's law on the x axis as linear rows (linear_form.hpp), every link of m.in up, when
+  // the law is linear and reads the true states under `continuous` (lti); nullopt otherwise:
+  // the certifier then says "not certifiable" (docs/certification.md).
+  virtual std::optional<LinearLaw> linear_law(const VehicleModel&) const { return std::nullopt; }
   // Writes the family's constants into m.constants from the scenario (after the common fields,
   // the plant and the links are set).
   virtual void configure(const Scenario&, VehicleModel&) const {}

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -24,6 +25,7 @@
 #include "platoon/core/fault_spec.hpp"
 #include "platoon/core/parameters.hpp"
 #include "platoon/core/registry.hpp"
+#include "platoon/core/topology.hpp"
 
 namespace platoon::core {
 
@@ -120,6 +122,12 @@ class FaultModel {
   // The sensor, channel and actuator hooks, when a run is built; `index` is the entry's place
   // in its list (a fault's own random stream).
   virtual void install(const FaultEntry&, std::size_t /*index*/, FaultHooks&) const {}
+  // The links (from → to) the entry takes down over its window, when that is all it does (a
+  // link or a radio outage): the certifier's mode switches. nullopt: it does something else.
+  virtual std::optional<std::vector<Edge>> links_taken_down(const FaultEntry&,
+                                                            const Topology&) const {
+    return std::nullopt;
+  }
   // Its rows of the fault matrix (at least one, so that every model is in it).
   virtual std::span<const RobustnessCell> robustness_cells() const noexcept = 0;
 };

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 namespace platoon::core {
@@ -103,6 +104,20 @@ inline double plant_acceleration(const PlantParams& p, int axis, double v, doubl
 // the disturbance: Δ(v) = f(v)/m. C4 fits W* to this.
 inline double lumped_uncertainty(const PlantParams& p, int axis, double v) noexcept {
   return resistance(p, axis, v) / p.mass;
+}
+
+// Why the x axis's external force is not zero ("" when it is): a linear form (linear_form.hpp)
+// has no input besides u.
+inline std::string linear_x_disturbance(const PlantParams& p) {
+  if (p.d.ax1 != 0.0 || p.d.ax2 != 0.0)
+    return "plant.disturbance: the x disturbance (ax1, ax2) is an input the linear form does not "
+           "have: set both 0";
+  for (const ForceWindow& w : p.pulses)
+    if (w.force[0] != 0.0)
+      return "faults.force_pulses: a force on x is an input the linear form "
+             "does not have";
+  if (p.saturate) return "plant.saturate: a saturated input is not linear: set false";
+  return "";
 }
 
 inline double saturate_input(const PlantParams& p, int axis, double u) noexcept {

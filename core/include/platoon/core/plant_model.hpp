@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "platoon/core/linear_form.hpp"
 #include "platoon/core/parameters.hpp"
 #include "platoon/core/plant.hpp"
 #include "platoon/core/registry.hpp"
@@ -50,6 +51,11 @@ class PlantModel {
   // force d [N] (disturbance and fault pulses) on that axis.
   virtual void rhs(const PlantParams& p, int axis, const double* xa, double u, double d,
                    double* dxa) const noexcept = 0;
+  // Writes the x axis's linear form (linear_form.hpp) and returns "", or returns why the plant
+  // is not linear in this configuration ("plant.cda: ..."): what the certifier needs.
+  virtual std::string linear_x_axis(const PlantParams&, LinearPlantAxis&) const {
+    return "plant.kind: " + std::string(name()) + " declares no linear form";
+  }
   // The plant entries of xa at t = 0 from the vehicle's p0, v0 on that axis.
   virtual void initial_state(double p0, double v0, double* xa) const noexcept {
     xa[0] = p0;

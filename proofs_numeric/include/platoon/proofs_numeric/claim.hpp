@@ -36,6 +36,9 @@ struct Verdict {
   // The bound is proved for every run of the loop (certified_zeno.hpp, docs/certification.md),
   // not only held on this one; set where the verdict passed.
   bool certified = false;
+  // The certified worst value of the quantity over every run of the loop (verify --certify,
+  // certified_loop.hpp), where one was computed; it proves the bound when it is on its side.
+  double certified_value = NAN;
 
   // And-s in a condition the comparison does not capture (every signal finite, the fit found).
   Verdict& require(bool condition) noexcept {
@@ -71,6 +74,9 @@ struct RunRecord {
   // The leader frequencies [rad/s] of C7-frequency's sweep (`verify --omegas`); empty: its
   // default grid.
   std::vector<double> omegas = {};
+  // > 0 (`verify --certify`): the claims that can (bounds, C6) also compute certified ranges on
+  // a grid of at most this step [s] and say "not certifiable: why" where the loop is not linear.
+  double certify_step = 0.0;
 };
 
 // Extra numbers a claim reports beside its verdicts (verify.json "details"."<id>"): one record

@@ -27,6 +27,10 @@ struct LinearMode {
   std::string name;
   Eigen::MatrixXd A;  // n × n
   Eigen::MatrixXd B;  // n × p
+  // Empty: A and B are the doubles of decimals (each x stands for x ± |x|·2⁻⁵³, integers
+  // exact). Else, of A's and B's shapes: each entry stands for the interval A ± A_radius (a
+  // matrix assembled in ball arithmetic, certified_loop.cpp).
+  Eigen::MatrixXd A_radius = {}, B_radius = {};
 };
 
 // From `start` (s) on, the system is in mode `mode` (an index into modes).
@@ -43,6 +47,8 @@ struct OutputBound {
   double hi = std::numeric_limits<double>::infinity();
   double start = 0.0;
   double end = std::numeric_limits<double>::infinity();
+  // As LinearMode's radii: empty, c holds decimals; else c ± c_radius.
+  Eigen::RowVectorXd c_radius;
 };
 
 struct LinearReachProblem {

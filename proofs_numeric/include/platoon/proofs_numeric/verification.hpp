@@ -35,9 +35,10 @@ inline constexpr double kMaxRecordingBytes = 4.0 * (1 << 30);
 // (ids of claims that are off by default, e.g. "C3-trend").
 // @throws InputError for a bad scenario or an unknown claim id in `also`.
 // `omegas`: the frequencies of C7-frequency's sweep (empty: its default grid).
+// `certify_step` > 0 (`verify --certify`): certified ranges beside the run's (RunRecord).
 Report verify_scenario(const core::Scenario& s, const rt::ExecutorOptions& opts = {},
                        const std::vector<std::string>& also = {},
-                       const std::vector<double>& omegas = {});
+                       const std::vector<double>& omegas = {}, double certify_step = 0.0);
 
 // Runs the scenario and checks exactly the claims named in `only`, by default or not (the
 // falsifier's objective: one claim per run, no time spent on the others).
