@@ -76,7 +76,7 @@ Outcome run_case(const SweepSpec& spec, const Case& c) {
   std::vector<std::string> also;
   for (const std::string& id : spec.claims)
     if (!proofs::claim(id).by_default()) also.push_back(id);
-  const proofs::Report rep = proofs::verify_scenario(c.scenario, {}, also);
+  const proofs::Report rep = proofs::verify_scenario(c.scenario, {}, also, {}, spec.certify_step);
   Outcome o;
   o.line = run_line(c, rep.result);
   json& l = o.line;
@@ -101,6 +101,9 @@ Outcome run_case(const SweepSpec& spec, const Case& c) {
       cj["pass"] = false;
       o.failed = true;
     }
+    // Only where there are some (C1 on Tabuada's loop; bounds and C6 with `certify:`), so that
+    // every other line is as it always was.
+    if (v.certified && v.pass) cj["certified"] = cj.value("certified", 0) + 1;
     const double m = std::isnan(v.margin) ? -INFINITY : v.margin;
     const auto it = worst.find(v.claim);
     if (it == worst.end() || m < it->second) {

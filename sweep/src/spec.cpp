@@ -63,8 +63,9 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
                      const std::string& folder) {
   const YAML::Node doc = io::load_one_document(text, origin, "a sweep spec");
   if (!doc.IsMap()) throw InputError(origin, "a sweep spec must be a YAML mapping");
-  only_known(doc, "",
-             {"name", "base", "seed", "cases", "grid", "vehicles", "vary", "claims", "mode"});
+  only_known(
+      doc, "",
+      {"name", "base", "seed", "cases", "grid", "vehicles", "vary", "claims", "mode", "certify"});
   SweepSpec s;
   s.text = text;
   if (doc["name"]) s.name = detail::spec_name(doc["name"]);
@@ -119,6 +120,14 @@ SweepSpec parse_spec(const std::string& text, const std::string& origin,
     s.metrics_only = mode == "metrics";
     if (s.metrics_only && doc["claims"])
       throw InputError("claims", "mode: metrics checks no claims; leave claims out");
+  }
+  if (const YAML::Node c = doc["certify"]) {
+    s.certify_step = finite(c, "certify");
+    if (!(s.certify_step > 0 && s.certify_step <= 1))
+      throw InputError("certify", "the certifier's grid step must be in (0, 1] s, got " +
+                                      core::number_text(s.certify_step));
+    if (s.metrics_only)
+      throw InputError("certify", "mode: metrics checks no claims; leave certify out");
   }
   if (s.grid) {
     std::uint64_t n = 1;

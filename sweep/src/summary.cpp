@@ -31,6 +31,7 @@ json quantiles(std::vector<double> v) {
 json summary_json(const std::vector<json>& lines) {
   struct Tally {
     int cases = 0, passed = 0;
+    int certified = 0;  // cases whose every asserted verdict of the claim is certified
     double worst = INFINITY;
     json worst_case = nullptr;
   };
@@ -48,6 +49,7 @@ json summary_json(const std::vector<json>& lines) {
         Tally& x = t[id];
         ++x.cases;
         x.passed += c["pass"].get<bool>();
+        x.certified += c.value("certified", 0) == c["asserted"].get<int>();
         failed = failed || !c["pass"].get<bool>();
         const double m =
             c["worst_margin"].is_number() ? c["worst_margin"].get<double>() : -INFINITY;
@@ -66,11 +68,13 @@ json summary_json(const std::vector<json>& lines) {
       intervals.push_back(l["min_inter_event_time"].get<double>());
   }
   json claims = json::object();
-  for (const auto& [id, x] : t)
+  for (const auto& [id, x] : t) {
     claims[id] = {{"cases", x.cases},
                   {"passed", x.passed},
                   {"pass_rate", static_cast<double>(x.passed) / x.cases},
                   {"worst", x.worst_case}};
+    if (x.certified > 0) claims[id]["certified_cases"] = x.certified;  // as the lines: only then
+  }
   return {{"cases", lines.size()},
           {"failing_cases", failing},
           {"diverged", diverged},
@@ -88,12 +92,15 @@ std::string summary_text(const json& s) {
   for (const auto& [id, c] : s["claims"].items()) {
     const json& w = c["worst"];
     const int av = w["vehicle"].get<int>();
-    out += fmt::format("  {:<14} {:>8.1f}% {:>10}  {} (case {}, {}, {})\n", id,
+    out += fmt::format("  {:<14} {:>8.1f}% {:>10}  {} (case {}, {}, {}){}\n", id,
                        100.0 * c["pass_rate"].get<double>(), c["cases"].get<int>(),
                        w["margin"].is_number() ? fmt::format("{:.4g}", w["margin"].get<double>())
                                                : std::string("n/a"),
                        w["index"].get<std::uint64_t>(), w["what"].get<std::string>(),
-                       av > 0 ? "AV" + std::to_string(av) : std::string("all"));
+                       av > 0 ? "AV" + std::to_string(av) : std::string("all"),
+                       c.contains("certified_cases")
+                           ? fmt::format("; certified in {} cases", c["certified_cases"].get<int>())
+                           : std::string());
   }
   auto q = [&](const char* key, const char* what, double scale, const char* unit) {
     const json& x = s[key];

@@ -331,3 +331,34 @@ TEST(Sweep, AFolderInUseIsRefusedNamingItsHolder) {
   ::close(fd);
   EXPECT_EQ(resume_error(spec, dir), "(resumed)");  // released with its holder
 }
+
+// `certify: STEP`: PLAD01's benchmark loop over two leader decelerations, every BND bound and C6
+// certified in each case, the lines counting them and the summary saying so; without it, the
+// same spec's lines have no count. A step outside (0, 1] is refused naming the field.
+TEST(Sweep, CertifyCountsTheCertifiedVerdicts) {
+  const std::string base = "name: cert\nbase: " + std::string(PLATOON_SOURCE_DIR) +
+                           "/examples/benchmarks/arch-plad01.yaml\ncases: 2\nclaims: [bounds, C6]\n"
+                           "vary:\n  trigger.policy: {values: [continuous]}\n"
+                           "  controller.lti.timeout: {values: [0]}\n"
+                           "  reference.x.segments[1].v_end: [12, 16]\n";
+  const sweep::SweepSpec spec = sweep::parse_spec(base + "certify: 0.05\n", "t.yaml");
+  const fs::path out = fresh("certify");
+  EXPECT_FALSE(run(spec, out, 2).interrupted);
+  std::istringstream lines(slurp(out / "results.jsonl"));
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    const nlohmann::json l = nlohmann::json::parse(line);
+    EXPECT_EQ(l["claims"]["bounds"]["certified"], 9) << line;
+    EXPECT_EQ(l["claims"]["C6"]["certified"], 1) << line;
+    ++n;
+  }
+  EXPECT_EQ(n, 2);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary["claims"]["bounds"]["certified_cases"], 2);
+  const sweep::Outcome plain =
+      sweep::run_case(sweep::parse_spec(base, "t.yaml"), sweep::make_case(spec, 0));
+  EXPECT_FALSE(plain.line["claims"]["bounds"].contains("certified")) << plain.line.dump();
+  EXPECT_NE(error_of(base + "certify: 0\n").find("certify"), std::string::npos);
+  EXPECT_NE(error_of(base + "certify: 2\n").find("(0, 1]"), std::string::npos);
+}

@@ -41,6 +41,9 @@ struct SweepSpec {
   // `mode: metrics`: each case is run with the metrics sink only — no recording, no claims —
   // for throughput (docs/sweeps.md "Throughput"); the lines carry no claim verdicts.
   bool metrics_only = false;
+  // `certify: STEP` (s, in (0, 1]): each case is verified as `verify --certify --certify-step
+  // STEP` (docs/certification.md); 0: not. The lines count each claim's certified verdicts.
+  double certify_step = 0.0;
   std::string text;  // the spec as read (resume checks it is unchanged)
 };
 
