@@ -8,6 +8,17 @@
 
 namespace platoon::proofs::arb {
 
+// Frees FLINT's thread-local caches (constants, the mpz pool) when it goes out of scope. On a
+// sweep's worker thread they are otherwise lost when the thread ends: LeakSanitizer reported
+// them under `certify:`. Declared first in an entry point, it runs after every ball's
+// destructor; the caches are rebuilt on the next use.
+struct ThreadCacheCleanup {
+  ThreadCacheCleanup() = default;
+  ThreadCacheCleanup(const ThreadCacheCleanup&) = delete;
+  ThreadCacheCleanup& operator=(const ThreadCacheCleanup&) = delete;
+  ~ThreadCacheCleanup() { flint_cleanup(); }
+};
+
 // 64 bits, one limb (Arb's fast path): 11 bits more than a double, so the radii that
 // propagation through thousands of steps accumulates stay below double's resolution in the
 // results (on ARCH-COMP PLAD01 the bounds agree with 106 bits' to the 6 digits printed).

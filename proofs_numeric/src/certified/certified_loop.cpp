@@ -387,6 +387,7 @@ std::string CertifiedLoop::basis() const {
 CertifiedLoop certify_loop(const core::Scenario& s, const core::PlatoonModel& pm,
                            const core::Topology& topology,
                            const std::vector<core::OutputBound>& outputs, double step) {
+  const arb::ThreadCacheCleanup cleanup;
   CertifiedLoop out;
   Layout L;
   if ((out.not_certifiable = layout_of(s, pm, L)).empty())

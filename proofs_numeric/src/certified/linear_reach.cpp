@@ -320,6 +320,7 @@ const char* verdict_name(CertifiedVerdict v) noexcept {
 }
 
 LinearReachResult certify_linear_reach(const LinearReachProblem& problem) {
+  const arb::ThreadCacheCleanup cleanup;
   validate(problem);
   const slong n = problem.modes[0].A.rows(), p = problem.modes[0].B.cols();
   // Bounds on the same output share its directions: `dir_of[b]` is bound b's column of L.

@@ -86,6 +86,7 @@ const bool registered = register_certified_zeno("tabuada", tabuada_provider);
 std::optional<CertifiedZenoBound> certified_tabuada_tau(const Eigen::MatrixXd& A,
                                                         const Eigen::VectorXd& B, double k_q,
                                                         double k_v, double sigma) {
+  const arb::ThreadCacheCleanup cleanup;
   const Eigen::Index n = A.rows();
   // A + BK and BK in balls: each product b_i k_j rounded outwards, not in double.
   arb::Matrix Ab = arb::from_decimals(A), Bb = arb::from_decimals(B);
