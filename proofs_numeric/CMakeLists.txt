@@ -7,6 +7,7 @@ platoon_add_library(proofs_numeric
           src/certified/arb_matrix.cpp src/certified/certified_loop.cpp
           src/certified/certified_verdict.cpp
           src/certified/generator_sum.cpp
+          src/certified/loop_assembly.cpp
           src/certified/linear_reach.cpp src/certified/validate.cpp
           src/certified/zeno_bound.cpp
   DEPS platoon::rt_executor Eigen3::Eigen Boost::graph fmt::fmt)
