@@ -5,7 +5,7 @@ platoon_add_library(proofs_numeric
           src/claims/c6_safety.cpp src/claims/c7_string.cpp
           src/claims/c7_frequency.cpp src/claims/bounds.cpp src/string_stability.cpp
           src/certified/arb_matrix.cpp src/certified/certified_loop.cpp
-          src/certified/certified_verdict.cpp
+          src/certified/certified_verdict.cpp src/certified/event_zeno.cpp
           src/certified/generator_sum.cpp
           src/certified/loop_assembly.cpp
           src/certified/linear_reach.cpp src/certified/validate.cpp

@@ -2876,3 +2876,205 @@ numbers:
   reduce: max
   scale: 1000
   format: ".2f"
+
+# ---- docs/certification.md, "A certified minimum inter-event time": event on a linear loop ---
+- id: event-certified-av1-bound
+  doc: docs/certification.md
+  quote: "| AV1 | 10 T = 0.010 s | 5.1014 | 0.2346 | 0.023 s | 0.01703 s |"
+  expect: "10"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV1: bound = (\d+) T'
+  exit: [3]
+  fast: true
+- id: event-certified-av1-d
+  doc: docs/certification.md
+  quote: "| AV1 | 10 T = 0.010 s | 5.1014 | 0.2346 | 0.023 s | 0.01703 s |"
+  expect: "5.1014"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV1: bound = .*?<= ([0-9.]+) over the reachable set'
+  exit: [3]
+  fast: true
+- id: event-certified-av1-e
+  doc: docs/certification.md
+  quote: "| AV1 | 10 T = 0.010 s | 5.1014 | 0.2346 | 0.023 s | 0.01703 s |"
+  expect: "0.2346"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV1: bound = .*?\|e\| <= ([0-9.]+) \(closed'
+  exit: [3]
+  fast: true
+- id: event-certified-av1-measured
+  doc: docs/certification.md
+  quote: "| AV1 | 10 T = 0.010 s | 5.1014 | 0.2346 | 0.023 s | 0.01703 s |"
+  expect: "0.023"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1\s+AV1\s+min inter-event time \[s\]\s+cert\.\s+(\S+)'
+  format: ".3f"
+  exit: [3]
+  fast: true
+- id: event-certified-av1-tau-proof
+  doc: docs/certification.md
+  quote: "| AV1 | 10 T = 0.010 s | 5.1014 | 0.2346 | 0.023 s | 0.01703 s |"
+  expect: "0.01703"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV1: .*?tau_proof = ([0-9.]+) s'
+  format: ".5f"
+  exit: [3]
+  fast: true
+- id: event-certified-av2-bound
+  doc: docs/certification.md
+  quote: "| AV2 | 15 T = 0.015 s | 3.41096 | 0.2294 | 0.045 s | 0.03879 s |"
+  expect: "15"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV2: bound = (\d+) T'
+  exit: [3]
+  fast: true
+- id: event-certified-av2-d
+  doc: docs/certification.md
+  quote: "| AV2 | 15 T = 0.015 s | 3.41096 | 0.2294 | 0.045 s | 0.03879 s |"
+  expect: "3.41096"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV2: bound = .*?<= ([0-9.]+) over the reachable set'
+  exit: [3]
+  fast: true
+- id: event-certified-av2-e
+  doc: docs/certification.md
+  quote: "| AV2 | 15 T = 0.015 s | 3.41096 | 0.2294 | 0.045 s | 0.03879 s |"
+  expect: "0.2294"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV2: bound = .*?\|e\| <= ([0-9.]+) \(closed'
+  exit: [3]
+  fast: true
+- id: event-certified-av2-measured
+  doc: docs/certification.md
+  quote: "| AV2 | 15 T = 0.015 s | 3.41096 | 0.2294 | 0.045 s | 0.03879 s |"
+  expect: "0.045"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1\s+AV2\s+min inter-event time \[s\]\s+cert\.\s+(\S+)'
+  format: ".3f"
+  exit: [3]
+  fast: true
+- id: event-certified-av2-tau-proof
+  doc: docs/certification.md
+  quote: "| AV2 | 15 T = 0.015 s | 3.41096 | 0.2294 | 0.045 s | 0.03879 s |"
+  expect: "0.03879"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV2: .*?tau_proof = ([0-9.]+) s'
+  format: ".5f"
+  exit: [3]
+  fast: true
+- id: event-certified-av3-bound
+  doc: docs/certification.md
+  quote: "| AV3 | 13 T = 0.013 s | 3.93409 | 0.2378 | 0.055 s | 0.01873 s |"
+  expect: "13"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV3: bound = (\d+) T'
+  exit: [3]
+  fast: true
+- id: event-certified-av3-d
+  doc: docs/certification.md
+  quote: "| AV3 | 13 T = 0.013 s | 3.93409 | 0.2378 | 0.055 s | 0.01873 s |"
+  expect: "3.93409"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV3: bound = .*?<= ([0-9.]+) over the reachable set'
+  exit: [3]
+  fast: true
+- id: event-certified-av3-e
+  doc: docs/certification.md
+  quote: "| AV3 | 13 T = 0.013 s | 3.93409 | 0.2378 | 0.055 s | 0.01873 s |"
+  expect: "0.2378"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV3: bound = .*?\|e\| <= ([0-9.]+) \(closed'
+  exit: [3]
+  fast: true
+- id: event-certified-av3-measured
+  doc: docs/certification.md
+  quote: "| AV3 | 13 T = 0.013 s | 3.93409 | 0.2378 | 0.055 s | 0.01873 s |"
+  expect: "0.055"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1\s+AV3\s+min inter-event time \[s\]\s+cert\.\s+(\S+)'
+  format: ".3f"
+  exit: [3]
+  fast: true
+- id: event-certified-av3-tau-proof
+  doc: docs/certification.md
+  quote: "| AV3 | 13 T = 0.013 s | 3.93409 | 0.2378 | 0.055 s | 0.01873 s |"
+  expect: "0.01873"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C1 AV3: .*?tau_proof = ([0-9.]+) s'
+  format: ".5f"
+  exit: [3]
+  fast: true
+- id: event-certified-c7-av3
+  doc: docs/certification.md
+  quote: "failing at AV3 (ℓ2 gain 1.052 under the holds)"
+  expect: "1.052"
+  run: "{platoon} verify {repo}/examples/certify/event-lti.yaml --certify --json {out}/v.json"
+  match: 'C7\s+AV3\s+l2 gain \S+ / \S+\s+FAIL\s+(\S+)'
+  exit: [3]
+  fast: true
+
+# ---- docs/certification.md: the 1,000 random linear loops under event (about 15 min: not fast) --
+- id: event-certified-sweep-failing
+  doc: docs/certification.md
+  quote: "- 0 of 1000 cases failing: C1 is certified in all 1000"
+  expect: "0"
+  run: "{platoon} sweep {repo}/examples/sweeps/event-certified.yaml --out {out}/s -q"
+  json: "s/summary.json:failing_cases"
+- id: event-certified-sweep-certified
+  doc: docs/certification.md
+  quote: "- 0 of 1000 cases failing: C1 is certified in all 1000"
+  expect: "1000"
+  run: "{platoon} sweep {repo}/examples/sweeps/event-certified.yaml --out {out}/s -q"
+  json: "s/summary.json:claims.C1.certified_cases"
+- id: event-certified-sweep-tight-min
+  doc: docs/certification.md
+  quote: "its tightest vehicle: min 1,"
+  expect: "1"
+  run: "{platoon} sweep {repo}/examples/sweeps/event-certified.yaml --out {out}/s -q"
+  json: "s/summary.json:inter_event_tightness.min"
+- id: event-certified-sweep-tight-median
+  doc: docs/certification.md
+  quote: "median 1.667, 95 % 4.333, max 14"
+  expect: "1.667"
+  run: "{platoon} sweep {repo}/examples/sweeps/event-certified.yaml --out {out}/s -q"
+  json: "s/summary.json:inter_event_tightness.median"
+  format: ".3f"
+- id: event-certified-sweep-tight-p95
+  doc: docs/certification.md
+  quote: "median 1.667, 95 % 4.333, max 14"
+  expect: "4.333"
+  run: "{platoon} sweep {repo}/examples/sweeps/event-certified.yaml --out {out}/s -q"
+  json: "s/summary.json:inter_event_tightness.p95"
+  format: ".3f"
+- id: event-certified-sweep-tight-max
+  doc: docs/certification.md
+  quote: "median 1.667, 95 % 4.333, max 14"
+  expect: "14"
+  run: "{platoon} sweep {repo}/examples/sweeps/event-certified.yaml --out {out}/s -q"
+  json: "s/summary.json:inter_event_tightness.max"
+- id: verify-certify-plad01-c3-av2
+  doc: docs/claims.md
+  quote: "AV2's is only\ncertified below 26.8554 m"
+  expect: "26.8554"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=continuous --set controller.lti.timeout=0 --certify --json v.json'
+  match: 'C3 AV2: .*?certified only <= ([0-9.]+)'
+  exit: [3]
+  fast: true
+- id: verify-certify-plad01-c3-av2-cert
+  doc: docs/certification.md
+  quote: "On PLAD01 that is 26.8554 m at AV2"
+  expect: "26.8554"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=continuous --set controller.lti.timeout=0 --certify --json v.json'
+  match: 'C3 AV2: .*?certified only <= ([0-9.]+)'
+  exit: [3]
+  fast: true
+- id: verify-certify-plad01-c3-av1
+  doc: docs/claims.md
+  quote: "AV1's error is certified within 0.363311 m"
+  expect: "0.363311"
+  run: '{platoon} verify {repo}/examples/benchmarks/arch-plad01.yaml --set trigger.policy=continuous --set controller.lti.timeout=0 --certify --json v.json'
+  read: v.json
+  match: '"certified_value": (\S+),\s*"claim": "C3",\s*"detail": "[^"]*",\s*"kind": "certified"'
+  format: ".6f"
+  exit: [3]
+  fast: true

@@ -240,9 +240,10 @@ def test_verify_certify_equals_the_cli(tmp_path):
     assert [v["kind"] for v in vs] == [v["kind"] for v in ref]
     assert [v.get("certified_value") for v in vs] == [v.get("certified_value") for v in ref]
     certified = [v for v in vs if v["kind"] == "certified"]
-    assert {v["claim"] for v in certified} == {"bounds", "C6"} and len(certified) == 10
+    # bounds' nine and C6; C3's AV1 (certified within its 0.5 m radius)
+    assert {v["claim"] for v in certified} == {"bounds", "C6", "C3"} and len(certified) == 11
     frame = vs.to_pandas()
-    assert frame["certified_value"].notna().sum() == 10
+    assert frame["certified_value"].notna().sum() == 14  # and C3's followers, not proved
     with pytest.raises(ValueError, match="certify_step"):
         platoon.verify(platoon.scenario(plad01, settings), certify=True, certify_step=0)
 

@@ -83,7 +83,7 @@ Outcome run_case(const SweepSpec& spec, const Case& c) {
   // Per claim: did every asserted verdict pass, and the worst margin (with where).
   json claims = json::object();
   std::map<std::string, double> worst;  // the smallest margin so far (NaN counts as −∞)
-  double min_interval = INFINITY, max_long = 0;
+  double min_interval = INFINITY, max_long = 0, tightness = INFINITY;
   for (const proofs::Verdict& v : rep.verdicts) {
     if (!spec.claims.empty() &&
         std::find(spec.claims.begin(), spec.claims.end(), v.claim) == spec.claims.end())
@@ -92,6 +92,9 @@ Outcome run_case(const SweepSpec& spec, const Case& c) {
     if (cj.is_null()) cj = {{"pass", true}, {"asserted", 0}, {"failed", 0}};
     if (v.claim == "C1" && std::isfinite(v.measured))
       min_interval = std::min(min_interval, v.measured);
+    // A certified inter-event bound's tightness: measured over certified (≥ 1 when sound).
+    if (v.claim == "C1" && std::isfinite(v.measured) && v.certified_value > 0)
+      tightness = std::min(tightness, v.measured / v.certified_value);
     if (v.claim == "C3" && v.axis == 0 && std::isfinite(v.measured))
       max_long = std::max(max_long, v.measured);
     if (!v.asserted) continue;
@@ -117,6 +120,7 @@ Outcome run_case(const SweepSpec& spec, const Case& c) {
   if (rep.result.divergence) o.failed = true;
   l["min_inter_event_time"] = io::finite_or_null(min_interval);
   l["max_long_error"] = max_long;
+  if (std::isfinite(tightness)) l["inter_event_tightness"] = tightness;  // only where certified
   o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return o;
 }

@@ -36,7 +36,7 @@ json summary_json(const std::vector<json>& lines) {
     json worst_case = nullptr;
   };
   std::map<std::string, Tally> t;
-  std::vector<double> ratios, intervals;
+  std::vector<double> ratios, intervals, tightness;
   int diverged = 0, invalid = 0, failing = 0;
   for (const json& l : lines) {
     const std::string status = l.value("status", "ok");
@@ -66,6 +66,8 @@ json summary_json(const std::vector<json>& lines) {
       for (const auto& r : l["triggering_ratio_percent"]) ratios.push_back(r.get<double>());
     if (l.contains("min_inter_event_time") && l["min_inter_event_time"].is_number())
       intervals.push_back(l["min_inter_event_time"].get<double>());
+    if (l.contains("inter_event_tightness") && l["inter_event_tightness"].is_number())
+      tightness.push_back(l["inter_event_tightness"].get<double>());
   }
   json claims = json::object();
   for (const auto& [id, x] : t) {
@@ -75,13 +77,16 @@ json summary_json(const std::vector<json>& lines) {
                   {"worst", x.worst_case}};
     if (x.certified > 0) claims[id]["certified_cases"] = x.certified;  // as the lines: only then
   }
-  return {{"cases", lines.size()},
-          {"failing_cases", failing},
-          {"diverged", diverged},
-          {"invalid", invalid},
-          {"claims", claims},
-          {"triggering_ratio_percent", quantiles(ratios)},
-          {"min_inter_event_time", quantiles(intervals)}};
+  json out = {{"cases", lines.size()},
+              {"failing_cases", failing},
+              {"diverged", diverged},
+              {"invalid", invalid},
+              {"claims", claims},
+              {"triggering_ratio_percent", quantiles(ratios)},
+              {"min_inter_event_time", quantiles(intervals)}};
+  // As the lines: only where some case has a certified inter-event bound.
+  if (!tightness.empty()) out["inter_event_tightness"] = quantiles(tightness);
+  return out;
 }
 
 std::string summary_text(const json& s) {
@@ -112,6 +117,9 @@ std::string summary_text(const json& s) {
   };
   q("triggering_ratio_percent", "triggering ratio", 1.0, "% of samples (per vehicle)");
   q("min_inter_event_time", "min inter-event time", 1e3, "ms (per case)");
+  if (s.contains("inter_event_tightness"))
+    q("inter_event_tightness", "measured / certified min inter-event time", 1.0,
+      "(per case, its tightest vehicle)");
   return out;
 }
 

@@ -92,7 +92,7 @@ TEST(CertifyCli, BadSpecsExitTwoNamingTheField) {
 }
 
 // `verify --certify` on the benchmark's loop (continuous, a link down drops at once): verify.json
-// carries the certified value and the kind of each bounds and C6 verdict; on a held loop each
+// carries the certified value and the kind of each bounds, C6 and C3 verdict; on a held loop each
 // says why it is not certifiable; the options' ranges exit 2.
 TEST(CertifyCli, VerifyCertifyCarriesTheKindAndTheValue) {
   const std::string plad01 =
@@ -106,8 +106,16 @@ TEST(CertifyCli, VerifyCertifyCarriesTheKindAndTheValue) {
   ASSERT_EQ(r.code, 3) << r.err;  // C3 and C7 fail on the benchmark's braking (a finding)
   EXPECT_NE(r.out.find("cert."), std::string::npos) << r.out;
   const nlohmann::json j = nlohmann::json::parse(slurp(json));
-  int certified = 0;
+  int certified = 0, c3 = 0;
   for (const auto& v : j["verdicts"]) {
+    // C3's longitudinal errors: AV1's certified within the 0.5 m radius, the followers'
+    // certified value beyond it (the braking), never below the run's.
+    if (v["claim"] == "C3" && v["axis"] == "x") {
+      ++c3;
+      EXPECT_GE(v["certified_value"].get<double>(), v["measured"].get<double>());
+      EXPECT_EQ(v["kind"] == "certified", v["vehicle"] == "AV1") << v["vehicle"];
+      continue;
+    }
     if (v["claim"] != "bounds" && v["claim"] != "C6") {
       EXPECT_FALSE(v.contains("certified_value")) << v["quantity"];
       continue;
@@ -118,6 +126,7 @@ TEST(CertifyCli, VerifyCertifyCarriesTheKindAndTheValue) {
     ++certified;
   }
   EXPECT_EQ(certified, 10);
+  EXPECT_EQ(c3, 4);
 
   const fs::path held = scratch("verify_certify") / "held.json";
   const Result h = run("verify " + plad01 + " --certify --json " + held.string());

@@ -230,3 +230,31 @@ TEST(CertifiedLoop, ARunPastItsCertifiedValueIsCalledABug) {
   proofs::add_certified(upper, false, 3.5, 1.0, loop);
   EXPECT_TRUE(upper.certified);
 }
+
+// C3's longitudinal verdicts carry the certified largest |spacing error| over [t_settle,
+// duration]: never below the run's, certified exactly where it is within the radius. On the
+// example under `continuous`, AV2 and AV3 are proved within 0.5 m; AV1 is not (a leader
+// accelerating at 1 m/s² throughout keeps its error near 1 m), and its detail says so.
+TEST(CertifiedLoop, C3CarriesTheCertifiedUltimateError) {
+  const core::Scenario s =
+      io::load_scenario(std::string(PLATOON_SOURCE_DIR) + "/examples/certify/event-lti.yaml",
+                        {"trigger.policy=continuous"});
+  int longitudinal = 0;
+  for (const proofs::Verdict& v : proofs::verify_scenario(s, {}, {}, {}, 0.02).verdicts) {
+    if (v.claim != "C3") continue;
+    SCOPED_TRACE(v.detail);
+    if (v.axis != 0) {
+      EXPECT_TRUE(std::isnan(v.certified_value));
+      continue;
+    }
+    ++longitudinal;
+    ASSERT_TRUE(std::isfinite(v.certified_value));
+    EXPECT_GE(v.certified_value, v.measured);  // sound: the run is one of the loop's
+    EXPECT_EQ(v.certified, v.pass && v.certified_value <= v.bound);
+    EXPECT_EQ(v.certified, v.vehicle != 1);
+    if (v.vehicle == 1) {
+      EXPECT_NE(v.detail.find("beyond the bound: not proved"), std::string::npos);
+    }
+  }
+  EXPECT_EQ(longitudinal, 3);
+}

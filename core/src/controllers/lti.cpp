@@ -450,6 +450,8 @@ class Lti final : public ControllerFamily {
     law.xi = g.xi;
     law.rate = g.rate;
     law.link_hold = g.timeout;
+    law.link_hold_key = "controller.lti.timeout";
+    law.lateral = g.lateral;
     for (int k = 0; k < g.linked; ++k) {
       LinearLink link;
       link.source = m.in[static_cast<std::size_t>(g.slot[k])].j;

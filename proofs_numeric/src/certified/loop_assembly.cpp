@@ -135,10 +135,9 @@ std::string schedule_of(const core::Scenario& s, const core::Topology& topology,
   for (const core::LinearLaw& law : layout.laws)
     if (law.link_hold > 0.0 && !windows.empty())
       return fmt::format(
-          "controller.lti.timeout: {} s: a link taken down still counts for that "
-          "long (its last packet predicted), not a linear mode switch; 0 drops "
-          "it at once",
-          law.link_hold);
+          "{}: {} s: a link taken down still counts for that long (its last packet "
+          "predicted), not a linear mode switch; 0 drops it at once",
+          law.link_hold_key, law.link_hold);
   // The run switches a link at the first sample instant at or after a window's edge (the
   // executor integrates between samples): an edge between them is not the loop certified.
   const auto ticks = [](double t) { return std::llround(t * 1e9); };  // ns, as the executor's

@@ -1,4 +1,5 @@
-// The registry of certified inter-event bounds (certified_zeno.hpp), and `tabuada`'s.
+// The registry of certified inter-event bounds (certified_zeno.hpp), and `tabuada`'s (`event`'s:
+// event_zeno.cpp).
 #include <arb.h>
 #include <arb_mat.h>
 
@@ -8,6 +9,7 @@
 #include <map>
 
 #include "arb_matrix.hpp"
+#include "event_zeno.hpp"
 #include "platoon/core/names.hpp"
 #include "platoon/core/tabuada_loop.hpp"
 #include "platoon/proofs_numeric/certified_zeno.hpp"
@@ -19,8 +21,12 @@ namespace {
 using arb::Ball;
 using arb::kPrec;
 
+std::optional<CertifiedZenoBound> tabuada_provider(const core::Scenario& s, double);
+
+// The built-ins, then a plug-in's (register_certified_zeno).
 std::map<std::string, CertifiedZenoProvider, std::less<>>& providers() {
-  static std::map<std::string, CertifiedZenoProvider, std::less<>> p;
+  static std::map<std::string, CertifiedZenoProvider, std::less<>> p = {
+      {"tabuada", tabuada_provider}, {"event", certified_event_bound}};
   return p;
 }
 
@@ -66,7 +72,7 @@ double norm2_upper(const arb::Matrix& m) {
   return arb::upper(total.get());
 }
 
-std::optional<CertifiedZenoBound> tabuada_provider(const core::Scenario& s) {
+std::optional<CertifiedZenoBound> tabuada_provider(const core::Scenario& s, double) {
   const std::optional<core::TabuadaLoop> loop = core::tabuada_loop(s);
   if (!loop) return std::nullopt;
   std::optional<CertifiedZenoBound> tau = certified_tabuada_tau(
@@ -78,8 +84,6 @@ std::optional<CertifiedZenoBound> tabuada_provider(const core::Scenario& s) {
   }
   return tau;
 }
-
-const bool registered = register_certified_zeno("tabuada", tabuada_provider);
 
 }  // namespace
 
@@ -120,20 +124,37 @@ std::optional<CertifiedZenoBound> certified_tabuada_tau(const Eigen::MatrixXd& A
   arb_div(t.get(), t.get(), diff.get(), kPrec);
   const double tau = arb::lower(t.get());
   if (!(tau > 0)) return std::nullopt;
-  return CertifiedZenoBound{
-      tau, fmt::format("Tabuada 2007's tau, certified: ln(a(1+sigma)/(a+b sigma))/(a-b) >= {:.9g} "
-                       "s at a = {:.9g} >= |A+BK|, b = {:.9g} >= |BK| (upper bounds proved in "
-                       "ball arithmetic; tau falls as a or b grows: docs/certification.md)",
-                       tau, a, b)};
+  CertifiedZenoBound out;
+  out.bound = tau;
+  out.basis = fmt::format(
+      "Tabuada 2007's tau, certified: ln(a(1+sigma)/(a+b sigma))/(a-b) >= {:.9g} "
+      "s at a = {:.9g} >= |A+BK|, b = {:.9g} >= |BK| (upper bounds proved in "
+      "ball arithmetic; tau falls as a or b grows: docs/certification.md)",
+      tau, a, b);
+  return out;
 }
 
-std::optional<CertifiedZenoBound> certified_zeno_bound(const core::Scenario& s) {
+std::optional<CertifiedZenoBound> certified_zeno_bound(const core::Scenario& s,
+                                                       double certify_step) {
   const auto it = providers().find(s.trigger.policy);
-  if (it == providers().end()) return std::nullopt;
-  return it->second(s);
+  if (it == providers().end()) {
+    if (!(certify_step > 0)) return std::nullopt;
+    CertifiedZenoBound none;
+    none.not_certifiable = fmt::format(
+        "trigger.policy {}: no certified inter-event bound is known for it "
+        "(docs/certification.md)",
+        s.trigger.policy);
+    return none;
+  }
+  return it->second(s, certify_step);
 }
 
 bool register_certified_zeno(std::string_view policy, CertifiedZenoProvider provider) {
+  if (provider == nullptr) {
+    const auto it = providers().find(policy);
+    if (it != providers().end()) providers().erase(it);
+    return true;
+  }
   providers()[std::string(policy)] = provider;
   return true;
 }

@@ -3,6 +3,7 @@
 // self-triggered rules, T_p, T), with τ_proof = min_k (s_σ|u(t_k)| + s_D)/Υ reported beside it.
 #include "builtin.hpp"
 #include "platoon/core/trigger_policy.hpp"
+#include "platoon/proofs_numeric/certified_loop.hpp"
 #include "platoon/proofs_numeric/certified_zeno.hpp"
 #include "platoon/proofs_numeric/numerics.hpp"
 
@@ -33,7 +34,12 @@ class C1Zeno final : public Claim {
     const double T = r.scenario.measurement.T;
     // A bound proved for every run of this loop, where one is known (Tabuada's τ on his loop):
     // the intervals are held to it instead, and a verdict that keeps it is certified.
-    const std::optional<CertifiedZenoBound> proved = certified_zeno_bound(r.scenario);
+    std::optional<CertifiedZenoBound> proved = certified_zeno_bound(r.scenario, r.certify_step);
+    std::string refused;  // asked, and not certifiable: why
+    if (proved && !proved->not_certifiable.empty()) {
+      refused = proved->not_certifiable;
+      proved.reset();
+    }
     ClaimResult out;
     for (std::size_t i = 0; i < r.rec.triggers.size(); ++i) {
       const auto& trig = r.rec.triggers[i];
@@ -68,7 +74,11 @@ class C1Zeno final : public Claim {
             tau_proof = std::min(tau_proof, core::hold_threshold(tp, t.u[a]) / ups.value[a]);
 
       core::ZenoBound zb = policy.zeno_bound({tp, T, tau_rule, tau_proof});
-      if (proved) zb = {proved->bound, proved->basis};
+      if (proved) {
+        const bool own = i < proved->vehicle_bound.size();
+        zb = {own ? proved->vehicle_bound[i] : proved->bound,
+              own ? proved->vehicle_basis[i] : proved->basis};
+      }
       std::string basis = zb.basis;
       if (excluded_n > 0) {
         std::size_t below = 0;
@@ -91,6 +101,14 @@ class C1Zeno final : public Claim {
           "bound = {}; tau_rule = {:.4g} s (max |udot| = {:.4g}), tau_proof = {:.4g} s (Upsilon = "
           "{:.4g}, {:.4g}; {} jump intervals excluded)",
           basis, tau_rule, udot_max, tau_proof, ups.value[0], ups.value[1], ups.jumps);
+      if (proved) {
+        vd.certified_value = zb.bound;
+        // The run is one of the loop's: an interval below a bound proved for all of them says
+        // the proof or the run is wrong (docs/certification.md).
+        if (bounded < zb.bound - 1e-9)
+          vd.detail += "; AN INTERVAL IS BELOW ITS CERTIFIED BOUND: a bug (docs/certification.md)";
+      }
+      if (!refused.empty()) add_not_certifiable(vd, refused);
       out.verdicts.push_back(std::move(vd));
       out.details.push_back(
           DetailRecord{}

@@ -1,6 +1,7 @@
 // C3 uniform ultimate boundedness (docs/claims.md C3): after t_settle every signal is finite and
 // the formation errors stay within the scenario's uub radii (spacing, lateral).
 #include "builtin.hpp"
+#include "platoon/proofs_numeric/certified_loop.hpp"
 
 namespace platoon::proofs {
 
@@ -77,7 +78,39 @@ class C3Uub final : public Claim {
       out.verdicts.push_back(std::move(lg));
       out.verdicts.push_back(std::move(lt));
     }
+    if (r.certify_step > 0.0) certify(r, t_settle, out.verdicts);
     return out;
+  }
+
+ private:
+  // Each vehicle's longitudinal error (the output spacing_error, the same quantity) certified
+  // over every instant of [t_settle, duration]: its largest |value| bounds the ultimate error
+  // of every run of the loop. The lateral axis is not the certifier's.
+  static void certify(const RunRecord& r, double t_settle, std::vector<Verdict>& verdicts) {
+    std::vector<core::OutputBound> errors;
+    for (std::size_t i = 1; i <= r.model.vehicles.size(); ++i) {
+      core::OutputBound b;
+      b.name = fmt::format("spacing error AV{}", i);
+      b.terms = {{core::OutputSignal::spacing_error, static_cast<int>(i), 1.0}};
+      b.start = t_settle;
+      errors.push_back(std::move(b));
+    }
+    const CertifiedLoop loop =
+        certify_loop(r.scenario, r.model, r.topology, errors, r.certify_step);
+    for (Verdict& v : verdicts) {
+      if (v.axis != 0) continue;
+      if (!loop.not_certifiable.empty()) {
+        add_not_certifiable(v, loop.not_certifiable);
+        continue;
+      }
+      const CertifiedRange& e = loop.ranges[static_cast<std::size_t>(v.vehicle - 1)];
+      if (!e.not_certifiable.empty()) {
+        add_not_certifiable(v, e.not_certifiable);
+        continue;
+      }
+      const bool high = e.hi >= -e.lo;
+      add_certified(v, false, high ? e.hi : -e.lo, high ? e.hi_time : e.lo_time, loop);
+    }
   }
 };
 

@@ -40,7 +40,10 @@ struct LinearLaw {
   std::vector<LinearLink> links;
   // How long a link taken down still counts, its last packet predicted (lti's timeout under
   // `continuous`): > 0 with faults that take links down, the loop is no longer switched linear.
-  double link_hold = 0.0;  // s
+  double link_hold = 0.0;     // s
+  std::string link_hold_key;  // the parameter that sets it, for messages
+  // Whether the law runs on the lateral axis too (its events are then not the x axis's alone).
+  bool lateral = false;
 };
 
 }  // namespace platoon::core
