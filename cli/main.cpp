@@ -209,9 +209,10 @@ int main(int argc, char** argv) {
       ->check(platoon::cli::finite_number(0, 1e3, true, "(0, 1000] rad/s"))
       ->delimiter(',');
   verify_cmd->add_flag("--certify", verify.certify,
-                       "Also certify: where the loop is linear (lti under continuous), bounds "
-                       "and C6 carry bounds proved for every leader acceleration in the "
-                       "reference's range; else 'not certifiable: why' (docs/certification.md)");
+                       "Also certify: where the loop is linear (lti under continuous), bounds, "
+                       "C3 and C6 carry bounds proved for every leader acceleration in the "
+                       "reference's range, and under event C1 a certified minimum inter-event "
+                       "time; else 'not certifiable: why' (docs/certification.md)");
   verify.certify_step = platoon::proofs::kDefaultCertifyStep;
   verify_cmd
       ->add_option("--certify-step", verify.certify_step,

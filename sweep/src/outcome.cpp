@@ -93,7 +93,7 @@ Outcome run_case(const SweepSpec& spec, const Case& c) {
     if (v.claim == "C1" && std::isfinite(v.measured))
       min_interval = std::min(min_interval, v.measured);
     // A certified inter-event bound's tightness: measured over certified (≥ 1 when sound).
-    if (v.claim == "C1" && std::isfinite(v.measured) && v.certified_value > 0)
+    if (v.claim == "C1" && v.certified && std::isfinite(v.measured) && v.certified_value > 0)
       tightness = std::min(tightness, v.measured / v.certified_value);
     if (v.claim == "C3" && v.axis == 0 && std::isfinite(v.measured))
       max_long = std::max(max_long, v.measured);

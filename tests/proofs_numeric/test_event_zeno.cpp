@@ -74,6 +74,10 @@ TEST(EventZeno, RefusesEachLoopTheArgumentDoesNotCover) {
   EXPECT_NE(refusal({"plant.rate_limit=true"}).find("plant.rate_limit"), std::string::npos);
   EXPECT_NE(refusal({"measurement.zeta_bar=0.02"}).find("measurement.zeta_bar"), std::string::npos);
   EXPECT_NE(refusal({"vehicles[0].cda=0.68"}).find("plant.cda"), std::string::npos);
+  EXPECT_NE(refusal({"plant.saturate=true"}).find("plant.saturate"), std::string::npos);
+  EXPECT_NE(refusal({"plant.disturbance.ax1=0.1"}).find("plant.disturbance"), std::string::npos);
+  EXPECT_NE(refusal({"faults.link_outages=[{from: 1, to: 2, start: 1, end: 2}]"}).find("faults"),
+            std::string::npos);
   EXPECT_NE(refusal({"controller.family=paper"}).find("not linear"), std::string::npos);
   // A hold error too large for the loop: s_σ near 1 with a 50 ms sample period.
   EXPECT_NE(refusal({"trigger.s_sigma=0.95", "measurement.T=0.05", "metrics.record_interval=0.2",
@@ -135,10 +139,12 @@ TEST(EventZeno, C1FailsARunBelowItsCertifiedBound) {
     return b;
   };
   ASSERT_TRUE(proofs::register_certified_zeno("periodic", fake));
+  struct Unregister {  // removed again for the other tests, whatever happens below
+    ~Unregister() { proofs::register_certified_zeno("periodic", nullptr); }
+  } unregister;
   const core::Scenario s = io::load_scenario(
       kExample, {"trigger.policy=periodic", "duration=1", "metrics.t_settle=0.5"});
   const std::vector<proofs::Verdict> c1 = c1_of(proofs::verify_scenario(s));
-  proofs::register_certified_zeno("periodic", nullptr);  // removed again for the other tests
   ASSERT_FALSE(c1.empty());
   for (const proofs::Verdict& v : c1) {
     EXPECT_FALSE(v.pass);
@@ -146,5 +152,12 @@ TEST(EventZeno, C1FailsARunBelowItsCertifiedBound) {
     EXPECT_NE(v.detail.find("AN INTERVAL IS BELOW ITS CERTIFIED BOUND"), std::string::npos)
         << v.detail;
   }
+}
+
+// The fake is gone: periodic has no provider again.
+TEST(EventZeno, ARemovedProviderIsGone) {
+  const core::Scenario s = io::load_scenario(kExample, {"trigger.policy=periodic"});
   EXPECT_FALSE(proofs::certified_zeno_bound(s).has_value());
+  EXPECT_NE(proofs::certified_zeno_bound(s, 0.02)->not_certifiable.find("trigger.policy periodic"),
+            std::string::npos);
 }

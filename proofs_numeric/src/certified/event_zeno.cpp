@@ -149,12 +149,13 @@ std::optional<CertifiedZenoBound> certified_event_bound(const core::Scenario& s,
   const double a_max = std::max(std::fabs(a_lo), std::fabs(a_hi));
   std::vector<double> E(n, 1.5 * arb::upper(s_D.get())), D(n, 0.0), U(n, 0.0);
   int iterations = 0;
+  std::size_t open_at = 0;  // the first vehicle whose box did not close, for the message
   for (bool closed = false; !closed; ++iterations) {
     if (iterations == kMaxIterations)
       return refuse(fmt::format(
-          "the hold errors' bound does not close in {} enlargements (at AV1: |e| <= {:.4g}): "
-          "s_sigma, s_D or T too large for this loop's gain from the hold error to u",
-          kMaxIterations, E[0]));
+          "the hold errors' bound does not close in {} enclosures (AV{}'s box reached |e| <= "
+          "{:.4g}): s_sigma, s_D or T too large for this loop's gain from the hold error to u",
+          kMaxIterations, open_at + 1, E[open_at]));
     problem.w_lo.resize(static_cast<Eigen::Index>(1 + n));
     problem.w_hi.resize(static_cast<Eigen::Index>(1 + n));
     problem.w_lo[0] = a_lo;
@@ -192,6 +193,7 @@ std::optional<CertifiedZenoBound> certified_event_bound(const core::Scenario& s,
       arb_add(e.get(), e.get(), s_D.get(), kPrec);
       arb_addmul(e.get(), upper_ball(D[i]).get(), Ts.get(), kPrec);
       next[i] = arb::upper(e.get());
+      if (closed && !(next[i] < E[i])) open_at = i;
       closed = closed && next[i] < E[i];
     }
     if (!closed)
@@ -209,11 +211,14 @@ std::optional<CertifiedZenoBound> certified_event_bound(const core::Scenario& s,
       arb_div(q.get(), s_D.get(), q.get(), kPrec);
       m = std::clamp(std::ceil(arb::lower(q.get())), 1.0, cap);
     }
-    const double bound = m * s.measurement.T;
+    Ball mT;  // m T, at its lower end: never above the executor's whole sample periods
+    arb_mul_si(mT.get(), Ts.get(), static_cast<slong>(m), kPrec);
+    const double bound = arb::lower(mT.get());
     out.vehicle_bound.push_back(bound);
     out.vehicle_basis.push_back(fmt::format(
         "{} T = {:.6g} s, certified: |du_bar/dt| <= {:.6g} over the reachable set with the hold "
-        "error |e| <= {:.4g} (closed in {} enclosure{}), for every leader acceleration in "
+        "error in the box |e| <= {:.4g} (closed in {} enclosure{}), for every leader acceleration "
+        "in "
         "[{:g}, {:g}] m/s^2, grid {:g} s; ceil(s_D/(D T)) = {:g} (docs/certification.md)",
         m, bound, D[i], E[i], iterations, iterations == 1 ? "" : "s", a_lo, a_hi,
         s.duration / problem.steps, m));

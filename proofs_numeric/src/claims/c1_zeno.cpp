@@ -106,7 +106,9 @@ class C1Zeno final : public Claim {
         // The run is one of the loop's: an interval below a bound proved for all of them says
         // the proof or the run is wrong (docs/certification.md).
         if (bounded < zb.bound - 1e-9)
-          vd.detail += "; AN INTERVAL IS BELOW ITS CERTIFIED BOUND: a bug (docs/certification.md)";
+          vd.detail +=
+              "; AN INTERVAL IS BELOW ITS CERTIFIED BOUND: the proof, the run's integration "
+              "error or a bug (docs/certification.md)";
       }
       if (!refused.empty()) add_not_certifiable(vd, refused);
       out.verdicts.push_back(std::move(vd));

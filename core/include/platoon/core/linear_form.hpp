@@ -42,8 +42,9 @@ struct LinearLaw {
   // `continuous`): > 0 with faults that take links down, the loop is no longer switched linear.
   double link_hold = 0.0;     // s
   std::string link_hold_key;  // the parameter that sets it, for messages
-  // Whether the law runs on the lateral axis too (its events are then not the x axis's alone).
-  bool lateral = false;
+  // Whether the law runs on the lateral axis too (its events are then not the x axis's alone):
+  // true unless the family says its lateral ū is 0, which the `event` bound relies on.
+  bool lateral = true;
 };
 
 }  // namespace platoon::core

@@ -1,7 +1,8 @@
 #pragma once
 // A certified lower bound on the time between a policy's triggers, valid for every run of the
-// scenario's loop (every initial state), with the rounding of its computation accounted for
-// (docs/certification.md). C1 holds the measured intervals to it and marks its verdict
+// scenario's loop (Tabuada's τ: from every initial state; `event`'s: from the scenario's, for
+// every leader acceleration in the reference's box), with the rounding of its computation accounted
+// for (docs/certification.md). C1 holds the measured intervals to it and marks its verdict
 // certified. Providers register per trigger policy; built in: `tabuada` on Tabuada 2007's loop,
 // and `event` on a linear loop (event_zeno.cpp, with `verify --certify`).
 #include <optional>
