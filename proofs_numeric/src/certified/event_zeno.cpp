@@ -85,10 +85,6 @@ OutputBound output_row(const arb::Matrix& cx, const arb::Matrix& T, double end) 
   return ob;
 }
 
-Ball upper_ball(double x) {  // a point ball at an upper bound
-  return Ball(x);
-}
-
 }  // namespace
 
 std::optional<CertifiedZenoBound> certified_event_bound(const core::Scenario& s, double step) {
@@ -182,16 +178,16 @@ std::optional<CertifiedZenoBound> certified_event_bound(const core::Scenario& s,
       U[i] = std::max(-yu.certified_lo, yu.certified_hi);
       Ball d(std::max(-yd.certified_lo, yd.certified_hi)), m;
       arb_abs(m.get(), feed[i].at(0, 0));  // |L_i B_r̈| a_max
-      arb_addmul(d.get(), m.get(), upper_ball(a_max).get(), kPrec);
+      arb_addmul(d.get(), m.get(), Ball(a_max).get(), kPrec);
       for (std::size_t j = 0; j < n; ++j) {  // |L_i B_e_j| E_j
         arb_abs(m.get(), feed[i].at(0, static_cast<slong>(1 + j)));
-        arb_addmul(d.get(), m.get(), upper_ball(E[j]).get(), kPrec);
+        arb_addmul(d.get(), m.get(), Ball(E[j]).get(), kPrec);
       }
       D[i] = arb::upper(d.get());
       Ball e;  // s_σ U_i + s_D + D_i T
-      arb_mul(e.get(), s_sigma.get(), upper_ball(U[i]).get(), kPrec);
+      arb_mul(e.get(), s_sigma.get(), Ball(U[i]).get(), kPrec);
       arb_add(e.get(), e.get(), s_D.get(), kPrec);
-      arb_addmul(e.get(), upper_ball(D[i]).get(), Ts.get(), kPrec);
+      arb_addmul(e.get(), Ball(D[i]).get(), Ts.get(), kPrec);
       next[i] = arb::upper(e.get());
       if (closed && !(next[i] < E[i])) open_at = i;
       closed = closed && next[i] < E[i];
@@ -207,7 +203,7 @@ std::optional<CertifiedZenoBound> certified_event_bound(const core::Scenario& s,
     double m = cap;
     if (D[i] > 0.0) {
       Ball q;
-      arb_mul(q.get(), upper_ball(D[i]).get(), Ts.get(), kPrec);
+      arb_mul(q.get(), Ball(D[i]).get(), Ts.get(), kPrec);
       arb_div(q.get(), s_D.get(), q.get(), kPrec);
       m = std::clamp(std::ceil(arb::lower(q.get())), 1.0, cap);
     }
