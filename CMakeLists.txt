@@ -93,6 +93,9 @@ install(FILES cli/main.cpp cli/commands.cpp cli/verify.cpp cli/sweep.cpp cli/fal
         DESTINATION ${PLATOON_CLI_INSTALL_DIR})
 install(FILES cmake/platoonCli.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/platoon)
 install(TARGETS platoon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET platoon-mpi)
+  install(TARGETS platoon-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(EXPORT platoonTargets NAMESPACE platoon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/platoon)
 configure_package_config_file(cmake/platoonConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/platoonConfig.cmake

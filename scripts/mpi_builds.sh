@@ -1,9 +1,10 @@
-# Sourced by scripts/mpi_smoke.sh and scripts/soak.sh (after setting `root`): the release and
-# mpi builds' binaries, refused with exit 2 when missing, and how to start 2 ranks here.
+# Sourced by scripts/mpi_smoke.sh and scripts/soak.sh (after setting `root`): the release build's
+# platoon and platoon-mpi (built there where OpenMPI is found), refused with exit 2 when missing,
+# and how to start 2 ranks here.
 single="$root/build/release/cli/platoon"
-mpi="$root/build/mpi/cli/platoon"
+mpi="$root/build/release/cli/platoon-mpi"
 for b in "$single" "$mpi"; do
-  [[ -x "$b" ]] || { echo "$(basename "$0" .sh): $b is missing (build the release and mpi presets)" >&2; exit 2; }
+  [[ -x "$b" ]] || { echo "$(basename "$0" .sh): $b is missing (cmake --build --preset release, with OpenMPI installed by scripts/install-deps.sh)" >&2; exit 2; }
 done
 run_mpi=(mpirun --oversubscribe -n 2)
 if [[ "$(id -u)" == 0 ]]; then run_mpi+=(--allow-run-as-root); fi

@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
-# The MPI sweep (docs/sweeps.md) against the single-process one: `mpirun -n 2` of the `mpi`
-# build must write the same results.jsonl and summary.json as the release build with one
-# thread, and a sweep started in one process must resume on 2 ranks to the same files.
-#   bash scripts/mpi_smoke.sh        (after cmake --build --preset release and --preset mpi)
+# The MPI sweep (docs/sweeps.md) against the single-process one: `mpirun -n 2` of platoon-mpi
+# must write the same results.jsonl and summary.json as platoon with one thread, and a sweep started in one process must resume on 2 ranks to the same files.
+#   bash scripts/mpi_smoke.sh        (after cmake --build --preset release, which builds platoon-mpi)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 # shellcheck source=scripts/mpi_builds.sh
@@ -34,4 +33,6 @@ cp "$tmp/one/identity.json" "$tmp/three/identity.json"  # what the sweep was sta
 status "${run_mpi[@]}" "$mpi" sweep "$tmp/spec.yaml" -q -j 1 --out "$tmp/three" --resume > /dev/null
 cmp "$tmp/one/results.jsonl" "$tmp/three/results.jsonl"
 workers=$(grep -c '"worker":1000' "$tmp/two/timing.jsonl" || true)
+# Two one-rank sweeps into one folder could also match; a case run on rank 1 proves MPI ran.
+[[ "$workers" -gt 0 ]] || { echo "mpi_smoke: rank 1 ran no case: $mpi is not sharing over MPI" >&2; exit 1; }
 echo "mpi_smoke: 2 ranks and 1 process wrote identical results ($workers of 24 cases on rank 1); resume across rank counts identical"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The soak of docs/verification.md "Soak (issue 28)": examples/sweeps/soak.yaml (10,000 random
 # cases, every policy, channel losses and faults drawn, 10 s each) run twice — once without
-# interruption on threads (the release build), once on 2 MPI ranks (the mpi build) interrupted
+# interruption on threads (the release build), once on 2 MPI ranks (platoon-mpi) interrupted
 # by SIGINT twice and resumed — and the two folders' results.jsonl, summary.json and failing
 # cases compared byte for byte. The ranks' resident memory is sampled every 2 s.
 #   bash scripts/soak.sh [OUT, default out/soak] [CASES, default the spec's 10000]
@@ -25,7 +25,7 @@ log="$out/soak.log"
 : > "$log"
 ok() { [[ $1 == 0 || $1 == 3 ]]; }  # 3: some case failed a claim, which is data here
 
-# Resident memory [kB] of the ranks (the processes of the mpi build's binary, nothing else on
+# Resident memory [kB] of the ranks (the processes of platoon-mpi, nothing else on
 # the machine), every 2 s, until the file `stop` appears; `phase N` lines mark each start.
 sample() {
   while [[ ! -e "$out/stop" ]]; do

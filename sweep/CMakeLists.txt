@@ -45,11 +45,25 @@ else()
   message(STATUS "platoon: js/node_modules not found (scripts/install-deps.sh): the sweep report is static")
 endif()
 
-# -DPLATOON_MPI=ON: `mpirun -n R platoon sweep ...` shares the cases across ranks (docs/sweeps.md),
-# with Debian's OpenMPI.
-option(PLATOON_MPI "Build platoon sweep with MPI (OpenMPI)" OFF)
-if(PLATOON_MPI)
-  find_package(MPI REQUIRED COMPONENTS CXX)
-  target_link_libraries(platoon_sweep PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(platoon_sweep PRIVATE PLATOON_MPI=1)
+# MPI (docs/sweeps.md): `mpirun -n R platoon-mpi sweep ...` shares the cases across ranks, with
+# Debian's OpenMPI. AUTO builds platoon-mpi where OpenMPI is found, ON requires it, OFF skips it.
+# Only src/mpi.cpp differs, so only it is compiled again (cli/CMakeLists.txt links it).
+set(PLATOON_MPI AUTO CACHE STRING "Build platoon-mpi, the sweep over MPI ranks: AUTO, ON or OFF")
+set_property(CACHE PLATOON_MPI PROPERTY STRINGS AUTO ON OFF)
+if(PLATOON_MPI STREQUAL "AUTO")
+  find_package(MPI QUIET COMPONENTS CXX GLOBAL)  # GLOBAL: cli/ links it
+elseif(PLATOON_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX GLOBAL)
+endif()
+if(NOT PLATOON_MPI STREQUAL "AUTO" AND NOT PLATOON_MPI)
+  message(STATUS "platoon: platoon-mpi not built (PLATOON_MPI=${PLATOON_MPI})")
+elseif(MPI_CXX_FOUND)
+  add_library(platoon_sweep_mpi OBJECT src/mpi.cpp)
+  target_link_libraries(platoon_sweep_mpi PRIVATE platoon_sweep MPI::MPI_CXX)
+  target_compile_definitions(platoon_sweep_mpi PRIVATE PLATOON_MPI=1)
+  target_compile_options(platoon_sweep_mpi PRIVATE -ffp-contract=off)
+  platoon_warnings(platoon_sweep_mpi)
+  message(STATUS "platoon: platoon-mpi will be built (OpenMPI found)")
+else()
+  message(STATUS "platoon: OpenMPI not found (scripts/install-deps.sh): platoon-mpi not built")
 endif()

@@ -1,5 +1,15 @@
 include(GoogleTest)
 
+# rapidcheck: an explicit case count per property (not the library default). 100, and 25 in a
+# sanitizer build: there the cases look for memory errors and undefined behaviour in the code
+# they run, which 25 random platoons reach as 100 do (the two RandomTopology properties took
+# 226 s under ASan at 100, 2026-12-18); the release build checks each property on all 100.
+if(PLATOON_SANITIZE)
+  set(PLATOON_RC_PARAMS "RC_PARAMS=max_success=25")
+else()
+  set(PLATOON_RC_PARAMS "RC_PARAMS=max_success=100")
+endif()
+
 platoon_add_test(test_core
   SOURCES core/test_reference.cpp core/test_noise.cpp core/test_rbf.cpp core/test_simd.cpp core/test_controller.cpp core/test_reference_rhs.cpp
           core/test_trigger.cpp core/test_lti_plant.cpp core/test_topology.cpp core/test_scenario.cpp core/test_work_estimate.cpp
@@ -10,8 +20,7 @@ platoon_add_test(test_rt_executor
           rt_executor/test_fast_nvector.cpp rt_executor/test_faults.cpp
           rt_executor/test_controllers.cpp rt_executor/test_conformance.cpp rt_executor/test_lti.cpp rt_executor/test_continuous.cpp
   LIBS platoon::rt_executor rapidcheck rapidcheck_gtest LABELS rt_executor
-  # rapidcheck: an explicit case count per property (not the library default).
-  ENV "RC_PARAMS=max_success=100")
+  ENV "${PLATOON_RC_PARAMS}")
 
 platoon_add_test(test_io
   SOURCES io/test_scenario_io.cpp io/test_fingerprints.cpp io/test_noise_free.cpp io/test_output.cpp

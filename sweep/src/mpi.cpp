@@ -149,7 +149,7 @@ void mpi_worker(const SweepSpec&) {}
 
 namespace detail {
 void run_mpi(const SweepSpec&, const std::vector<std::uint64_t>&, int, const Record&) {
-  throw std::logic_error("this platoon was built without MPI (-DPLATOON_MPI=ON)");
+  throw std::logic_error("this is platoon without MPI: start platoon-mpi under mpirun");
 }
 }  // namespace detail
 

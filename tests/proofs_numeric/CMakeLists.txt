@@ -2,8 +2,7 @@ platoon_add_test(test_proofs_numeric
   SOURCES test_numerics.cpp test_claims.cpp test_random_topologies.cpp test_string_stability.cpp
           test_linear_reach.cpp test_certified_loop.cpp test_event_zeno.cpp
   LIBS platoon::proofs_numeric platoon::io rapidcheck rapidcheck_gtest LABELS proofs_numeric
-  # rapidcheck: an explicit case count per property (not the library default).
-  ENV "RC_PARAMS=max_success=100")
+  ENV "${PLATOON_RC_PARAMS}")  # tests/CMakeLists.txt: 100 cases per property, 25 under ASan
 target_compile_definitions(test_proofs_numeric PRIVATE PLATOON_BINARY="$<TARGET_FILE:platoon>"
                                                    PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_proofs_numeric platoon)
