@@ -12,10 +12,11 @@ platoon_warnings(platoon_cli_objects)
 platoon_add_cli(platoon)
 
 # `platoon-mpi` (docs/sweeps.md): the same command with sweep/src/mpi.cpp compiled with MPI.
-# Its objects come before the libraries on the link line, and they define every symbol of
-# platoon/sweep/mpi.hpp, so the linker never takes libplatoon_sweep's one-rank mpi.cpp.o (an
-# archive member is taken only for a symbol still undefined); scripts/mpi_smoke.sh fails if a
-# second rank gets no case.
+# Its objects come before the libraries on the link line, and they define every external symbol
+# the one-rank branch of mpi.cpp does (platoon/sweep/mpi.hpp's and detail::run_mpi of
+# src/execution.hpp), so the linker never takes libplatoon_sweep.a's one-rank mpi.cpp.o: an
+# archive member is taken only for a symbol still undefined (the libraries are static here).
+# scripts/mpi_smoke.sh fails if a second rank gets no case.
 if(TARGET platoon_sweep_mpi)
   platoon_add_cli(platoon-mpi $<TARGET_OBJECTS:platoon_sweep_mpi>)
   target_link_libraries(platoon-mpi PRIVATE MPI::MPI_CXX)

@@ -21,7 +21,7 @@ packages=(
   libflint-arb-dev         # ball arithmetic for certified bounds (platoon certify, docs/certification.md)
   clang-14 libclang-rt-14-dev  # fuzz/: libFuzzer targets (scripts/fuzz.sh)
   python3 python3-yaml     # scripts/robustness.py (the fault matrix), scripts/check_docs.py
-  libopenmpi-dev openmpi-bin  # the optional MPI sweep build (-DPLATOON_MPI=ON, scripts/mpi_smoke.sh)
+  libopenmpi-dev openmpi-bin  # platoon-mpi, the sweep over MPI ranks (scripts/mpi_smoke.sh; CI requires it)
   chromium-headless-shell  # renders the sweep report in a test (SweepCli.ReportRendersAndIsNotBlank)
   python3-dev pybind11-dev  # the Python module (python/, docs/python.md)
   python3-numpy python3-pytest python3-matplotlib python3-pandas  # its tests and examples

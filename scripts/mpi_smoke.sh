@@ -33,6 +33,8 @@ cp "$tmp/one/identity.json" "$tmp/three/identity.json"  # what the sweep was sta
 status "${run_mpi[@]}" "$mpi" sweep "$tmp/spec.yaml" -q -j 1 --out "$tmp/three" --resume > /dev/null
 cmp "$tmp/one/results.jsonl" "$tmp/three/results.jsonl"
 workers=$(grep -c '"worker":1000' "$tmp/two/timing.jsonl" || true)
-# Two one-rank sweeps into one folder could also match; a case run on rank 1 proves MPI ran.
-[[ "$workers" -gt 0 ]] || { echo "mpi_smoke: rank 1 ran no case: $mpi is not sharing over MPI" >&2; exit 1; }
+resumed=$(grep -c '"worker":1000' "$tmp/three/timing.jsonl" || true)
+# Two one-rank sweeps into one folder could also match; a case run on rank 1 proves MPI ran (in
+# either run: rank 0 alone might finish a run's short cases before rank 1 asks).
+[[ $((workers + resumed)) -gt 0 ]] || { echo "mpi_smoke: rank 1 ran no case: $mpi is not sharing over MPI" >&2; exit 1; }
 echo "mpi_smoke: 2 ranks and 1 process wrote identical results ($workers of 24 cases on rank 1); resume across rank counts identical"

@@ -47,16 +47,22 @@ endif()
 
 # MPI (docs/sweeps.md): `mpirun -n R platoon-mpi sweep ...` shares the cases across ranks, with
 # Debian's OpenMPI. AUTO builds platoon-mpi where OpenMPI is found, ON requires it, OFF skips it.
-# Only src/mpi.cpp differs, so only it is compiled again (cli/CMakeLists.txt links it).
-set(PLATOON_MPI AUTO CACHE STRING "Build platoon-mpi, the sweep over MPI ranks: AUTO, ON or OFF")
-set_property(CACHE PLATOON_MPI PROPERTY STRINGS AUTO ON OFF)
-if(PLATOON_MPI STREQUAL "AUTO")
+# Only src/mpi.cpp differs, so only it is compiled again (cli/CMakeLists.txt links it). (Not
+# the old BOOL option PLATOON_MPI, which meant an MPI `platoon` and may linger in a build
+# folder's cache.)
+set(PLATOON_BUILD_MPI AUTO CACHE STRING "Build platoon-mpi, the sweep over MPI ranks: AUTO, ON or OFF")
+set_property(CACHE PLATOON_BUILD_MPI PROPERTY STRINGS AUTO ON OFF)
+string(TOUPPER "${PLATOON_BUILD_MPI}" platoon_mpi)
+if(NOT platoon_mpi MATCHES "^(AUTO|ON|OFF|TRUE|FALSE|YES|NO|1|0)$")
+  message(FATAL_ERROR "PLATOON_BUILD_MPI=${PLATOON_BUILD_MPI}: use AUTO, ON or OFF")
+endif()
+if(platoon_mpi STREQUAL "AUTO")
   find_package(MPI QUIET COMPONENTS CXX GLOBAL)  # GLOBAL: cli/ links it
-elseif(PLATOON_MPI)
+elseif(platoon_mpi)
   find_package(MPI REQUIRED COMPONENTS CXX GLOBAL)
 endif()
-if(NOT PLATOON_MPI STREQUAL "AUTO" AND NOT PLATOON_MPI)
-  message(STATUS "platoon: platoon-mpi not built (PLATOON_MPI=${PLATOON_MPI})")
+if(NOT platoon_mpi STREQUAL "AUTO" AND NOT platoon_mpi)
+  message(STATUS "platoon: platoon-mpi not built (PLATOON_BUILD_MPI=${PLATOON_BUILD_MPI})")
 elseif(MPI_CXX_FOUND)
   add_library(platoon_sweep_mpi OBJECT src/mpi.cpp)
   target_link_libraries(platoon_sweep_mpi PRIVATE platoon_sweep MPI::MPI_CXX)

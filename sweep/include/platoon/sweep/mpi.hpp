@@ -1,5 +1,5 @@
 #pragma once
-// MPI for sweeps (docs/sweeps.md), in a -DPLATOON_MPI=ON build: `mpirun -n R platoon sweep ...`
+// MPI for sweeps (docs/sweeps.md), in platoon-mpi: `mpirun -n R platoon-mpi sweep ...`
 // runs rank 0 as the writer (and a worker), the other ranks as workers taking cases one at a
 // time. Without MPI (or outside mpirun) the session is one rank and nothing changes.
 #include "platoon/sweep/spec.hpp"

@@ -26,7 +26,7 @@ struct RunOptions {
   bool resume = false;
   bool progress = true;  // stderr: a bar on a terminal, periodic lines otherwise
   // Distribute the cases over the MPI ranks too (rank 0 calls run_sweep, the others
-  // mpi_worker; sweep/mpi.hpp). Only in a -DPLATOON_MPI=ON build.
+  // mpi_worker; sweep/mpi.hpp). Only in platoon-mpi.
   bool mpi = false;
 };
 
