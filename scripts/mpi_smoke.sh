@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The MPI sweep (docs/sweeps.md) against the single-process one: `mpirun -n 2` of platoon-mpi
-# must write the same results.jsonl and summary.json as platoon with one thread, and a sweep started in one process must resume on 2 ranks to the same files.
+# must write the same results.jsonl and summary.json as platoon with one thread, and a sweep
+# started in one process must resume on 2 ranks to the same files.
 #   bash scripts/mpi_smoke.sh        (after cmake --build --preset release, which builds platoon-mpi)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
